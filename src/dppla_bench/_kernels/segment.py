@@ -1,0 +1,82 @@
+"""Segment cost of the piecewise-linear interpolation, O(d) from prefix sums.
+
+Private numba kernels: they take arrays and scalars only and do no checking.
+``e(a, b)`` is the sum over the samples strictly inside ``[a, b]`` of the squared
+distance between ``X[t]`` and the chord ``X[a] -> X[b]`` interpolated linearly in time.
+"""
+
+import numpy as np
+from numba import njit
+
+# Segments up to this length are summed directly: it is cheap and avoids the
+# cancellation of the prefix-sum formula on very short segments.
+DIRECT_MAX = 16
+
+
+@njit(cache=True)
+def prefix_sums(Xc):
+    """Prefix sums of ``X``, ``t * X`` and ``|X|^2`` (row ``k`` sums samples ``< k``)."""
+    n, d = Xc.shape
+    S1 = np.zeros((n + 1, d))
+    ST = np.zeros((n + 1, d))
+    S2 = np.zeros(n + 1)
+    for t in range(n):
+        q = 0.0
+        for k in range(d):
+            x = Xc[t, k]
+            S1[t + 1, k] = S1[t, k] + x
+            ST[t + 1, k] = ST[t, k] + t * x
+            q += x * x
+        S2[t + 1] = S2[t] + q
+    return S1, ST, S2
+
+
+@njit(cache=True, inline="always")
+def seg_cost(Xc, S1, ST, S2, a, b):
+    """Interpolation error of the segment ``[a, b]`` (``a < b``)."""
+    L = b - a
+    if L <= 1:
+        return 0.0
+    d = Xc.shape[1]
+    if L <= DIRECT_MAX:
+        e = 0.0
+        inv = 1.0 / L
+        for t in range(a + 1, b):
+            s = (t - a) * inv
+            for k in range(d):
+                r = Xc[t, k] - Xc[a, k] - s * (Xc[b, k] - Xc[a, k])
+                e += r * r
+        return e
+    cnt = L - 1.0
+    su = 0.5 * (L - 1.0) * L
+    su2 = (L - 1.0) * L * (2.0 * L - 1.0) / 6.0
+    s2 = S2[b] - S2[a + 1]
+    xa_s1 = 0.0
+    xa2 = 0.0
+    dlt_m = 0.0
+    dlt_xa = 0.0
+    dlt2 = 0.0
+    for k in range(d):
+        xa = Xc[a, k]
+        s1 = S1[b, k] - S1[a + 1, k]
+        st = ST[b, k] - ST[a + 1, k] - a * s1
+        dl = Xc[b, k] - xa
+        xa_s1 += xa * s1
+        xa2 += xa * xa
+        dlt_m += dl * st
+        dlt_xa += dl * xa
+        dlt2 += dl * dl
+    e = s2 - 2.0 * xa_s1 + cnt * xa2 - (2.0 / L) * (dlt_m - dlt_xa * su) + dlt2 * su2 / (L * L)
+    if e < 0.0:
+        e = 0.0
+    return e
+
+
+@njit(cache=True)
+def total_error(Xc, targets):
+    """Sum of the segment costs of consecutive targets."""
+    S1, ST, S2 = prefix_sums(Xc)
+    e = 0.0
+    for k in range(targets.shape[0] - 1):
+        e += seg_cost(Xc, S1, ST, S2, targets[k], targets[k + 1])
+    return e

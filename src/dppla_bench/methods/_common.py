@@ -1,0 +1,80 @@
+"""Helpers shared by the DP-based methods."""
+
+import numpy as np
+
+from .._kernels.relaxed import adjust_count, penalized_dp
+from .._kernels.segment import prefix_sums, seg_cost
+from ..errors import InputError
+
+
+def sums(Xc):
+    """Prefix sums used by every segment cost."""
+    return prefix_sums(Xc)
+
+
+def check_int_option(value, name, minimum):
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise InputError(f"{name} must be an integer >= {minimum}; got {value!r}")
+    return int(value)
+
+
+def check_float_option(value, name, minimum, inclusive=False):
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number; got {value!r}") from None
+    if not np.isfinite(v) or v < minimum or (v == minimum and not inclusive):
+        op = ">=" if inclusive else ">"
+        raise InputError(f"{name} must be finite and {op} {minimum}; got {value!r}")
+    return v
+
+
+def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100):
+    """Tune the penalty of the single-layer DP so that it uses ``n_segments``.
+
+    The Lagrangian dual ``g(lam) = min_k (E_k + lam * k) - lam * n_segments`` is
+    concave and piecewise linear in ``lam``; it is maximised by intersecting the
+    lines of the best solutions found on either side of ``n_segments`` (one DP per
+    evaluation), which ends in a few evaluations. With ``max_span`` covering every
+    candidate and ``cand`` all samples, ``g`` is a lower bound on the error of the
+    best approximation with exactly ``n_segments`` segments.
+
+    Returns ``(bound, solution, n_evaluations)``: the best ``g`` found and the
+    solution whose segment count is closest to ``n_segments``.
+    """
+    S1, ST, S2 = S
+    sol_a, err_a, _ = penalized_dp(Xc, S1, ST, S2, cand, 0.0, max_span)
+    big = 2.0 * seg_cost(Xc, S1, ST, S2, int(cand[0]), int(cand[-1])) + 1.0
+    sol_b, err_b, _ = penalized_dp(Xc, S1, ST, S2, cand, big, max_span)
+    k_a, k_b = len(sol_a) - 1, len(sol_b) - 1  # many, few segments
+    evals = 2
+    if k_a <= n_segments:
+        return err_a, sol_a, evals
+    if k_b >= n_segments:
+        return err_b, sol_b, evals
+    best = sol_a if k_a - n_segments <= n_segments - k_b else sol_b
+    bound = 0.0
+    for _ in range(max_iter):
+        lam = (err_b - err_a) / (k_a - k_b)
+        sol, err, val = penalized_dp(Xc, S1, ST, S2, cand, lam, max_span)
+        evals += 1
+        k = len(sol) - 1
+        bound = max(bound, val - lam * n_segments)
+        if abs(k - n_segments) < abs(len(best) - 1 - n_segments):
+            best = sol
+        if k == n_segments:
+            return err, sol, evals
+        line = err_a + lam * k_a
+        if val >= line - 1e-12 * abs(line):
+            break  # no solution below both lines: lam maximises the dual
+        if k > n_segments:
+            sol_a, err_a, k_a = sol, err, k
+        else:
+            sol_b, err_b, k_b = sol, err, k
+    return bound, best, evals
+
+
+def to_exact_count(Xc, S, targets, n_targets):
+    """Remove or insert targets greedily to reach exactly ``n_targets``."""
+    S1, ST, S2 = S
+    return adjust_count(Xc, S1, ST, S2, np.ascontiguousarray(targets, np.int64), n_targets)

@@ -1,0 +1,46 @@
+"""Curvature extrema (the paper's ref. [1]): the strongest local maxima of curvature."""
+
+import numpy as np
+from scipy.signal import find_peaks
+
+from ..kinematics import DEFAULT_DIFFERENTIATION, derivatives, kinematic_measures
+from ._common import check_float_option
+
+
+def select(Xc, n_targets, *, fs=120.0, min_separation_s=0.05, differentiation=None):
+    """The ``M - 2`` largest local curvature maxima plus both end-points.
+
+    A smooth gesture has fewer maxima than the budget at low compression; the
+    remaining targets are then the samples of highest curvature not yet chosen
+    (DESIGN.md 2, *choice*). Curvature is undefined at rest (NaN): such samples
+    rank last.
+
+    Parameters
+    ----------
+    fs : float
+        Sampling rate, for the differentiation.
+    min_separation_s : float
+        Least time between two maxima kept as peaks, in seconds.
+    differentiation : dict, optional
+        ``{"method": ..., **params}`` of :func:`dppla_bench.kinematics.derivatives`.
+    """
+    fs = check_float_option(fs, "fs", 0.0)
+    sep = check_float_option(min_separation_s, "min_separation_s", 0.0, inclusive=True)
+    opts = dict(differentiation or {})
+    method = opts.pop("method", DEFAULT_DIFFERENTIATION)
+    n = Xc.shape[0]
+    _, _, kappa = kinematic_measures(*derivatives(Xc, fs, method, **opts))
+    score = np.where(np.isfinite(kappa), kappa, -np.inf)
+    score[0] = score[-1] = -np.inf
+    peaks, _ = find_peaks(np.nan_to_num(score, neginf=-1.0), distance=max(1, int(round(sep * fs))))
+    peaks = peaks[(peaks > 0) & (peaks < n - 1)]
+    need = n_targets - 2
+    peaks = peaks[np.argsort(-score[peaks], kind="stable")][:need]
+    chosen = np.zeros(n, bool)
+    chosen[[0, n - 1]] = True
+    chosen[peaks] = True
+    if len(peaks) < need:
+        rest = np.flatnonzero(~chosen)
+        order = rest[np.argsort(-score[rest], kind="stable")]
+        chosen[order[: need - len(peaks)]] = True
+    return np.flatnonzero(chosen).astype(np.int64)

@@ -1,0 +1,131 @@
+"""The selection API: one entry point for every target-selection method."""
+
+import numpy as np
+
+from . import methods as _m
+from ._kernels.segment import total_error
+from ._validation import check_n_targets, check_targets, check_trajectory
+from .errors import InputError
+from .methods import (
+    curvature_extrema,
+    douglas_peucker,
+    dppla,
+    dppla_nested,
+    dppla_reduced,
+    dppla_window,
+    uniform,
+)
+from .methods._common import penalized_search, sums
+
+#: registry: method name -> ``select(Xc, n_targets, **options)``
+METHODS = {
+    "dppla": dppla.select,
+    "dppla_window": dppla_window.select,
+    "dppla_reduced": dppla_reduced.select,
+    "dppla_nested": dppla_nested.select,
+    "curvature_extrema": curvature_extrema.select,
+    "douglas_peucker": douglas_peucker.select,
+    "uniform": uniform.select,
+}
+
+#: methods that minimise the DPPLA objective (optimally or nearly)
+DP_METHODS = ("dppla", "dppla_window", "dppla_reduced", "dppla_nested")
+
+del _m
+
+
+def budget(n_samples, rate):
+    """Number of targets for a compression rate: ``max(3, round((1 - rate) * n))``.
+
+    Parameters
+    ----------
+    n_samples : int
+    rate : float
+        Compression rate in ``[0, 1)``.
+    """
+    if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)) or n_samples < 3:
+        raise InputError(f"n_samples must be an integer >= 3; got {n_samples!r}")
+    try:
+        r = float(rate)
+    except (TypeError, ValueError):
+        raise InputError(f"rate must be a number in [0, 1); got {rate!r}") from None
+    if not (0.0 <= r < 1.0):
+        raise InputError(f"rate must be in [0, 1); got {rate!r}")
+    return int(max(3, round((1.0 - r) * int(n_samples))))
+
+
+def _centred(X):
+    X = check_trajectory(X)
+    return np.ascontiguousarray(X - X.mean(axis=0))
+
+
+def select_targets(X, n_targets, method="dppla", **options):
+    """Select ``n_targets`` key samples ("targets") of a trajectory.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+        Uniformly sampled trajectory (any dimension), finite values.
+    n_targets : int
+        Exactly this many targets are returned, ``2 <= n_targets <= n_samples``.
+    method : str
+        A name from :data:`METHODS`.
+    **options
+        Keyword options of that method (see its module).
+
+    Returns
+    -------
+    numpy.ndarray of int64
+        Sorted unique sample indices, first 0 and last ``n_samples - 1``.
+    """
+    if method not in METHODS:
+        raise InputError(f"unknown method {method!r}; known methods: {', '.join(METHODS)}")
+    Xc = _centred(X)
+    n = Xc.shape[0]
+    M = check_n_targets(n_targets, n)
+    if M == n:
+        return np.arange(n, dtype=np.int64)
+    if M == 2:
+        return np.array([0, n - 1], dtype=np.int64)
+    try:
+        targets = METHODS[method](Xc, M, **options)
+    except TypeError as exc:
+        if "unexpected keyword" in str(exc):
+            raise InputError(f"method {method!r}: {exc}") from None
+        raise
+    targets = np.asarray(targets, dtype=np.int64)
+    if len(targets) != M or targets[0] != 0 or targets[-1] != n - 1 or np.any(np.diff(targets) <= 0):
+        raise RuntimeError(f"method {method!r} returned an invalid target set (a bug)")
+    return targets
+
+
+def interpolation_error(X, targets):
+    """The DPPLA objective: sum of squared errors of the time-linear interpolation.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    targets : int array
+        Sorted indices, first 0 and last ``n_samples - 1``.
+    """
+    Xc = _centred(X)
+    t = check_targets(targets, Xc.shape[0])
+    return float(total_error(Xc, t))
+
+
+def lower_bound(X, n_targets):
+    """Certified lower bound on the least error with exactly ``n_targets`` targets.
+
+    The Lagrangian bound ``max_lam [min over all target sets (E + lam * k) - lam * (M - 1)]``
+    (``k`` segments), from the full single-layer DP (O(n^2) per evaluation, a few
+    evaluations). Any method's error ``E`` is then within ``E / bound - 1`` of the
+    optimum.
+    """
+    Xc = _centred(X)
+    n = Xc.shape[0]
+    M = check_n_targets(n_targets, n)
+    if M == n:
+        return 0.0
+    cand = np.arange(n, dtype=np.int64)
+    bound, _, _ = penalized_search(Xc, sums(Xc), cand, M - 1, n)
+    return float(bound)
