@@ -1,0 +1,23 @@
+# dppla-bench: the study, from gestures to the paper's figures.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/gestures.smk"
+include: "workflow/rules/targets.smk"
+include: "workflow/rules/correlations.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        study_outputs(),
+    default_target: True

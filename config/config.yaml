@@ -1,0 +1,93 @@
+# The default study (validated against workflow/schemas/config.schema.yaml).
+data_dir: ../shared/data/mocap
+fs: 120.0
+seed: 2026
+max_gap_s: 0.1
+filter:
+  cutoff_hz: 10.0
+  order: 4
+rates: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95]
+differentiation:
+  method: savgol
+  params:
+    window_s: 0.1
+    polyorder: 3
+differentiation_candidates:
+  - {method: finite_difference, params: {order: 2}}
+  - {method: finite_difference, params: {order: 4}}
+  - {method: savgol, params: {window_s: 0.05, polyorder: 3}}
+  - {method: savgol, params: {window_s: 0.1, polyorder: 3}}
+  - {method: savgol, params: {window_s: 0.2, polyorder: 3}}
+  - {method: spline, params: {}}
+target_curvature: mean
+bootstrap:
+  n_resamples: 200
+  block: 10
+  level: 0.95
+synthetic:
+  - {name: reach, kind: reach, n_samples: 10000, seed: 1, noise_mm: [0.5, 2.0], params: {}}
+  - {name: draw, kind: draw, n_samples: 10000, seed: 2, noise_mm: [0.5], params: {shape: ellipse}}
+  - {name: draw8, kind: draw, n_samples: 6000, seed: 3, noise_mm: [0.5], params: {shape: figure8}}
+  - {name: pose6d, kind: pose6d, n_samples: 6000, seed: 4, noise_mm: [0.5], params: {}}
+  - {name: joints, kind: joints, n_samples: 6000, seed: 5, noise_mm: [0.5], params: {}}
+recordings:
+  - name: tennis_serve
+    file: kinematics_tennis_serve.c3d
+    endpoint: ["Derrick:RWRA", "Derrick:RWRB"]
+    origin: "Derrick:RSHO"
+  - name: tennis_serve_nan
+    file: kinematics_tennis_serve_nan.c3d
+    endpoint: ["Derrick:RWRA", "Derrick:RWRB"]
+    origin: "Derrick:RSHO"
+    max_gap_s: 1.0
+  - name: basket_sprint
+    file: kinematics_basket_sprint.c3d
+    endpoint: "BodyL:HandL"
+    origin: "BodyL:AcromionL"
+    frames: [1622, 2069]
+  - name: box_handling
+    file: markers_analogs.c3d
+    endpoint: ["Daphnee:STYLr", "Daphnee:STYLu"]
+    origin: "Daphnee:ACRO_tip"
+    max_gap_s: 0.2
+  - name: shoulder_abduction
+    file: ABD_NL001_FP03.trc
+    endpoint: centusrs
+    origin: ac
+  - name: wave_bye
+    file: dataset-1_bye_feminine_001.bvh
+    endpoint: Hand_R
+    origin: UpperArm_R
+    units: cm
+    axes: Chest
+  - name: salsa_09
+    file: 60_09_scaled.bvh
+    endpoint: rHand
+    origin: rShldr
+    units: m
+    axes: chest
+    frames: [4, 2575]
+  - name: salsa_01
+    file: 60_01_scaled.bvh
+    endpoint: rHand
+    origin: rShldr
+    units: m
+    axes: chest
+    frames: [4, 2242]
+methods:
+  dppla: {}
+  dppla_window: {w: 8.0}
+  dppla_reduced: {width: 5, max_iter: 20, w: 4.0}
+  dppla_nested: {ratio: 2.0, w: 4.0, width: 3, max_iter: 10}
+  curvature_extrema: {min_separation_s: 0.05}
+  douglas_peucker: {}
+  uniform: {}
+figures:
+  rate: 0.80
+benchmark:
+  sizes: [1000, 2000, 5000, 10000]
+  large_sizes: [100000]
+  rates: [0.5, 0.8, 0.95]
+  dims: [3, 6]
+  repeats: 3
+  ruptures_sizes: [100, 200]

@@ -1,0 +1,46 @@
+# A tiny study for the tests: a short gesture, three rates.
+data_dir: ../shared/data/mocap
+fs: 120.0
+seed: 7
+max_gap_s: 0.1
+filter:
+  cutoff_hz: 10.0
+  order: 4
+rates: [0.50, 0.80, 0.95]
+differentiation:
+  method: savgol
+  params:
+    window_s: 0.1
+    polyorder: 3
+differentiation_candidates:
+  - {method: finite_difference, params: {order: 2}}
+  - {method: savgol, params: {window_s: 0.1, polyorder: 3}}
+target_curvature: mean
+bootstrap:
+  n_resamples: 50
+  block: 5
+  level: 0.95
+synthetic:
+  - {name: reach, kind: reach, n_samples: 600, seed: 1, noise_mm: [0.5], params: {}}
+recordings:
+  - name: shoulder_abduction
+    file: ABD_NL001_FP03.trc
+    endpoint: centusrs
+    origin: ac
+methods:
+  dppla: {}
+  dppla_window: {w: 8.0}
+  dppla_reduced: {width: 5, max_iter: 20, w: 4.0}
+  dppla_nested: {ratio: 2.0, w: 4.0, width: 3, max_iter: 10}
+  curvature_extrema: {min_separation_s: 0.05}
+  douglas_peucker: {}
+  uniform: {}
+figures:
+  rate: 0.80
+benchmark:
+  sizes: [300, 600]
+  large_sizes: [3000]
+  rates: [0.5, 0.9]
+  dims: [3]
+  repeats: 1
+  ruptures_sizes: [60]

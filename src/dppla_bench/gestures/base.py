@@ -1,0 +1,84 @@
+"""The gesture container and its file format (``.npz`` with JSON metadata)."""
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError
+
+
+@dataclass
+class Gesture:
+    """A sampled trajectory and what is known of it.
+
+    Attributes
+    ----------
+    X : array (n_samples, n_dims)
+        Positions in metres (orientation parts: radians times a length scale).
+    fs : float
+        Sampling rate in Hz.
+    dX, ddX : array (n_samples, n_dims) or None
+        Exact noise-free first and second derivatives (synthetic gestures only).
+    boundaries : int array or None
+        Sample indices of the true stroke boundaries, where known.
+    meta : dict
+        Provenance: kind, seed, parameters, source file, units, ...
+    raw : array (n_samples, n_dims) or None
+        The trajectory before preprocessing, when ``X`` has been filtered.
+    """
+
+    X: np.ndarray
+    fs: float
+    dX: np.ndarray | None = None
+    ddX: np.ndarray | None = None
+    boundaries: np.ndarray | None = None
+    meta: dict = field(default_factory=dict)
+    raw: np.ndarray | None = None
+
+    @property
+    def n_samples(self):
+        return self.X.shape[0]
+
+    @property
+    def n_dims(self):
+        return self.X.shape[1]
+
+
+def save_gesture(gesture, path):
+    """Write a gesture atomically to ``path`` (``.npz``)."""
+    arrays = {"X": gesture.X, "fs": np.array(gesture.fs)}
+    for name in ("dX", "ddX", "boundaries", "raw"):
+        value = getattr(gesture, name)
+        if value is not None:
+            arrays[name] = value
+    arrays["meta"] = np.array(json.dumps(gesture.meta, sort_keys=True))
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=directory, suffix=".tmp.npz")
+    os.close(fd)
+    try:
+        np.savez(tmp, **arrays)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def load_gesture(path):
+    """Read a gesture written by :func:`save_gesture`."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return Gesture(
+                X=z["X"],
+                fs=float(z["fs"]),
+                dX=z["dX"] if "dX" in z else None,
+                ddX=z["ddX"] if "ddX" in z else None,
+                boundaries=z["boundaries"] if "boundaries" in z else None,
+                meta=json.loads(str(z["meta"])),
+                raw=z["raw"] if "raw" in z else None,
+            )
+    except (OSError, KeyError, ValueError) as exc:
+        raise InputError(f"{path}: not a gesture file ({exc})") from None

@@ -1,0 +1,71 @@
+# Helpers of the workflow: config validation, gesture and method lists, targets.
+from snakemake.utils import validate
+
+from dppla_bench.study import gesture_entries
+
+
+validate(config, schema="../schemas/config.schema.yaml")
+
+GESTURES = gesture_entries(config)
+SYNTHETIC = [g for g, e in GESTURES.items() if e["type"] == "synthetic"]
+METHOD_NAMES = list(config["methods"])
+
+if config["figures"]["rate"] not in config["rates"]:
+    raise ValueError(
+        f"figures.rate={config['figures']['rate']} is not one of rates={config['rates']}"
+    )
+
+
+wildcard_constraints:
+    gesture="|".join(GESTURES) if GESTURES else "NONE",
+    method="|".join(METHOD_NAMES),
+
+
+def gesture_entry(wildcards):
+    """The config entry of one gesture."""
+    return GESTURES[wildcards.gesture]
+
+
+def method_threads(wildcards):
+    """The exact layered DP uses two threads; the other methods one."""
+    return 2 if wildcards.method in ("dppla", "dppla_window") else 1
+
+
+def method_targets(wildcards):
+    """Every method's targets of one gesture."""
+    return expand(
+        "results/targets/{gesture}/{method}.npz",
+        gesture=wildcards.gesture,
+        method=METHOD_NAMES,
+    )
+
+
+def gesture_tables(name):
+    """Per-gesture tables of one kind (input of an aggregation)."""
+    return expand("results/tables/gestures/{gesture}/" + name, gesture=GESTURES)
+
+
+def synthetic_tables(name):
+    return expand("results/tables/gestures/{gesture}/" + name, gesture=SYNTHETIC)
+
+
+def study_outputs():
+    """Everything `rule all` builds."""
+    out = [
+        "results/tables/correlations.csv",
+        "results/tables/errors.csv",
+        "results/tables/paper_comparison.csv",
+        "results/paper_comparison.md",
+        "results/benchmarks/study_timings.csv",
+        "results/figures/fig3_correlation_vs_rate.png",
+        "results/figures/methods_comparison.png",
+    ]
+    out += expand("results/figures/fig1_targets/{gesture}.png", gesture=GESTURES)
+    out += expand("results/figures/fig2_zscored/{gesture}.png", gesture=GESTURES)
+    out += expand("results/figures/fig3_correlation_vs_rate/{gesture}.png", gesture=GESTURES)
+    if SYNTHETIC and config["differentiation_candidates"]:
+        out += [
+            "results/tables/differentiation.csv",
+            "results/figures/differentiation.png",
+        ]
+    return out

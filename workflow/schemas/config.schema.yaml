@@ -1,0 +1,272 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the dppla-bench study (every key is described and has a default).
+type: object
+additionalProperties: false
+properties:
+  data_dir:
+    type: string
+    description: Directory holding the real recordings (relative to the working directory).
+    default: ../shared/data/mocap
+  fs:
+    type: number
+    exclusiveMinimum: 0
+    description: Study sampling rate in Hz; recordings are resampled to it.
+    default: 120.0
+  seed:
+    type: integer
+    minimum: 0
+    description: Base seed of all randomness (bootstrap resamples).
+    default: 2026
+  max_gap_s:
+    type: number
+    minimum: 0
+    description: Longest gap (s) filled by cubic interpolation; longer gaps are errors.
+    default: 0.1
+  filter:
+    type: object
+    description: Zero-phase Butterworth low-pass applied before anything else.
+    default: {cutoff_hz: 10.0, order: 4}
+    additionalProperties: false
+    properties:
+      cutoff_hz:
+        type: number
+        exclusiveMinimum: 0
+        description: Cut-off frequency in Hz.
+        default: 10.0
+      order:
+        type: integer
+        minimum: 1
+        maximum: 12
+        description: Filter order.
+        default: 4
+  rates:
+    type: array
+    description: Compression rates swept (each in [0, 1)).
+    default: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95]
+    minItems: 1
+    uniqueItems: true
+    items:
+      type: number
+      minimum: 0
+      exclusiveMaximum: 1
+  differentiation:
+    type: object
+    description: Differentiation of the instantaneous kinematics (pysindy).
+    default: {method: savgol, params: {window_s: 0.1, polyorder: 3}}
+    additionalProperties: false
+    properties:
+      method:
+        type: string
+        enum: [finite_difference, savgol, spline, kalman]
+        description: Differentiation method.
+        default: savgol
+      params:
+        type: object
+        description: Options of the method (see dppla_bench.kinematics.DIFFERENTIATORS).
+        default: {}
+  differentiation_candidates:
+    type: array
+    description: Differentiation methods compared against the synthetic ground truth.
+    default: []
+    items:
+      type: object
+      additionalProperties: false
+      properties:
+        method:
+          type: string
+          enum: [finite_difference, savgol, spline, kalman]
+          description: Differentiation method.
+          default: savgol
+        params:
+          type: object
+          description: Options of the method.
+          default: {}
+      required: [method]
+  target_curvature:
+    type: string
+    enum: [mean, next]
+    description: "Inverse target distance: 2/(D_{i-1}+D_i) (mean) or 1/D_i (next)."
+    default: mean
+  bootstrap:
+    type: object
+    description: Moving-block bootstrap of the correlations.
+    default: {n_resamples: 200, block: 10, level: 0.95}
+    additionalProperties: false
+    properties:
+      n_resamples:
+        type: integer
+        minimum: 0
+        description: Number of resamples (0 for no interval).
+        default: 200
+      block:
+        type: integer
+        minimum: 1
+        description: Block length, in targets.
+        default: 10
+      level:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        description: Coverage of the interval.
+        default: 0.95
+  synthetic:
+    type: array
+    description: Synthetic gestures; one gesture per noise level.
+    default: []
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, kind]
+      properties:
+        name:
+          type: string
+          pattern: "^[A-Za-z0-9_]+$"
+          description: Name of the gesture (ids are name-<noise>mm).
+          default: reach
+        kind:
+          type: string
+          enum: [reach, draw, pose6d, joints]
+          description: Generator.
+          default: reach
+        n_samples:
+          type: integer
+          minimum: 64
+          description: Number of samples.
+          default: 10000
+        seed:
+          type: integer
+          minimum: 0
+          description: Seed of the generator and its noise.
+          default: 0
+        noise_mm:
+          type: array
+          description: Noise levels (standard deviation, mm).
+          default: [0.5]
+          minItems: 1
+          items: {type: number, minimum: 0}
+        params:
+          type: object
+          description: Options of the generator (see dppla_bench.gestures.synthetic).
+          default: {}
+  recordings:
+    type: array
+    description: Real recordings read from data_dir.
+    default: []
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, file, endpoint, origin]
+      properties:
+        name:
+          type: string
+          pattern: "^[A-Za-z0-9_]+$"
+          description: Name of the gesture.
+          default: recording
+        file:
+          type: string
+          description: File name inside data_dir (C3D, TRC or BVH).
+          default: ""
+        endpoint:
+          description: End-point marker or joint, or a list whose midpoint is meant.
+          default: ""
+          oneOf:
+            - {type: string}
+            - {type: array, items: {type: string}, minItems: 1}
+        origin:
+          description: Shoulder marker or joint (or a list, midpoint).
+          default: ""
+          oneOf:
+            - {type: string}
+            - {type: array, items: {type: string}, minItems: 1}
+        units:
+          type: [string, "null"]
+          enum: [m, mm, cm, dm, in, null]
+          description: Length unit, when the file declares none (BVH); null keeps the file's own.
+          default: null
+        axes:
+          description: "Body frame, a BVH joint or three markers."
+          default: null
+          oneOf:
+            - {type: string}
+            - {type: array, items: {type: string}, minItems: 3, maxItems: 3}
+            - {type: "null"}
+        frames:
+          type: [array, "null"]
+          description: Usable stretch [start, stop) in frames.
+          default: null
+          items: {type: integer, minimum: 0}
+          minItems: 2
+          maxItems: 2
+        max_gap_s:
+          type: [number, "null"]
+          minimum: 0
+          description: Longest gap filled for this recording; null uses the global max_gap_s.
+          default: null
+  methods:
+    type: object
+    description: Target-selection methods and their options (names from dppla_bench.METHODS).
+    default: {dppla: {}}
+    minProperties: 1
+    additionalProperties: false
+    properties:
+      dppla: {type: object, description: Exact DPPLA (no options)., default: {}, additionalProperties: false}
+      dppla_window:
+        type: object
+        description: Windowed DPPLA.
+        default: {w: 8.0}
+        additionalProperties: false
+        properties:
+          w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 8.0}
+      dppla_reduced:
+        type: object
+        description: Reduced-search DPPLA.
+        default: {}
+        additionalProperties: false
+        properties:
+          width: {type: integer, minimum: 1, description: Corridor half-width., default: 5}
+          max_iter: {type: integer, minimum: 1, description: Most iterations., default: 20}
+          w: {type: number, exclusiveMinimum: 1, description: Window of the reference., default: 4.0}
+      dppla_nested:
+        type: object
+        description: Nested-approximation DPPLA.
+        default: {}
+        additionalProperties: false
+        properties:
+          ratio: {type: number, exclusiveMinimum: 1, description: Ratio between levels., default: 2.0}
+          w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 4.0}
+          width: {type: integer, minimum: 1, description: Corridor half-width of the polish., default: 3}
+          max_iter: {type: integer, minimum: 0, description: Polish iterations., default: 10}
+      curvature_extrema:
+        type: object
+        description: Curvature-extrema baseline.
+        default: {}
+        additionalProperties: false
+        properties:
+          min_separation_s: {type: number, minimum: 0, description: Least time between maxima (s)., default: 0.05}
+      douglas_peucker: {type: object, description: Douglas-Peucker baseline., default: {}, additionalProperties: false}
+      uniform: {type: object, description: Uniform sub-sampling., default: {}, additionalProperties: false}
+  figures:
+    type: object
+    description: Figure options.
+    default: {rate: 0.80}
+    additionalProperties: false
+    properties:
+      rate:
+        type: number
+        minimum: 0
+        exclusiveMaximum: 1
+        description: Compression rate shown in the per-gesture figures (one of rates).
+        default: 0.80
+  benchmark:
+    type: object
+    description: Engine benchmark (make bench).
+    default: {}
+    additionalProperties: false
+    properties:
+      sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for every method., default: [1000, 2000, 5000, 10000]}
+      large_sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for the relaxed methods only., default: [100000]}
+      rates: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}, description: Rates., default: [0.5, 0.8, 0.95]}
+      dims: {type: array, items: {type: integer, minimum: 1}, description: Dimensions., default: [3, 6]}
+      repeats: {type: integer, minimum: 1, description: Timed runs (median)., default: 3}
+      ruptures_sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for ruptures.Dynp., default: [100, 200]}
+required: [data_dir, fs, seed, rates, methods, filter, differentiation, bootstrap, target_curvature, max_gap_s]

@@ -1,0 +1,17 @@
+"""Figure 3 across gestures, and the comparison of methods."""
+
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+
+import pandas as pd  # noqa: E402
+
+from dppla_bench import figures  # noqa: E402
+
+sm = snakemake  # noqa: F821
+corr = pd.read_csv(sm.input.correlations)
+est = corr[corr["reference"] == "estimated"]
+fig, _ = figures.fig3_summary(est)
+figures.save(fig, sm.output.fig3[: -len(".png")])
+fig, _ = figures.fig_methods(pd.read_csv(sm.input.errors), est)
+figures.save(fig, sm.output.methods[: -len(".png")])
