@@ -77,8 +77,8 @@ recordings:
 methods:
   dppla: {}
   dppla_window: {w: 8.0}
-  dppla_reduced: {width: 5, max_iter: 20, w: 4.0}
-  dppla_nested: {ratio: 2.0, w: 4.0, width: 3, max_iter: 10}
+  dppla_reduced: {width: 2, max_iter: 20, tol: 1.0e-5, w: 4.0}
+  dppla_nested: {ratio: 2.0, w: 4.0, width: 2, max_iter: 4, tol: 1.0e-4}
   curvature_extrema: {min_separation_s: 0.05}
   douglas_peucker: {}
   uniform: {}

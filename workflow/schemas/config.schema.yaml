@@ -223,8 +223,9 @@ properties:
         default: {}
         additionalProperties: false
         properties:
-          width: {type: integer, minimum: 1, description: Corridor half-width., default: 5}
+          width: {type: integer, minimum: 1, description: Corridor half-width (targets)., default: 2}
           max_iter: {type: integer, minimum: 1, description: Most iterations., default: 20}
+          tol: {type: number, minimum: 0, description: Least relative gain of an iteration., default: 1.0e-5}
           w: {type: number, exclusiveMinimum: 1, description: Window of the reference., default: 4.0}
       dppla_nested:
         type: object
@@ -234,8 +235,9 @@ properties:
         properties:
           ratio: {type: number, exclusiveMinimum: 1, description: Ratio between levels., default: 2.0}
           w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 4.0}
-          width: {type: integer, minimum: 1, description: Corridor half-width of the polish., default: 3}
-          max_iter: {type: integer, minimum: 0, description: Polish iterations., default: 10}
+          width: {type: integer, minimum: 1, description: Corridor half-width of the polish (targets)., default: 2}
+          max_iter: {type: integer, minimum: 0, description: Polish iterations., default: 4}
+          tol: {type: number, minimum: 0, description: Least relative gain of a polish iteration., default: 1.0e-4}
       curvature_extrema:
         type: object
         description: Curvature-extrema baseline.

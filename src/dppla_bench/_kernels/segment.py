@@ -10,7 +10,7 @@ from numba import njit
 
 # Segments up to this length are summed directly: it is cheap and avoids the
 # cancellation of the prefix-sum formula on very short segments.
-DIRECT_MAX = 16
+DIRECT_MAX = 4
 
 
 @njit(cache=True)

@@ -16,7 +16,7 @@ from ._common import check_float_option, check_int_option, penalized_search, sum
 from .dppla_reduced import corridor_refine
 
 
-def select(Xc, n_targets, *, ratio=2.0, w=4.0, width=3, max_iter=10):
+def select(Xc, n_targets, *, ratio=2.0, w=4.0, width=2, max_iter=4, tol=1e-4):
     """Near-optimal targets in O(n).
 
     Parameters
@@ -26,13 +26,16 @@ def select(Xc, n_targets, *, ratio=2.0, w=4.0, width=3, max_iter=10):
     w : float
         Window factor: a segment may skip up to ``w * ratio`` kept points.
     width, max_iter : int
-        Corridor half-width and iterations of the final polish (``max_iter=0``
-        skips it).
+        Corridor half-width (in targets) and iterations of the final polish
+        (``max_iter=0`` skips it).
+    tol : float
+        The polish stops when an iteration lowers the error by less than this fraction.
     """
     ratio = check_float_option(ratio, "ratio", 1.0)
     w = check_float_option(w, "w", 1.0)
     width = check_int_option(width, "width", 1)
     max_iter = check_int_option(max_iter, "max_iter", 0)
+    tol = check_float_option(tol, "tol", 0.0, inclusive=True)
     n = Xc.shape[0]
     S = sums(Xc)
     cand = np.arange(n, dtype=np.int64)
@@ -44,5 +47,5 @@ def select(Xc, n_targets, *, ratio=2.0, w=4.0, width=3, max_iter=10):
     _, sol, _ = penalized_search(Xc, S, cand, n_targets - 1, span)
     targets = to_exact_count(Xc, S, sol, n_targets)
     if max_iter:
-        targets = corridor_refine(Xc, S, targets, width, max_iter)
+        targets = corridor_refine(Xc, S, targets, width, max_iter, tol)
     return targets

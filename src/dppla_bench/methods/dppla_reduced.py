@@ -9,21 +9,31 @@ from .._kernels.segment import total_error
 from ._common import check_float_option, check_int_option, penalized_search, sums, to_exact_count
 
 
-def corridor_refine(Xc, S, targets, width, max_iter):
-    """Iterate the corridor DP of half-width ``width`` around ``targets``."""
+def corridor_refine(Xc, S, targets, width, max_iter, tol=1e-4):
+    """Iterate the corridor DP around ``targets`` until the error falls by less
+    than a fraction ``tol`` in one iteration (or ``max_iter`` iterations).
+
+    Target ``k`` may move anywhere between the current targets ``k - width`` and
+    ``k + width``: the corridor follows the solution's own spacing, so targets can
+    migrate from one part of the gesture to another over the iterations.
+    """
     n = Xc.shape[0]
     M = len(targets)
     k = np.arange(M)
     err = total_error(Xc, targets)
     for _ in range(max_iter):
-        lo = np.maximum(targets - width, k)
-        hi = np.minimum(targets + width, n - M + k)
+        lo = np.maximum(targets[np.maximum(k - width, 0)] + 1, k)
+        hi = np.minimum(targets[np.minimum(k + width, M - 1)] - 1, n - M + k)
+        lo = np.minimum(lo, targets)
+        hi = np.maximum(hi, targets)
         lo[0] = hi[0] = 0
         lo[-1] = hi[-1] = n - 1
         new, new_err = corridor_dp(Xc, *S, lo, hi)
-        if not new_err < err * (1 - 1e-12):
-            break
-        targets, err = new, new_err
+        if new_err < err:
+            targets, gain, err = new, err - new_err, new_err
+            if gain > tol * err:
+                continue
+        break
     return targets
 
 
@@ -36,21 +46,25 @@ def reference(Xc, S, n_targets, w):
     return to_exact_count(Xc, S, sol, n_targets)
 
 
-def select(Xc, n_targets, *, width=5, max_iter=20, w=4.0):
+def select(Xc, n_targets, *, width=2, max_iter=20, tol=1e-5, w=4.0):
     """Targets from reduced-search DP around a reference solution.
 
     Parameters
     ----------
     width : int
-        Half-width of the corridor, in samples, around each reference target.
+        Half-width of the corridor, in targets: target ``k`` may move between the
+        reference targets ``k - width`` and ``k + width``.
     max_iter : int
-        Most corridor iterations; they stop as soon as the error stops falling.
+        Most corridor iterations.
+    tol : float
+        The iterations stop when one lowers the error by less than this fraction.
     w : float
         Window factor of the Lagrangian DP that builds the reference.
     """
     width = check_int_option(width, "width", 1)
     max_iter = check_int_option(max_iter, "max_iter", 1)
     w = check_float_option(w, "w", 1.0)
+    tol = check_float_option(tol, "tol", 0.0, inclusive=True)
     S = sums(Xc)
     ref = reference(Xc, S, n_targets, w)
-    return corridor_refine(Xc, S, ref, width, max_iter)
+    return corridor_refine(Xc, S, ref, width, max_iter, tol)

@@ -1,0 +1,32 @@
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA_DIR = Path(os.environ.get("DPPLA_DATA_DIR", ROOT.parent / "shared" / "data" / "mocap"))
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(12345)
+
+
+@pytest.fixture(scope="session")
+def data_dir():
+    if not DATA_DIR.is_dir():
+        pytest.fail(f"shared recordings not found at {DATA_DIR} (set DPPLA_DATA_DIR)")
+    return DATA_DIR
+
+
+def direct_error(X, targets):
+    """Obvious reference of the DPPLA objective: interpolate each segment with numpy."""
+    X = np.asarray(X, float)
+    e = 0.0
+    for a, b in zip(targets[:-1], targets[1:]):
+        t = np.arange(a, b + 1)
+        s = (t - a) / (b - a)
+        approx = X[a] + s[:, None] * (X[b] - X[a])
+        e += float(((X[a : b + 1] - approx) ** 2).sum())
+    return e
