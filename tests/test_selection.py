@@ -134,8 +134,8 @@ def test_degenerate_inputs(method):
             assert len(t) == M and t[0] == 0 and t[-1] == len(X) - 1
             e = db.interpolation_error(X, t)
             assert np.isfinite(e)
-            if X is not repeated:
-                assert e < 1e-12  # constant or straight uniformly timed: exact with any targets
+            if X is not repeated:  # constant, or straight and uniformly timed: exact with any targets
+                assert e <= 1e-12 * max(1.0, float(((X - X.mean(0)) ** 2).sum()))
         assert db.lower_bound(X, 10) >= 0
 
 

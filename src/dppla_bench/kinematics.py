@@ -16,7 +16,7 @@ from .errors import InputError
 DIFFERENTIATORS = {
     "finite_difference": {"order": 2},
     "savgol": {"window_s": 0.1, "polyorder": 3},
-    "spline": {"s": None},
+    "spline": {"s": 1e-5},
     "kalman": {"alpha": 1e-4},
 }
 
@@ -45,8 +45,7 @@ def _differentiator(method, fs, order, params):
     if order != 1:
         return None  # the derivative package's kinds give first derivatives only
     if method == "spline":
-        kw = {} if p["s"] is None else {"s": float(p["s"])}
-        return ps.SINDyDerivative(kind="spline", **kw)
+        return ps.SINDyDerivative(kind="spline", s=float(p["s"]))
     return ps.SINDyDerivative(kind="kalman", alpha=float(p["alpha"]))
 
 

@@ -175,17 +175,18 @@ def _shape(name, a, b, phases):
     return f
 
 
-def draw(n, fs, rng, *, shape="ellipse", beta=1.0 / 3.0, period_s=1.2, size=(0.06, 0.16),
-         kappa_floor=0.0):
+def draw(n, fs, rng, *, shape="ellipse", beta=1.0 / 3.0, period_s=1.2, size=(0.08, 0.16),
+         aspect=(0.3, 0.7), kappa_floor=0.0):
     """Drawing movement obeying the power law ``v = K kappa^(-beta)`` in a tilted plane.
 
     ``beta = 1/3`` is the 2/3 power law; ``beta = 0`` switches it off (constant
-    speed). The phase obeys ``phi' = K kappa(phi)^(-beta) / |C'(phi)|``, integrated
+    speed). The semi-axes are ``a`` in ``size`` and ``b = a * aspect``. The phase obeys ``phi' = K kappa(phi)^(-beta) / |C'(phi)|``, integrated
     to 1e-12; ``K`` is set for a mean cycle of ``period_s`` seconds. Where the
     curve has inflections (figure8, blob) the law uses ``sqrt(kappa^2 + floor^2)``
     with ``kappa_floor`` defaulting to a fifth of the curve's mean curvature.
     """
-    a, b = np.sort(rng.uniform(*size, 2))[::-1]
+    a = float(rng.uniform(*size))
+    b = a * float(rng.uniform(*aspect))
     f = _shape(shape, a, b, rng.uniform(0, 2 * np.pi, 2))
 
     def kappa(p):
