@@ -18,6 +18,6 @@ include: "workflow/rules/figures.smk"
 
 
 rule all:
+    default_target: True
     input:
         study_outputs(),
-    default_target: True

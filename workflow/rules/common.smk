@@ -3,7 +3,6 @@ from snakemake.utils import validate
 
 from dppla_bench.study import gesture_entries
 
-
 validate(config, schema="../schemas/config.schema.yaml")
 
 GESTURES = gesture_entries(config)
@@ -42,11 +41,15 @@ def method_targets(wildcards):
 
 def gesture_tables(name):
     """Per-gesture tables of one kind (input of an aggregation)."""
-    return expand("results/tables/gestures/{gesture}/" + name, gesture=GESTURES)
+    return expand(
+        "results/tables/gestures/{gesture}/{name}", gesture=GESTURES, name=name
+    )
 
 
 def synthetic_tables(name):
-    return expand("results/tables/gestures/{gesture}/" + name, gesture=SYNTHETIC)
+    return expand(
+        "results/tables/gestures/{gesture}/{name}", gesture=SYNTHETIC, name=name
+    )
 
 
 def study_outputs():
@@ -62,7 +65,9 @@ def study_outputs():
     ]
     out += expand("results/figures/fig1_targets/{gesture}.png", gesture=GESTURES)
     out += expand("results/figures/fig2_zscored/{gesture}.png", gesture=GESTURES)
-    out += expand("results/figures/fig3_correlation_vs_rate/{gesture}.png", gesture=GESTURES)
+    out += expand(
+        "results/figures/fig3_correlation_vs_rate/{gesture}.png", gesture=GESTURES
+    )
     if SYNTHETIC and config["differentiation_candidates"]:
         out += [
             "results/tables/differentiation.csv",

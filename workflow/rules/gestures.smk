@@ -4,9 +4,9 @@
 rule make_gesture:
     output:
         gesture="results/gestures/{gesture}.npz",
-    params:
-        entry=gesture_entry,
     log:
         "logs/make_gesture/{gesture}.log",
+    params:
+        entry=gesture_entry,
     script:
         "../scripts/make_gesture.py"

@@ -6,11 +6,11 @@ rule select_targets:
         gesture="results/gestures/{gesture}.npz",
     output:
         targets="results/targets/{gesture}/{method}.npz",
+    log:
+        "logs/select_targets/{gesture}/{method}.log",
     threads: method_threads
     resources:
         mem_mb=1000,
         runtime=30,
-    log:
-        "logs/select_targets/{gesture}/{method}.log",
     script:
         "../scripts/select_targets.py"

@@ -1,0 +1,107 @@
+"""The workflow end to end on the tiny config, in a temporary copy."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from conftest import DATA_DIR, ROOT
+
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+STUDY_TABLES = ["correlations.csv", "errors.csv", "paper_comparison.csv", "differentiation.csv"]
+
+
+def copy_workflow(dest):
+    for name in ("Snakefile", "workflow", "config"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
+    return dest
+
+
+def run_snakemake(workdir, *extra, check=True):
+    cmd = [SNAKEMAKE, "--cores", "all", "--configfile", "config/test.yaml",
+           "--config", f"data_dir={DATA_DIR}", *extra]
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=900)
+    if check and proc.returncode != 0:
+        pytest.fail(f"snakemake failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
+    return proc
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory):
+    work = copy_workflow(tmp_path_factory.mktemp("wf"))
+    run_snakemake(work)
+    return work
+
+
+def test_workflow_writes_the_tables_and_figures(tiny_run):
+    res = tiny_run / "results"
+    corr = pd.read_csv(res / "tables" / "correlations.csv")
+    for col in ["gesture", "method", "rate", "n_targets", "measure", "pearson", "spearman", "n_used",
+                "ci_low", "ci_high", "n_excluded", "reference"]:
+        assert col in corr.columns
+    assert set(corr["method"]) == {"dppla", "dppla_window", "dppla_reduced", "dppla_nested",
+                                   "curvature_extrema", "douglas_peucker", "uniform"}
+    assert set(corr["measure"]) == {"velocity", "acceleration", "curvature"}
+    assert sorted(corr["rate"].unique()) == [0.5, 0.8, 0.95]
+    assert set(corr["gesture"]) == {"reach-0.5mm", "shoulder_abduction"}
+    # one row per gesture x method x rate x measure x reference
+    assert not corr.duplicated(["gesture", "method", "rate", "measure", "reference"]).any()
+    assert len(corr) == 7 * 3 * 3 * (2 + 1)
+    v = corr[(corr.method == "dppla") & (corr.measure == "velocity") & (corr.rate == 0.8)]
+    assert (v["pearson"] > 0.9).all()
+    err = pd.read_csv(res / "tables" / "errors.csv")
+    exact = err[err.method == "dppla"]
+    assert (exact["error_ratio"] == 1.0).all()
+    assert (err["error_ratio"] >= 1 - 1e-9).all()
+    for fig in ["fig3_correlation_vs_rate.png", "methods_comparison.png", "differentiation.png",
+                "fig1_targets/reach-0.5mm.png", "fig2_zscored/shoulder_abduction.svg",
+                "fig3_correlation_vs_rate/reach-0.5mm.png"]:
+        assert (res / "figures" / fig).stat().st_size > 1000
+    assert "reach-0.5mm" in (res / "paper_comparison.md").read_text()
+    assert (tiny_run / "logs" / "select_targets" / "reach-0.5mm" / "dppla.log").read_text().count("rate") == 3
+
+
+def test_same_config_gives_byte_identical_tables(tiny_run, tmp_path):
+    other = copy_workflow(tmp_path)
+    run_snakemake(other)
+    for name in STUDY_TABLES:
+        a = (tiny_run / "results" / "tables" / name).read_bytes()
+        b = (other / "results" / "tables" / name).read_bytes()
+        assert a == b, name
+
+
+def test_a_config_error_is_reported_before_any_job(tmp_path):
+    work = copy_workflow(tmp_path)
+    path = work / "config" / "test.yaml"
+    good = path.read_text()
+    path.write_text(good.replace("rates: [0.50, 0.80, 0.95]", "rates: [0.50, 1.5]"))
+    proc = run_snakemake(work, check=False)
+    assert proc.returncode != 0
+    assert "1.5" in proc.stderr and "rates" in proc.stderr
+    assert not (work / "results").exists()
+    path.write_text(good.replace("target_curvature:", "target_curvatur:"))
+    proc = run_snakemake(work, check=False)
+    assert proc.returncode != 0 and "target_curvatur" in proc.stderr
+
+
+def test_snakefmt_check():
+    snakefmt = Path(sys.executable).with_name("snakefmt")
+    files = [str(ROOT / "Snakefile"), *map(str, sorted((ROOT / "workflow" / "rules").glob("*.smk")))]
+    proc = subprocess.run([str(snakefmt), "--check", *files], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+
+
+def test_snakemake_lint(tmp_path):
+    """No lint applies but the conda/container one: this workflow installs with pip
+    into one pinned environment (see the README)."""
+    work = copy_workflow(tmp_path)
+    proc = run_snakemake(work, "--lint", check=False)
+    out = proc.stdout + proc.stderr
+    lints = [line.strip() for line in out.splitlines() if line.startswith("    * ")]
+    assert lints, out  # the linter ran
+    others = [x for x in lints if not x.startswith("* Specify a conda environment or container")]
+    assert not others, out
