@@ -15,6 +15,7 @@ include: "workflow/rules/gestures.smk"
 include: "workflow/rules/targets.smk"
 include: "workflow/rules/correlations.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/applications.smk"
 
 
 rule all:

@@ -82,6 +82,23 @@ methods:
   curvature_extrema: {min_separation_s: 0.05}
   douglas_peucker: {}
   uniform: {}
+segmentation:
+  n_levels: 7
+  min_duration_s: 0.2
+  tolerance_s: 0.1
+  velocity_threshold: 0.1
+  angle_deg: 45.0
+synthesis:
+  methods: [dppla, dppla_nested, curvature_extrema, douglas_peucker, uniform]
+  interpolation: linear
+  space: joint
+  scale: fit
+  margin: 0.95
+  damping: 0.02
+  max_iter: 30
+  tol: 1.0e-5
+  unreachable_tol: 0.01
+  length_scale: 0.1
 figures:
   rate: 0.80
 benchmark:

@@ -62,7 +62,8 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
                 "fig3_correlation_vs_rate/reach-0.5mm.png"]:
         assert (res / "figures" / fig).stat().st_size > 1000
     assert "reach-0.5mm" in (res / "paper_comparison.md").read_text()
-    assert (tiny_run / "logs" / "select_targets" / "reach-0.5mm" / "dppla.log").read_text().count("rate") == 3
+    log = (tiny_run / "logs" / "select_targets" / "reach-0.5mm.log").read_text()
+    assert log.count("dppla rate") == 3 and log.count("uniform rate") == 3
 
 
 def test_same_config_gives_byte_identical_tables(tiny_run, tmp_path):

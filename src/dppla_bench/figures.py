@@ -151,3 +151,69 @@ def fig_differentiation(df):
         ax.set_xscale("log")
         ax.set_title(col)
     return fig, axes
+
+
+def fig4_segmentation(X, P, targets, P_tg, title=""):
+    """Trajectory in the x-y plane coloured by the 7-level coding of ``P = v kappa``
+    (left, every sample) and of ``P_Tg = V_Tg K_Tg`` (right, at the targets)."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    from .segmentation import LEVELS, quantize
+
+    plt, _ = _plt()
+    colours = [c for c, _, _ in LEVELS]
+    cmap = ListedColormap(colours)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    for ax, pos, values, name in ((axes[0], np.arange(len(X)), P, "v(t) kappa(t)"),
+                                  (axes[1], np.asarray(targets), P_tg, "V_Tg K_Tg")):
+        codes = quantize(values)
+        pts = X[pos, :2]
+        segs = np.stack([pts[:-1], pts[1:]], axis=1)
+        c = codes[:-1].astype(float)
+        c[c < 0] = np.nan
+        lc = LineCollection(segs, cmap=cmap, norm=plt.Normalize(-0.5, 6.5), linewidths=1.6)
+        lc.set_array(c)
+        ax.plot(X[:, 0], X[:, 1], color="0.85", lw=0.5, zorder=0)
+        ax.add_collection(lc)
+        ax.set_title(f"coded with {name}", fontsize=9)
+        ax.set_xlabel("x (m)")
+        ax.set_aspect("equal", adjustable="datalim")
+    axes[0].set_ylabel("y (m)")
+    handles = [Patch(color=c, label=f"{code} {c}") for c, code, _ in LEVELS]
+    axes[1].legend(handles=handles, fontsize=7, loc="best")
+    fig.suptitle(title)
+    return fig, axes
+
+
+def fig5_targets_error(n, targets, error, fs, title=""):
+    """Targets as vertical bars along the frame axis (top); end-point error of the
+    target-driven IK against the original (bottom)."""
+    plt, _ = _plt()
+    fig, axes = plt.subplots(2, 1, figsize=(11, 4.5), sharex=True, gridspec_kw={"height_ratios": [1, 2]})
+    axes[0].vlines(targets, 0, 1, lw=0.5, color="black")
+    axes[0].set_yticks([])
+    axes[0].set_title(f"{len(targets)} targets", fontsize=9)
+    axes[1].plot(np.arange(n), 1000 * np.asarray(error), lw=0.7, color="tab:red")
+    axes[1].set_ylabel("reconstruction error (mm)")
+    axes[1].set_xlabel("frame")
+    fig.suptitle(title)
+    return fig, axes
+
+
+def fig6_wrist(X, targets, E, title=""):
+    """Wrist trajectory in 3-D: original, targets interpolated, IK output."""
+    plt, _ = _plt()
+    fig = plt.figure(figsize=(6.5, 5.5))
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    T = X[targets, :3]
+    ax.plot(*X[:, :3].T, lw=0.8, color="0.4", label="original (filtered)")
+    ax.plot(*T.T, lw=0.8, color="tab:blue", label="targets interpolated")
+    ax.plot(*np.asarray(E)[:, :3].T, lw=0.8, ls="--", color="tab:red", label="IK output")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    ax.legend(fontsize=7)
+    fig.suptitle(title)
+    return fig, ax

@@ -185,6 +185,125 @@ def error_table(gid, results):
     return pd.DataFrame(rows)
 
 
+def segment_gesture(gid, gesture, results, config):
+    """Segmentation agreement and boundary scores for every method and rate.
+
+    The instantaneous product ``P = v * kappa`` and the target-based ``P_Tg`` are
+    coded on equal-frequency levels at the targets; boundaries come from the peaks
+    of each coding and from the classical velocity baseline, scored against the
+    true stroke boundaries where the gesture has them.
+    """
+    from .segmentation import agreement, boundary_scores, product_boundaries, velocity_boundaries
+
+    cfg = config["segmentation"]
+    nl = int(cfg["n_levels"])
+    inst = instantaneous(gesture, config)["estimated"]
+    P = (inst["speed"] * inst["curvature"]).to_numpy()
+    truth = gesture.boundaries
+    base = {}
+    if truth is not None:
+        dX, _ = derivatives_of(gesture, config)
+        found = {
+            "instantaneous": product_boundaries(np.arange(gesture.n_samples), P, gesture.fs, n_levels=nl,
+                                                min_duration_s=float(cfg["min_duration_s"])),
+            "velocity": velocity_boundaries(inst["speed"].to_numpy(), dX, gesture.fs,
+                                            threshold=float(cfg["velocity_threshold"]),
+                                            angle_deg=float(cfg["angle_deg"]),
+                                            min_duration_s=float(cfg["min_duration_s"])),
+        }
+        for src, b in found.items():
+            sc = boundary_scores(b, truth, gesture.fs, float(cfg["tolerance_s"]))
+            base.update({f"{k}_{src}": sc[k] for k in ("precision", "recall", "f1")})
+    rows = []
+    for method, res in results.items():
+        for k, rate in enumerate(res["rates"]):
+            tg = targets_at(res, k)
+            tk = target_kinematics(gesture.X, tg, gesture.fs, curvature=config["target_curvature"])
+            Ptg = (tk["speed"] * tk["curvature"]).to_numpy()
+            row = {"gesture": gid, "method": method, "rate": round(float(rate), 2),
+                   "n_targets": int(res["n_targets"][k]), **agreement(P[tg], Ptg, nl)}
+            if truth is not None:
+                b = product_boundaries(tg, Ptg, gesture.fs, n_levels=nl, min_duration_s=float(cfg["min_duration_s"]))
+                sc = boundary_scores(b, truth, gesture.fs, float(cfg["tolerance_s"]))
+                row.update({f"{k2}_target": sc[k2] for k2 in ("precision", "recall", "f1")})
+                row.update(base)
+                row["n_boundaries"] = len(truth)
+            rows.append(row)
+    return pd.DataFrame(rows, columns=SEGMENTATION_COLUMNS)
+
+
+SEGMENTATION_COLUMNS = [
+    "gesture", "method", "rate", "n_targets", "share_same", "kappa_w", "spearman", "n_used",
+    "precision_target", "recall_target", "f1_target", "precision_instantaneous", "recall_instantaneous",
+    "f1_instantaneous", "precision_velocity", "recall_velocity", "f1_velocity", "n_boundaries",
+]
+
+
+def derivatives_of(gesture, config):
+    """Estimated first and second derivatives of a gesture with the study's options."""
+    from .kinematics import derivatives
+
+    d = differentiation_options(config)
+    method = d.pop("method")
+    return derivatives(gesture.X, gesture.fs, method, **d)
+
+
+def synthesis_inputs(gesture, config):
+    """The trajectory the arm follows (scaled as configured) and the solver."""
+    from .errors import InputError
+    from .synthesis import IKSolver, fit_scale
+
+    cfg = config["synthesis"]
+    solver = IKSolver(damping=cfg["damping"], max_iter=cfg["max_iter"], tol=cfg["tol"],
+                      unreachable_tol=cfg["unreachable_tol"], length_scale=cfg["length_scale"])
+    X = np.array(gesture.X, float)
+    if X.shape[1] not in (3, 6):
+        raise InputError(f"synthesis needs a 3-D or 6-D gesture; this one has {X.shape[1]} dimensions")
+    scale = fit_scale(X, solver.arm, float(cfg["margin"]))
+    if cfg["scale"] == "reject" and scale < 1.0:
+        raise InputError(
+            f"the gesture reaches {np.linalg.norm(X[:, :3], axis=1).max():.3f} m from the shoulder, beyond "
+            f"the arm ({solver.arm.reach:.3f} m); set synthesis.scale to 'fit' to scale it"
+        )
+    if cfg["scale"] == "none":
+        scale = 1.0
+    X[:, :3] *= scale
+    return X, scale, solver
+
+
+def synthesise_gesture(gid, gesture, results, config):
+    """IK synthesis from the full trajectory and from the targets, per method and rate.
+
+    Returns the table and, for figures 5 and 6, the exact-DPPLA result at the
+    figure rate (``X``, targets, end-effector path).
+    """
+    from .synthesis import synthesise
+
+    cfg = config["synthesis"]
+    X, scale, solver = synthesis_inputs(gesture, config)
+    full = solver.solve(X)
+    rows = []
+    shown = None
+    for method in cfg["methods"]:
+        res = results[method]
+        for k, rate in enumerate(res["rates"]):
+            tg = targets_at(res, k)
+            r = synthesise(X, tg, solver, full=full, interpolation=cfg["interpolation"], space=cfg["space"])
+            rows.append({"gesture": gid, "method": method, "rate": round(float(rate), 2),
+                         "n_targets": int(res["n_targets"][k]), "scale": scale,
+                         **{c: r[c] for c in SYNTHESIS_COLUMNS[6:]}, "n_samples": len(X)})
+            if method == cfg["methods"][0] and abs(rate - config["figures"]["rate"]) < 1e-9:
+                shown = {"X": X, "targets": tg, "E": r["E_targets"]}
+    return pd.DataFrame(rows, columns=SYNTHESIS_COLUMNS), shown
+
+
+SYNTHESIS_COLUMNS = [
+    "gesture", "method", "rate", "n_targets", "scale", "n_samples", "endpoint_rmse_full",
+    "endpoint_rmse_targets", "joint_rmse_deg", "iterations_full", "iterations_targets",
+    "unreachable_full", "unreachable_targets",
+]
+
+
 def write_csv(df, path, float_format="%.10g"):
     """Write a table atomically, with a fixed float format (byte-stable)."""
     os.makedirs(os.path.dirname(os.path.abspath(path)) or ".", exist_ok=True)

@@ -7,6 +7,16 @@ validate(config, schema="../schemas/config.schema.yaml")
 
 GESTURES = gesture_entries(config)
 SYNTHETIC = [g for g, e in GESTURES.items() if e["type"] == "synthetic"]
+# the arm chain follows 3-D end-points and 6-D poses, not the 9-D joint gestures
+SYNTHESIS = [
+    g
+    for g, e in GESTURES.items()
+    if not (e["type"] == "synthetic" and e["spec"]["kind"] == "joints")
+]
+
+missing = set(config["synthesis"]["methods"]) - set(config["methods"])
+if missing:
+    raise ValueError(f"synthesis.methods {sorted(missing)} are not in methods")
 METHOD_NAMES = list(config["methods"])
 
 if config["figures"]["rate"] not in config["rates"]:
@@ -17,17 +27,11 @@ if config["figures"]["rate"] not in config["rates"]:
 
 wildcard_constraints:
     gesture="|".join(GESTURES) if GESTURES else "NONE",
-    method="|".join(METHOD_NAMES),
 
 
 def gesture_entry(wildcards):
     """The config entry of one gesture."""
     return GESTURES[wildcards.gesture]
-
-
-def method_threads(wildcards):
-    """The exact layered DP uses two threads; the other methods one."""
-    return 2 if wildcards.method in ("dppla", "dppla_window") else 1
 
 
 def method_targets(wildcards):
@@ -52,6 +56,12 @@ def synthetic_tables(name):
     )
 
 
+def synthesis_tables(name):
+    return expand(
+        "results/tables/gestures/{gesture}/{name}", gesture=SYNTHESIS, name=name
+    )
+
+
 def study_outputs():
     """Everything `rule all` builds."""
     out = [
@@ -62,7 +72,12 @@ def study_outputs():
         "results/benchmarks/study_timings.csv",
         "results/figures/fig3_correlation_vs_rate.png",
         "results/figures/methods_comparison.png",
+        "results/tables/segmentation.csv",
+        "results/tables/synthesis.csv",
     ]
+    out += expand("results/figures/fig4_segmentation/{gesture}.png", gesture=GESTURES)
+    out += expand("results/figures/fig5_targets_error/{gesture}.png", gesture=SYNTHESIS)
+    out += expand("results/figures/fig6_wrist/{gesture}.png", gesture=SYNTHESIS)
     out += expand("results/figures/fig1_targets/{gesture}.png", gesture=GESTURES)
     out += expand("results/figures/fig2_zscored/{gesture}.png", gesture=GESTURES)
     out += expand(

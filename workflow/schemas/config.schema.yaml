@@ -247,6 +247,38 @@ properties:
           min_separation_s: {type: number, minimum: 0, description: Least time between maxima (s)., default: 0.05}
       douglas_peucker: {type: object, description: Douglas-Peucker baseline., default: {}, additionalProperties: false}
       uniform: {type: object, description: Uniform sub-sampling., default: {}, additionalProperties: false}
+  segmentation:
+    type: object
+    description: Segmentation by the coded product of velocity and curvature.
+    default: {}
+    additionalProperties: false
+    properties:
+      n_levels: {type: integer, minimum: 2, description: Equal-frequency levels (the paper's 7)., default: 7}
+      min_duration_s: {type: number, minimum: 0, description: Boundaries closer than this are merged (s)., default: 0.2}
+      tolerance_s: {type: number, exclusiveMinimum: 0, description: Tolerance of a boundary match (s)., default: 0.1}
+      velocity_threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: Movement threshold of the velocity baseline (fraction of the 95th percentile speed)., default: 0.1}
+      angle_deg: {type: number, minimum: 0, maximum: 180, description: Direction change of the velocity baseline (degrees)., default: 45.0}
+  synthesis:
+    type: object
+    description: Inverse-kinematics synthesis from the trajectory and from the targets.
+    default: {}
+    additionalProperties: false
+    properties:
+      methods:
+        type: array
+        description: Methods whose targets drive the arm (each must be in methods).
+        default: [dppla]
+        minItems: 1
+        items: {type: string, enum: [dppla, dppla_window, dppla_reduced, dppla_nested, curvature_extrema, douglas_peucker, uniform]}
+      interpolation: {type: string, enum: [linear, minjerk], description: Interpolation between targets., default: linear}
+      space: {type: string, enum: [joint, cartesian], description: "IK at the targets with joint angles interpolated (joint), or IK on the interpolated path (cartesian).", default: joint}
+      scale: {type: string, enum: [fit, none, reject], description: "Gestures beyond the arm's reach are scaled (fit), counted as unreachable (none) or rejected.", default: fit}
+      margin: {type: number, exclusiveMinimum: 0, maximum: 1, description: Fraction of the reach a fitted gesture may use., default: 0.95}
+      damping: {type: number, exclusiveMinimum: 0, description: DLS damping (m)., default: 0.02}
+      max_iter: {type: integer, minimum: 1, description: IK iterations per frame., default: 30}
+      tol: {type: number, exclusiveMinimum: 0, description: IK tolerance (m)., default: 1.0e-5}
+      unreachable_tol: {type: number, exclusiveMinimum: 0, description: Final error above which a frame counts as unreachable (m)., default: 0.01}
+      length_scale: {type: number, exclusiveMinimum: 0, description: m/rad of the orientation of a 6-D pose., default: 0.1}
   figures:
     type: object
     description: Figure options.

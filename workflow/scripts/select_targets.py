@@ -1,4 +1,4 @@
-"""Targets of one method at every rate (adapter of dppla_bench.study.run_method)."""
+"""Targets of every method at every rate (adapter of dppla_bench.study.run_method)."""
 
 import sys
 
@@ -12,8 +12,8 @@ from dppla_bench.study import method_options, run_method, save_result  # noqa: E
 sm = snakemake  # noqa: F821
 numba.set_num_threads(max(1, min(int(sm.threads), numba.config.NUMBA_NUM_THREADS)))
 g = load_gesture(sm.input.gesture)
-method = sm.wildcards.method
-res = run_method(g, method, sm.config["rates"], method_options(method, sm.config))
-for rate, M, err, sec in zip(res["rates"], res["n_targets"], res["errors"], res["seconds"]):
-    print(f"{method} rate {rate:.2f}: {M} targets, error {err:.6g}, {sec:.3f} s", file=sys.stderr)
-save_result(res, sm.output.targets)
+for method, path in zip(sm.config["methods"], sm.output.targets):
+    res = run_method(g, method, sm.config["rates"], method_options(method, sm.config))
+    for rate, M, err, sec in zip(res["rates"], res["n_targets"], res["errors"], res["seconds"]):
+        print(f"{method} rate {rate:.2f}: {M} targets, error {err:.6g}, {sec:.3f} s", file=sys.stderr, flush=True)
+    save_result(res, path)
