@@ -55,6 +55,19 @@ def test_exact_equals_slow_reference(n, d, M):
     assert np.isclose(direct_error(X, t), slow_dp(X, M), rtol=1e-9)
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_pruning_does_not_change_the_optimum(seed):
+    rng = np.random.default_rng(100 + seed)
+    n = int(rng.integers(200, 600))
+    X = np.cumsum(rng.normal(size=(n, int(rng.integers(1, 7)))), axis=0)
+    if seed % 2:
+        X = np.sin(np.arange(n)[:, None] / (20.0 + 7 * np.arange(X.shape[1]))) + 1e-3 * X
+    for M in (3, n // 10, n // 2):
+        a = direct_error(X, db.select_targets(X, M))
+        b = direct_error(X, db.select_targets(X, M, prune=False))
+        assert np.isclose(a, b, rtol=1e-10, atol=1e-14)
+
+
 def test_interpolation_error_matches_direct(rng):
     X = np.cumsum(rng.normal(size=(500, 4)), axis=0)
     t = np.unique(np.r_[0, rng.choice(np.arange(1, 499), 60, replace=False), 499])

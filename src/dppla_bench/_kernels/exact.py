@@ -12,7 +12,7 @@ The layers of a row are split in chunks run on the available threads.
 import numpy as np
 from numba import njit, prange
 
-from .segment import prefix_sums, seg_cost
+from .segment import line_fit_cost, prefix_sums, seg_cost
 
 INF = np.inf
 
@@ -53,16 +53,40 @@ def _minplus(dst, src, e):
         dst[k] = min(dst[k], src[k] + e)
 
 
+@njit(cache=True)
+def first_predecessors(Xc, S1, ST, S2, max_len, bound):
+    """For each sample ``i``, the earliest ``j`` a segment ``(j, i)`` may start at.
+
+    A segment longer than ``max_len``, or whose best affine fit already costs more
+    than ``bound`` (the error of a known solution), cannot be part of a solution
+    better than that one. The line-fit cost only grows with the interval, so the
+    allowed starts form an interval ``[jlow[i], i - 1]``, and ``jlow`` is
+    non-decreasing: one O(n) sweep finds it.
+    """
+    n = Xc.shape[0]
+    jlow = np.zeros(n, np.int64)
+    j = 0
+    for i in range(1, n):
+        j = max(j, i - max_len)
+        while j < i - 1 and line_fit_cost(Xc, S1, ST, S2, j, i) > bound:
+            j += 1
+        jlow[i] = j
+    return jlow
+
+
 @njit(cache=True, parallel=True)
-def layered_dp(Xc, M, max_len, n_chunks, block):
+def layered_dp(Xc, M, max_len, n_chunks, block, bound=np.inf):
     """Exact DP for ``M`` targets with segments of at most ``max_len`` samples.
 
+    ``bound`` is an upper bound on the optimum (the error of any solution with
+    ``M`` targets, or inf): segments that cannot beat it are pruned, exactly.
     Rows are processed in blocks of ``block`` rows: every earlier row ``j`` is read
     once per block and applied to all the rows of the block while it is in cache.
     Returns the target indices (int64, length ``M``) and the optimal error.
     """
     n = Xc.shape[0]
     S1, ST, S2 = prefix_sums(Xc)
+    jlow = first_predecessors(Xc, S1, ST, S2, max_len, bound)
     lo, hi, off = _band(n, M)
     D = np.full(off[n], INF)
     D[0] = 0.0
@@ -75,20 +99,19 @@ def layered_dp(Xc, M, max_len, n_chunks, block):
         width = mhi - mlo + 1
         nc = n_chunks if width >= 128 * n_chunks else 1
         step = (width + nc - 1) // nc
-        jmin = max(0, I - max_len)
+        jmin = jlow[I]  # jlow is non-decreasing: the block's first row reaches farthest
         # rows before the block, chunks of layers in parallel
         for c in prange(nc):
             m0 = mlo + c * step
             m1 = min(mhi, m0 + step - 1)
             for j in range(I - 1, jmin - 1, -1):
                 for i in range(I, Iend):
-                    if i - j <= max_len:
+                    if j >= jlow[i]:
                         _relax(D, Xc, S1, ST, S2, lo, hi, off, j, i, m0, m1)
         # rows inside the block, in order
         for i in range(I + 1, Iend):
-            for j in range(i - 1, I - 1, -1):
-                if i - j <= max_len:
-                    _relax(D, Xc, S1, ST, S2, lo, hi, off, j, i, mlo, mhi)
+            for j in range(i - 1, max(I, jlow[i]) - 1, -1):
+                _relax(D, Xc, S1, ST, S2, lo, hi, off, j, i, mlo, mhi)
     targets = np.empty(M, np.int64)
     targets[M - 1] = n - 1
     i = n - 1
@@ -96,8 +119,7 @@ def layered_dp(Xc, M, max_len, n_chunks, block):
     while m > 1:
         best = INF
         bj = -1
-        jmin = max(0, i - max_len)
-        for j in range(i - 1, jmin - 1, -1):
+        for j in range(i - 1, jlow[i] - 1, -1):
             if m - 1 < lo[j] or m - 1 > hi[j]:
                 continue
             v = D[off[j] + (m - 1 - lo[j])] + seg_cost(Xc, S1, ST, S2, j, i)

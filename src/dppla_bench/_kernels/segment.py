@@ -80,3 +80,28 @@ def total_error(Xc, targets):
     for k in range(targets.shape[0] - 1):
         e += seg_cost(Xc, S1, ST, S2, targets[k], targets[k + 1])
     return e
+
+
+@njit(cache=True, inline="always")
+def line_fit_cost(Xc, S1, ST, S2, a, b):
+    """Least squared error of the best affine-in-time fit to ``X[a..b]`` (inclusive).
+
+    A lower bound on ``seg_cost(a, b)`` (the chord is one affine function), and
+    non-decreasing as the interval grows: it is what makes pruning exact.
+    """
+    c = b - a + 1.0
+    if c <= 2.0:
+        return 0.0
+    d = Xc.shape[1]
+    ubar = 0.5 * (b - a)
+    suu = c * (c * c - 1.0) / 12.0
+    s2 = S2[b + 1] - S2[a]
+    m2 = 0.0
+    q2 = 0.0
+    for k in range(d):
+        s1 = S1[b + 1, k] - S1[a, k]
+        su = ST[b + 1, k] - ST[a, k] - a * s1 - ubar * s1
+        m2 += s1 * s1
+        q2 += su * su
+    e = s2 - m2 / c - q2 / suu
+    return e if e > 0.0 else 0.0
