@@ -42,7 +42,8 @@ segmentation:
   velocity_threshold: 0.1
   angle_deg: 45.0
 synthesis:
-  methods: [dppla, dppla_nested, curvature_extrema, douglas_peucker, uniform]
+  methods: [dppla, curvature_extrema, douglas_peucker, uniform]
+  rates: [0.50, 0.80, 0.95]
   interpolation: linear
   space: joint
   scale: fit

@@ -117,9 +117,9 @@ def lower_bound(X, n_targets):
     """Certified lower bound on the least error with exactly ``n_targets`` targets.
 
     The Lagrangian bound ``max_lam [min over all target sets (E + lam * k) - lam * (M - 1)]``
-    (``k`` segments), from the full single-layer DP (O(n^2) per evaluation, a few
-    evaluations). Any method's error ``E`` is then within ``E / bound - 1`` of the
-    optimum.
+    (``k`` segments), from the full single-layer DP (O(n^2) per evaluation at worst,
+    a few evaluations; segments that provably cannot be in the penalised optimum are
+    skipped). Any method's error ``E`` is then within ``E / bound - 1`` of the optimum.
     """
     Xc = _centred(X)
     n = Xc.shape[0]
@@ -127,5 +127,10 @@ def lower_bound(X, n_targets):
     if M == n:
         return 0.0
     cand = np.arange(n, dtype=np.int64)
-    bound, _, _ = penalized_search(Xc, sums(Xc), cand, M - 1, n)
+    S = sums(Xc)
+    # a near-optimal solution lets every DP skip, exactly, the segments that cannot
+    # be in its optimum: the bound is that of the full DP, found much faster
+    ref = dppla_nested.select(Xc, M)
+    known = (float(total_error(Xc, ref)), M - 1)
+    bound, _, _ = penalized_search(Xc, S, cand, M - 1, n, known=known)
     return float(bound)

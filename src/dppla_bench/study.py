@@ -284,9 +284,12 @@ def synthesise_gesture(gid, gesture, results, config):
     full = solver.solve(X)
     rows = []
     shown = None
+    wanted = [round(float(r), 6) for r in cfg["rates"]]
     for method in cfg["methods"]:
         res = results[method]
         for k, rate in enumerate(res["rates"]):
+            if round(float(rate), 6) not in wanted:
+                continue
             tg = targets_at(res, k)
             r = synthesise(X, tg, solver, full=full, interpolation=cfg["interpolation"], space=cfg["space"])
             rows.append({"gesture": gid, "method": method, "rate": round(float(rate), 2),

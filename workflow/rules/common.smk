@@ -19,6 +19,14 @@ if missing:
     raise ValueError(f"synthesis.methods {sorted(missing)} are not in methods")
 METHOD_NAMES = list(config["methods"])
 
+missing = set(config["synthesis"]["rates"]) - set(config["rates"])
+if missing:
+    raise ValueError(f"synthesis.rates {sorted(missing)} are not in rates")
+if config["figures"]["rate"] not in config["synthesis"]["rates"]:
+    raise ValueError(
+        f"figures.rate={config['figures']['rate']} must be one of synthesis.rates"
+    )
+
 if config["figures"]["rate"] not in config["rates"]:
     raise ValueError(
         f"figures.rate={config['figures']['rate']} is not one of rates={config['rates']}"

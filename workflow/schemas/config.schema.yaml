@@ -270,6 +270,12 @@ properties:
         default: [dppla]
         minItems: 1
         items: {type: string, enum: [dppla, dppla_window, dppla_reduced, dppla_nested, curvature_extrema, douglas_peucker, uniform]}
+      rates:
+        type: array
+        description: Compression rates synthesised (each must be in rates).
+        default: [0.80]
+        minItems: 1
+        items: {type: number, minimum: 0, exclusiveMaximum: 1}
       interpolation: {type: string, enum: [linear, minjerk], description: Interpolation between targets., default: linear}
       space: {type: string, enum: [joint, cartesian], description: "IK at the targets with joint angles interpolated (joint), or IK on the interpolated path (cartesian).", default: joint}
       scale: {type: string, enum: [fit, none, reject], description: "Gestures beyond the arm's reach are scaled (fit), counted as unreachable (none) or rejected.", default: fit}

@@ -127,9 +127,9 @@ def solve_sequence(targets, q0, lengths, lower, upper, damping, max_iter, tol, l
                    restart_tol):
     """DLS IK for each row of ``targets``, warm-started from the previous solution.
 
-    Where the warm start ends farther than ``restart_tol`` from the target, the
-    postures of ``restarts`` are tried too and the best result is kept (the
-    iterations of every try are counted). Returns joint angles (n, n_joints),
+    Where the warm start ends farther than ``restart_tol`` from a target while the
+    previous frame was reached, the postures of ``restarts`` are tried too and the
+    best result is kept (the iterations of every try are counted). Returns joint angles (n, n_joints),
     iterations (n,) and final error norms (n,).
     """
     n = targets.shape[0]
@@ -139,14 +139,17 @@ def solve_sequence(targets, q0, lengths, lower, upper, damping, max_iter, tol, l
     errs = np.empty(n)
     q = q0.copy()
     lam2 = damping * damping
+    prev_ok = True
     for i in range(n):
         limit = max_iter * (10 if i == 0 else 1)
         q, it, err = _descend(q, targets[i], lengths, lower, upper, lam2, limit, tol, length_scale)
         total = it
-        if err > restart_tol:
+        # restarts when the warm start loses a target the previous frame reached
+        # (not on every frame of an unreachable stretch: that is the same stretch)
+        if err > restart_tol and (prev_ok or i == 0):
             for r in range(restarts.shape[0]):
                 q2, it2, err2 = _descend(restarts[r].copy(), targets[i], lengths, lower, upper, lam2,
-                                         10 * max_iter, tol, length_scale)
+                                         2 * max_iter, tol, length_scale)
                 total += it2
                 if err2 < err:
                     q, err = q2, err2
@@ -155,6 +158,7 @@ def solve_sequence(targets, q0, lengths, lower, upper, damping, max_iter, tol, l
         Q[i] = q
         iters[i] = total
         errs[i] = err
+        prev_ok = err <= restart_tol
     return Q, iters, errs
 
 

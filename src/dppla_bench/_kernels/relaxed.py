@@ -7,30 +7,36 @@ holds the sorted sample indices a DP may place targets on.
 import numpy as np
 from numba import njit
 
-from .segment import seg_cost
+from .segment import line_fit_cost, seg_cost
 
 INF = np.inf
 
 
 @njit(cache=True)
-def penalized_dp(Xc, S1, ST, S2, cand, lam, max_span):
+def penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, seg_bound=np.inf):
     """Single-layer DP ``min E + lam * (number of segments)`` over ``cand``.
 
-    A segment may skip at most ``max_span`` candidates. Returns the chosen
-    candidate positions (sample indices), the error ``E`` of that solution and its
-    penalised value. Ties go to fewer segments.
+    A segment may skip at most ``max_span`` candidates. Segments whose best affine
+    fit alone exceeds ``seg_bound`` are skipped: with ``seg_bound`` = (penalised
+    value of a known solution) - ``lam`` they cannot be in the optimum, so the
+    result is exact. Returns the chosen candidate positions (sample indices), the
+    error ``E`` of that solution and its penalised value. Ties go to fewer segments.
     """
     N = cand.shape[0]
     F = np.full(N, INF)
     cnt = np.zeros(N, np.int64)
     arg = np.zeros(N, np.int64)
     F[0] = 0.0
+    jj = 0
     for i in range(1, N):
         best = INF
         bc = 0
         bj = 0
         ci = cand[i]
-        for j in range(i - 1, max(0, i - max_span) - 1, -1):
+        jj = max(jj, i - max_span)
+        while jj < i - 1 and line_fit_cost(Xc, S1, ST, S2, cand[jj], ci) > seg_bound:
+            jj += 1
+        for j in range(i - 1, jj - 1, -1):
             v = F[j] + seg_cost(Xc, S1, ST, S2, cand[j], ci) + lam
             if v < best or (v == best and cnt[j] + 1 < bc):
                 best = v

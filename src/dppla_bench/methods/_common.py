@@ -29,7 +29,7 @@ def check_float_option(value, name, minimum, inclusive=False):
     return v
 
 
-def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100):
+def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100, known=None):
     """Tune the penalty of the single-layer DP so that it uses ``n_segments``.
 
     The Lagrangian dual ``g(lam) = min_k (E_k + lam * k) - lam * n_segments`` is
@@ -39,24 +39,62 @@ def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100):
     candidate and ``cand`` all samples, ``g`` is a lower bound on the error of the
     best approximation with exactly ``n_segments`` segments.
 
+    ``known`` is an optional ``(error, n_segments)`` of a known solution: each DP
+    then skips the segments that cannot beat it (exactly, see ``penalized_dp``).
+
     Returns ``(bound, solution, n_evaluations)``: the best ``g`` found and the
     solution whose segment count is closest to ``n_segments``.
     """
     S1, ST, S2 = S
-    sol_a, err_a, _ = penalized_dp(Xc, S1, ST, S2, cand, 0.0, max_span)
-    big = 2.0 * seg_cost(Xc, S1, ST, S2, int(cand[0]), int(cand[-1])) + 1.0
-    sol_b, err_b, _ = penalized_dp(Xc, S1, ST, S2, cand, big, max_span)
+
+    def dp(lam):
+        if known is None:
+            return penalized_dp(Xc, S1, ST, S2, cand, lam, max_span)
+        ub = known[0] + lam * known[1]
+        return penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, ub * (1 + 1e-6) - lam + 1e-300)
+
+    bound0 = 0.0  # g(0) = 0 is always a bound
+    if known is None:
+        sol_a, err_a, _ = dp(0.0)
+        big = 2.0 * seg_cost(Xc, S1, ST, S2, int(cand[0]), int(cand[-1])) + 1.0
+        sol_b, err_b, _ = dp(big)
+        evals = 2
+    else:
+        # bracket the optimal penalty geometrically from the known solution's mean
+        # segment cost, where the pruning is strong (a huge penalty prunes nothing)
+        lam = max(known[0], 1e-300) / max(n_segments, 1)
+        sol, err, val = dp(lam)
+        evals = 1
+        sol_a = sol_b = None
+        for _ in range(200):
+            bound0 = max(bound0, val - lam * n_segments)
+            if len(sol) - 1 == n_segments:
+                return err, sol, evals
+            if len(sol) - 1 > n_segments:
+                sol_a, err_a = sol, err
+                if sol_b is not None:
+                    break
+                lam *= 4.0
+            else:
+                sol_b, err_b = sol, err
+                if sol_a is not None:
+                    break
+                lam /= 4.0
+            sol, err, val = dp(lam)
+            evals += 1
+        else:  # no bracket (e.g. every segment costs 0): the dual is flat
+            best = sol_a if sol_a is not None else sol_b
+            return bound0, best, evals
     k_a, k_b = len(sol_a) - 1, len(sol_b) - 1  # many, few segments
-    evals = 2
     if k_a <= n_segments:
         return err_a, sol_a, evals
     if k_b >= n_segments:
         return err_b, sol_b, evals
     best = sol_a if k_a - n_segments <= n_segments - k_b else sol_b
-    bound = 0.0
+    bound = bound0
     for _ in range(max_iter):
         lam = (err_b - err_a) / (k_a - k_b)
-        sol, err, val = penalized_dp(Xc, S1, ST, S2, cand, lam, max_span)
+        sol, err, val = dp(lam)
         evals += 1
         k = len(sol) - 1
         bound = max(bound, val - lam * n_segments)
