@@ -15,7 +15,7 @@ STUDY_TABLES = ["correlations.csv", "errors.csv", "paper_comparison.csv", "diffe
 
 
 def copy_workflow(dest):
-    for name in ("Snakefile", "workflow", "config"):
+    for name in ("Snakefile", "workflow", "config", "profiles"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
     return dest

@@ -16,14 +16,17 @@ def _plt():
 
 
 def save(fig, stem):
-    """Save a figure as ``stem.png`` and ``stem.svg`` (fixed metadata: byte-stable SVG)."""
+    """Save a figure as ``stem.png`` and ``stem.svg``, each written to a temporary
+    name and renamed (atomic); fixed metadata keeps the files byte-stable."""
     import os
 
-    os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
-    fig.savefig(f"{stem}.png", dpi=130, bbox_inches="tight", metadata={"Software": None})
-    fig.savefig(f"{stem}.svg", bbox_inches="tight", metadata={"Date": None, "Creator": None})
     import matplotlib.pyplot as plt
 
+    os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
+    for ext, meta in (("png", {"Software": None}), ("svg", {"Date": None, "Creator": None})):
+        tmp = f"{stem}.tmp.{ext}"
+        fig.savefig(tmp, dpi=130, bbox_inches="tight", metadata=meta, format=ext)
+        os.replace(tmp, f"{stem}.{ext}")
     plt.close(fig)
 
 

@@ -33,7 +33,7 @@ def _farthest(X, a, b):
     return bp, np.sqrt(best)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def split_thresholds(X):
     """For each sample, the largest tolerance at which Douglas-Peucker keeps it.
 

@@ -74,7 +74,7 @@ def first_predecessors(Xc, S1, ST, S2, max_len, bound):
     return jlow
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, nogil=True)
 def layered_dp(Xc, M, max_len, n_chunks, block, bound=np.inf):
     """Exact DP for ``M`` targets with segments of at most ``max_len`` samples.
 

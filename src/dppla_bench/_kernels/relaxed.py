@@ -12,7 +12,7 @@ from .segment import line_fit_cost, seg_cost
 INF = np.inf
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, seg_bound=np.inf):
     """Single-layer DP ``min E + lam * (number of segments)`` over ``cand``.
 
@@ -55,7 +55,7 @@ def penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, seg_bound=np.inf):
     return out, err, F[N - 1]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def adjust_count(Xc, S1, ST, S2, targets, M):
     """Greedily remove or insert targets until there are exactly ``M``.
 
@@ -98,7 +98,7 @@ def adjust_count(Xc, S1, ST, S2, targets, M):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def corridor_dp(Xc, S1, ST, S2, lo, hi):
     """Exact DP for ``M = len(lo)`` targets, target ``k`` restricted to samples
     ``lo[k]..hi[k]`` (``lo``/``hi`` non-decreasing, first and last fixed).

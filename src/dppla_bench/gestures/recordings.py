@@ -44,22 +44,32 @@ def _scale(units, path, declared=None):
     return UNITS[u]
 
 
-def _read_c3d(path, units):
-    import ezc3d
+def _read_c3d(path, units, timeout_s=120):
+    """C3D through ezc3d, run in a subprocess so that a corrupt file cannot crash
+    (or hang) the caller: a crash or a time-out becomes a RecordingError."""
+    import json
+    import subprocess
+    import sys
+    import tempfile
 
-    try:
-        c = ezc3d.c3d(path)
-        point = c["parameters"]["POINT"]
-        labels = [str(s).strip() for s in point["LABELS"]["value"]]
-        if "LABELS2" in point:
-            labels += [str(s).strip() for s in point["LABELS2"]["value"]]
-        fs = float(point["RATE"]["value"][0])
-        declared = point["UNITS"]["value"][0] if "UNITS" in point and len(point["UNITS"]["value"]) else None
-        data = np.asarray(c["data"]["points"], dtype=float)
-    except RecordingError:
-        raise
-    except Exception as exc:  # ezc3d raises plain RuntimeError/IndexError on corrupt files
-        raise RecordingError(f"{path}: not a readable C3D file ({type(exc).__name__}: {exc})") from None
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "points.npz")
+        try:
+            proc = subprocess.run(
+                [sys.executable, "-m", "dppla_bench.gestures._c3d_worker", str(path), out],
+                capture_output=True, text=True, timeout=timeout_s,
+            )
+        except subprocess.TimeoutExpired:
+            raise RecordingError(f"{path}: reading the C3D file took more than {timeout_s} s") from None
+        if proc.returncode != 0:
+            why = proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else f"exit code {proc.returncode}"
+            if proc.returncode < 0:
+                why = f"the reader crashed (signal {-proc.returncode})"
+            raise RecordingError(f"{path}: not a readable C3D file ({why})")
+        with np.load(out, allow_pickle=False) as z:
+            data = z["points"]
+            meta = json.loads(str(z["meta"]))
+    labels, fs, declared = meta["labels"], meta["rate"], meta["units"]
     if data.ndim != 3 or data.shape[0] < 3 or data.shape[1] != len(labels) or data.shape[2] < 2:
         raise RecordingError(f"{path}: C3D point block of shape {data.shape} does not match {len(labels)} labels")
     if not np.isfinite(fs) or fs <= 0:

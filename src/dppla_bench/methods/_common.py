@@ -46,12 +46,13 @@ def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100, known=None
     solution whose segment count is closest to ``n_segments``.
     """
     S1, ST, S2 = S
+    slack = 1e-10 * float(S2[-1]) + 1e-300  # the rounding level of the prefix sums
 
     def dp(lam):
         if known is None:
             return penalized_dp(Xc, S1, ST, S2, cand, lam, max_span)
         ub = known[0] + lam * known[1]
-        return penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, ub * (1 + 1e-6) - lam + 1e-300)
+        return penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, ub * (1 + 1e-6) - lam + slack)
 
     bound0 = 0.0  # g(0) = 0 is always a bound
     if known is None:

@@ -1,6 +1,7 @@
 """Exact DPPLA: the least interpolation error for exactly ``M`` targets."""
 
 import numba
+import numpy as np
 
 from .._kernels.exact import layered_dp
 from .._kernels.segment import total_error
@@ -29,6 +30,9 @@ def select(Xc, n_targets, *, prune=True):
 
         ref = nested(Xc, n_targets)
         e = total_error(Xc, ref)
-        bound = e * (1.0 + SLACK) + 1e-300
-    targets, _ = layered_dp(Xc, n_targets, n, numba.get_num_threads(), BLOCK, bound)
+        # slack: relative, and absolute at the rounding level of the prefix sums
+        bound = e * (1.0 + SLACK) + 1e-10 * float((Xc * Xc).sum()) + 1e-300
+    targets, err = layered_dp(Xc, n_targets, n, numba.get_num_threads(), BLOCK, bound)
+    if not np.isfinite(err):  # cannot happen unless rounding beat the slack: no pruning
+        targets, err = layered_dp(Xc, n_targets, n, numba.get_num_threads(), BLOCK, np.inf)
     return targets

@@ -1,0 +1,198 @@
+"""Engine benchmark: time, peak memory and optimality of every method.
+
+``python -m dppla_bench.bench --config config/config.yaml --out results/benchmarks/engine.csv``
+
+Times are medians of ``repeats`` runs after a warm-up (JIT compile excluded).
+Peak memory is the largest resident-set growth seen during a run (sampled every
+millisecond from another thread; the kernels release the GIL). The error ratio is
+to the exact optimum where exact DPPLA ran, else to the certified Lagrangian
+lower bound (an upper bound on the true ratio).
+"""
+
+import argparse
+import os
+import sys
+import threading
+import time
+
+import numpy as np
+import pandas as pd
+
+from .gestures import make_gesture
+from .preprocess import lowpass
+from .selection import METHODS, budget, interpolation_error, lower_bound, select_targets
+
+#: relaxed methods also run at the large sizes (where exact DPPLA is not run)
+LARGE = ("dppla_nested", "dppla_reduced", "douglas_peucker", "uniform", "curvature_extrema")
+
+
+def _rss():
+    with open("/proc/self/statm") as fh:
+        return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+class PeakMemory:
+    """Largest RSS growth over the baseline while the context runs (bytes)."""
+
+    def __enter__(self):
+        self.base = _rss()
+        self.peak = self.base
+        self._stop = threading.Event()
+        self._t = threading.Thread(target=self._watch, daemon=True)
+        self._t.start()
+        return self
+
+    def _watch(self):
+        while not self._stop.is_set():
+            self.peak = max(self.peak, _rss())
+            time.sleep(0.001)
+
+    def __exit__(self, *exc):
+        self._stop.set()
+        self._t.join()
+        self.peak = max(self.peak, _rss())
+
+    @property
+    def megabytes(self):
+        return (self.peak - self.base) / 1e6
+
+
+def gesture(n, d, seed=0):
+    kind = {3: "reach", 6: "pose6d"}[d]
+    g = make_gesture(kind, n_samples=n, seed=seed, noise_mm=0.5)
+    return lowpass(g.X, g.fs)
+
+
+def timed(X, M, method, repeats, **options):
+    times = []
+    with PeakMemory() as mem:
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            t = select_targets(X, M, method, **options)
+            times.append(time.perf_counter() - t0)
+    return t, float(np.median(times)), mem.megabytes
+
+
+def warm_up():
+    X = gesture(300, 3)
+    for m in METHODS:
+        select_targets(X, 40, m)
+    select_targets(X, 40, "dppla", prune=False)
+    lower_bound(X, 40)
+
+
+def run(cfg, log=sys.stderr):
+    """All rows of the engine benchmark for the ``benchmark`` section of a config."""
+    warm_up()
+    rows = []
+    sizes = [(n, False) for n in cfg["sizes"]] + [(n, True) for n in cfg.get("large_sizes", [])]
+    for n, large in sizes:
+        for d in cfg["dims"]:
+            X = gesture(n, d)
+            for rate in cfg["rates"]:
+                M = budget(n, rate)
+                ref, ref_kind = None, None
+                if not large:
+                    t, sec, mb = timed(X, M, "dppla", cfg["repeats"])
+                    ref, ref_kind = interpolation_error(X, t), "exact"
+                    rows.append(_row("dppla", n, d, rate, M, sec, mb, ref, ref, ref_kind))
+                    if d == cfg["dims"][0]:
+                        t, sec, mb = timed(X, M, "dppla", 1, prune=False)
+                        rows.append(_row("dppla_unpruned", n, d, rate, M, sec, mb, interpolation_error(X, t),
+                                         ref, ref_kind))
+                else:
+                    t0 = time.perf_counter()
+                    ref, ref_kind = lower_bound(X, M), "bound"
+                    rows.append(_row("lower_bound", n, d, rate, M, time.perf_counter() - t0, np.nan, ref, ref,
+                                     ref_kind))
+                for method in METHODS:
+                    if method == "dppla" or (large and method not in LARGE):
+                        continue
+                    t, sec, mb = timed(X, M, method, cfg["repeats"] if not large else 1)
+                    rows.append(_row(method, n, d, rate, M, sec, mb, interpolation_error(X, t), ref, ref_kind))
+                print(f"n={n} d={d} rate={rate}: done", file=log, flush=True)
+    return pd.DataFrame(rows)
+
+
+def _row(method, n, d, rate, M, sec, mb, err, ref, ref_kind):
+    return {"method": method, "n": n, "d": d, "rate": rate, "n_targets": M, "seconds": sec, "peak_mb": mb,
+            "error": err, "error_ratio": err / ref if ref and ref > 0 else 1.0, "reference": ref_kind}
+
+
+def ruptures_comparison(sizes, repeats=1, log=sys.stderr):
+    """``ruptures.Dynp`` with a cost class of the same objective, against ours."""
+    import ruptures as rpt
+    from ruptures.base import BaseCost
+
+    from ._kernels.segment import prefix_sums, seg_cost
+
+    class DpplaCost(BaseCost):
+        """The DPPLA segment cost: ruptures' segment ``[s, e)`` is our chord ``s -> e``."""
+
+        model = "dppla"
+        min_size = 1
+
+        def __init__(self, X):
+            self.Xc = np.ascontiguousarray(X - X.mean(axis=0))
+            self.S = prefix_sums(self.Xc)
+
+        def fit(self, signal):
+            self.signal = signal
+            return self
+
+        def error(self, start, end):
+            return seg_cost(self.Xc, *self.S, start, end)
+
+    rows = []
+    for n in sizes:
+        X = gesture(n, 3)
+        M = budget(n, 0.9)
+        t0 = time.perf_counter()
+        algo = rpt.Dynp(custom_cost=DpplaCost(X), min_size=1, jump=1).fit(X[:-1])
+        bkps = algo.predict(n_bkps=M - 2)
+        sec = time.perf_counter() - t0
+        theirs = interpolation_error(X, np.array([0] + list(bkps)))
+        t, ours_sec, _ = timed(X, M, "dppla", repeats)
+        ours = interpolation_error(X, t)
+        rows.append({"method": "ruptures.Dynp", "n": n, "d": 3, "rate": 0.9, "n_targets": M, "seconds": sec,
+                     "peak_mb": np.nan, "error": theirs, "error_ratio": theirs / ours, "reference": "exact",
+                     "speedup_of_dppla": sec / ours_sec})
+        print(f"ruptures n={n}: {sec:.2f} s vs {ours_sec:.4f} s, same optimum: {np.isclose(theirs, ours)}",
+              file=log, flush=True)
+    return pd.DataFrame(rows)
+
+
+def time_figure(df, path):
+    """Time against n (log-log), one line per method, one panel per rate."""
+    from . import figures
+
+    plt, sns = figures._plt()
+    d = df[(df["d"] == df["d"].min()) & (df["method"] != "ruptures.Dynp")]
+    g = sns.relplot(data=d, x="n", y="seconds", hue="method", col="rate", kind="line", marker="o",
+                    height=3.4, aspect=1.0)
+    g.set(xscale="log", yscale="log")
+    g.figure.suptitle("engine time vs n (median of repeats, JIT excluded)", y=1.03)
+    figures.save(g.figure, path)
+
+
+def main(argv=None):
+    import yaml
+
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--out", default="results/benchmarks/engine.csv")
+    a = p.parse_args(argv)
+    with open(a.config) as fh:
+        cfg = yaml.safe_load(fh)["benchmark"]
+    df = run(cfg)
+    if cfg.get("ruptures_sizes"):
+        df = pd.concat([df, ruptures_comparison(cfg["ruptures_sizes"])], ignore_index=True)
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    df.to_csv(a.out + ".tmp", index=False, float_format="%.6g")
+    os.replace(a.out + ".tmp", a.out)
+    time_figure(df, os.path.splitext(a.out)[0] + "_time")
+    print(f"wrote {a.out} ({len(df)} rows)", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

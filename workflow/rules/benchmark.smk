@@ -1,0 +1,33 @@
+# The engine benchmark and the CI benchmark report (not part of `rule all`: run them
+# by name, e.g. `snakemake --cores all results/benchmark_report.md`).
+
+
+rule benchmark_engine:
+    output:
+        table=report(
+            "results/benchmarks/engine.csv",
+            caption="../report/engine.rst",
+            category="Engine",
+        ),
+        figure="results/benchmarks/engine_time.png",
+        svg="results/benchmarks/engine_time.svg",
+    log:
+        "logs/benchmark_engine.log",
+    threads: 2
+    params:
+        configfile=workflow.configfiles[-1],
+    shell:
+        "python -m dppla_bench.bench --config {params.configfile} --out {output.table} 2> {log}"
+
+
+rule benchmark_report:
+    input:
+        engine="results/benchmarks/engine.csv",
+        correlations="results/tables/correlations.csv",
+        comparison="results/tables/paper_comparison.csv",
+    output:
+        "results/benchmark_report.md",
+    log:
+        "logs/benchmark_report.log",
+    script:
+        "../scripts/benchmark_report.py"

@@ -1,0 +1,10 @@
+"""The Markdown benchmark report (adapter of dppla_bench.report)."""
+
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+
+from dppla_bench.report import write_benchmark_report  # noqa: E402
+
+sm = snakemake  # noqa: F821
+write_benchmark_report(sm.input.engine, sm.input.correlations, sm.input.comparison, sm.output[0])
