@@ -15,6 +15,7 @@ STUDY_TABLES = ["correlations.csv", "errors.csv", "paper_comparison.csv", "diffe
 
 
 def copy_workflow(dest):
+    dest.mkdir(parents=True, exist_ok=True)
     for name in ("Snakefile", "workflow", "config", "profiles"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
@@ -106,3 +107,22 @@ def test_snakemake_lint(tmp_path):
     assert lints, out  # the linter ran
     others = [x for x in lints if not x.startswith("* Specify a conda environment or container")]
     assert not others, out
+
+
+def test_html_report(tiny_run):
+    proc = run_snakemake(tiny_run, "--report", "results/report.html", check=False)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    html = (tiny_run / "results" / "report.html").read_text(errors="replace")
+    assert len(html) > 100_000
+    for category in ("Correlations", "Engine", "Segmentation", "Synthesis", "Paper comparison", "Kinematics"):
+        assert category in html
+
+
+def test_cluster_generic_executor_runs_each_job_as_its_own_process(tiny_run, tmp_path):
+    """Jobs submitted through a (local) cluster executor give the same tables."""
+    work = copy_workflow(tmp_path)
+    run_snakemake(work, "--profile", "profiles/cluster-local")
+    for name in STUDY_TABLES:
+        assert (work / "results" / "tables" / name).read_bytes() == (
+            tiny_run / "results" / "tables" / name
+        ).read_bytes()
