@@ -47,6 +47,7 @@ synthesis:
   interpolation: linear
   space: joint
   scale: fit
+  align: true
   margin: 0.95
   damping: 0.02
   max_iter: 30

@@ -251,7 +251,7 @@ def derivatives_of(gesture, config):
 def synthesis_inputs(gesture, config):
     """The trajectory the arm follows (scaled as configured) and the solver."""
     from .errors import InputError
-    from .synthesis import IKSolver, fit_scale
+    from .synthesis import IKSolver, align_rotation, fit_scale
 
     cfg = config["synthesis"]
     solver = IKSolver(damping=cfg["damping"], max_iter=cfg["max_iter"], tol=cfg["tol"],
@@ -259,6 +259,10 @@ def synthesis_inputs(gesture, config):
     X = np.array(gesture.X, float)
     if X.shape[1] not in (3, 6):
         raise InputError(f"synthesis needs a 3-D or 6-D gesture; this one has {X.shape[1]} dimensions")
+    angle = 0.0
+    if cfg["align"] and gesture.meta.get("source") != "synthetic":
+        R, angle = align_rotation(X, solver)
+        X[:, :3] = X[:, :3] @ R.T
     scale = fit_scale(X, solver.arm, float(cfg["margin"]))
     if cfg["scale"] == "reject" and scale < 1.0:
         raise InputError(
@@ -268,7 +272,7 @@ def synthesis_inputs(gesture, config):
     if cfg["scale"] == "none":
         scale = 1.0
     X[:, :3] *= scale
-    return X, scale, solver
+    return X, scale, angle, solver
 
 
 def synthesise_gesture(gid, gesture, results, config):
@@ -280,7 +284,7 @@ def synthesise_gesture(gid, gesture, results, config):
     from .synthesis import synthesise
 
     cfg = config["synthesis"]
-    X, scale, solver = synthesis_inputs(gesture, config)
+    X, scale, angle, solver = synthesis_inputs(gesture, config)
     full = solver.solve(X)
     rows = []
     shown = None
@@ -293,15 +297,15 @@ def synthesise_gesture(gid, gesture, results, config):
             tg = targets_at(res, k)
             r = synthesise(X, tg, solver, full=full, interpolation=cfg["interpolation"], space=cfg["space"])
             rows.append({"gesture": gid, "method": method, "rate": round(float(rate), 2),
-                         "n_targets": int(res["n_targets"][k]), "scale": scale,
-                         **{c: r[c] for c in SYNTHESIS_COLUMNS[6:]}, "n_samples": len(X)})
+                         "n_targets": int(res["n_targets"][k]), "scale": scale, "align_deg": angle,
+                         **{c: r[c] for c in SYNTHESIS_COLUMNS[7:]}, "n_samples": len(X)})
             if method == cfg["methods"][0] and abs(rate - config["figures"]["rate"]) < 1e-9:
                 shown = {"X": X, "targets": tg, "E": r["E_targets"]}
     return pd.DataFrame(rows, columns=SYNTHESIS_COLUMNS), shown
 
 
 SYNTHESIS_COLUMNS = [
-    "gesture", "method", "rate", "n_targets", "scale", "n_samples", "endpoint_rmse_full",
+    "gesture", "method", "rate", "n_targets", "scale", "align_deg", "n_samples", "endpoint_rmse_full",
     "endpoint_rmse_targets", "joint_rmse_deg", "iterations_full", "iterations_targets",
     "unreachable_full", "unreachable_targets",
 ]

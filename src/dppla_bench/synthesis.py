@@ -85,6 +85,24 @@ def fit_scale(P, arm, margin=0.95):
     return float(min(1.0, margin * arm.reach / r)) if r > 0 else 1.0
 
 
+def align_rotation(P, solver):
+    """Rotation taking the mean direction of ``P`` (from the shoulder) onto the
+    direction of the arm's start posture: puts a recording given in laboratory axes
+    into the arm's frame (x forward, z up). Returns the matrix and its angle (deg)."""
+    u = np.asarray(P, float)[:, :3].mean(axis=0)
+    v = solver.forward(START[None, :4])[0]
+    u = u / np.linalg.norm(u)
+    v = v / np.linalg.norm(v)
+    axis = np.cross(u, v)
+    s, c = np.linalg.norm(axis), float(u @ v)
+    if s < 1e-12:
+        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
+    else:
+        K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]) / s
+        R = np.eye(3) + s * K + (1 - c) * (K @ K)
+    return R, float(np.degrees(np.arctan2(s, c)))
+
+
 def interpolate(values, targets, n, kind="linear"):
     """Values at the targets interpolated to every sample: linearly, or by a
     minimum-jerk profile on each segment (``kind="minjerk"``)."""

@@ -279,6 +279,7 @@ properties:
       interpolation: {type: string, enum: [linear, minjerk], description: Interpolation between targets., default: linear}
       space: {type: string, enum: [joint, cartesian], description: "IK at the targets with joint angles interpolated (joint), or IK on the interpolated path (cartesian).", default: joint}
       scale: {type: string, enum: [fit, none, reject], description: "Gestures beyond the arm's reach are scaled (fit), counted as unreachable (none) or rejected.", default: fit}
+      align: {type: boolean, description: "Rotate a recording (laboratory axes) so that its mean direction from the shoulder is the arm's start direction.", default: true}
       margin: {type: number, exclusiveMinimum: 0, maximum: 1, description: Fraction of the reach a fitted gesture may use., default: 0.95}
       damping: {type: number, exclusiveMinimum: 0, description: DLS damping (m)., default: 0.02}
       max_iter: {type: integer, minimum: 1, description: IK iterations per frame., default: 30}
