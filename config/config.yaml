@@ -10,7 +10,7 @@ rates: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95]
 differentiation:
   method: savgol
   params:
-    window_s: 0.1
+    window_s: 0.2
     polyorder: 3
 differentiation_candidates:
   - {method: finite_difference, params: {order: 2}}
@@ -18,6 +18,7 @@ differentiation_candidates:
   - {method: savgol, params: {window_s: 0.05, polyorder: 3}}
   - {method: savgol, params: {window_s: 0.1, polyorder: 3}}
   - {method: savgol, params: {window_s: 0.2, polyorder: 3}}
+  - {method: savgol, params: {window_s: 0.3, polyorder: 3}}
   - {method: spline, params: {}}
 target_curvature: mean
 bootstrap:
@@ -76,9 +77,9 @@ recordings:
     frames: [4, 2242]
 methods:
   dppla: {}
-  dppla_window: {w: 8.0}
+  dppla_window: {w: 16.0}
   dppla_reduced: {width: 2, max_iter: 20, tol: 1.0e-5, w: 4.0}
-  dppla_nested: {ratio: 2.0, w: 4.0, width: 2, max_iter: 4, tol: 1.0e-4}
+  dppla_nested: {ratio: 4.0, w: 4.0, width: 2, max_iter: 10, tol: 1.0e-6}
   curvature_extrema: {min_separation_s: 0.05}
   douglas_peucker: {}
   uniform: {}
@@ -106,7 +107,7 @@ figures:
 benchmark:
   sizes: [1000, 2000, 5000, 10000]
   large_sizes: [100000]
-  rates: [0.5, 0.8, 0.95]
+  rates: [0.5, 0.8, 0.9, 0.95]
   dims: [3, 6]
   repeats: 3
   ruptures_sizes: [100, 200]

@@ -10,7 +10,7 @@ rates: [0.50, 0.80, 0.95]
 differentiation:
   method: savgol
   params:
-    window_s: 0.1
+    window_s: 0.2
     polyorder: 3
 differentiation_candidates:
   - {method: finite_difference, params: {order: 2}}
@@ -29,9 +29,9 @@ recordings:
     origin: ac
 methods:
   dppla: {}
-  dppla_window: {w: 8.0}
+  dppla_window: {w: 16.0}
   dppla_reduced: {width: 2, max_iter: 20, tol: 1.0e-5, w: 4.0}
-  dppla_nested: {ratio: 2.0, w: 4.0, width: 2, max_iter: 4, tol: 1.0e-4}
+  dppla_nested: {ratio: 4.0, w: 4.0, width: 2, max_iter: 10, tol: 1.0e-6}
   curvature_extrema: {min_separation_s: 0.05}
   douglas_peucker: {}
   uniform: {}

@@ -15,12 +15,13 @@ from .errors import InputError
 #: differentiation methods (pysindy) and their default parameters
 DIFFERENTIATORS = {
     "finite_difference": {"order": 2},
-    "savgol": {"window_s": 0.1, "polyorder": 3},
+    "savgol": {"window_s": 0.2, "polyorder": 3},
     "spline": {"s": 1e-5},
     "kalman": {"alpha": 1e-4},
 }
 
-#: default differentiation (chosen by measurement: results/tables/differentiation.csv)
+#: default differentiation: Savitzky-Golay over 0.2 s, the lowest errors against the synthetic
+#: ground truth among the candidates of results/tables/differentiation.csv
 DEFAULT_DIFFERENTIATION = "savgol"
 
 

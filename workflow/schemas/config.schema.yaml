@@ -52,7 +52,7 @@ properties:
   differentiation:
     type: object
     description: Differentiation of the instantaneous kinematics (pysindy).
-    default: {method: savgol, params: {window_s: 0.1, polyorder: 3}}
+    default: {method: savgol, params: {window_s: 0.2, polyorder: 3}}
     additionalProperties: false
     properties:
       method:
@@ -216,7 +216,7 @@ properties:
         default: {w: 8.0}
         additionalProperties: false
         properties:
-          w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 8.0}
+          w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 16.0}
       dppla_reduced:
         type: object
         description: Reduced-search DPPLA.
@@ -233,11 +233,11 @@ properties:
         default: {}
         additionalProperties: false
         properties:
-          ratio: {type: number, exclusiveMinimum: 1, description: Ratio between levels., default: 2.0}
+          ratio: {type: number, exclusiveMinimum: 1, description: Ratio between levels., default: 4.0}
           w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 4.0}
           width: {type: integer, minimum: 1, description: Corridor half-width of the polish (targets)., default: 2}
-          max_iter: {type: integer, minimum: 0, description: Polish iterations., default: 4}
-          tol: {type: number, minimum: 0, description: Least relative gain of a polish iteration., default: 1.0e-4}
+          max_iter: {type: integer, minimum: 0, description: Polish iterations., default: 10}
+          tol: {type: number, minimum: 0, description: Least relative gain of a polish iteration., default: 1.0e-6}
       curvature_extrema:
         type: object
         description: Curvature-extrema baseline.

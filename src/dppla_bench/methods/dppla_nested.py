@@ -16,7 +16,7 @@ from ._common import check_float_option, check_int_option, penalized_search, sum
 from .dppla_reduced import corridor_refine
 
 
-def select(Xc, n_targets, *, ratio=2.0, w=4.0, width=2, max_iter=4, tol=1e-4):
+def select(Xc, n_targets, *, ratio=4.0, w=4.0, width=2, max_iter=10, tol=1e-6):
     """Near-optimal targets in O(n).
 
     Parameters

@@ -9,14 +9,17 @@ from ._common import check_float_option
 from .dppla import BLOCK
 
 
-def select(Xc, n_targets, *, w=8.0):
+def select(Xc, n_targets, *, w=16.0):
     """Optimal targets among those whose segments are at most ``w * n / M`` long.
 
     Parameters
     ----------
     w : float
         Window factor (> 1): the cap is ``ceil(w * n / M)`` samples, never less
-        than the shortest cap that still allows ``M`` targets.
+        than the shortest cap that still allows ``M`` targets. The default 16 was
+        chosen by measurement on the study's gestures: ``w = 8`` is up to 2.5% off
+        the optimum on gestures with pauses (long optimal segments), ``w = 16``
+        within 0.01%.
     """
     w = check_float_option(w, "w", 1.0)
     n = Xc.shape[0]
