@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: reproduce test bench report lint clean
+.PHONY: reproduce test bench report ci-report clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "needs $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
@@ -20,10 +20,15 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 bench: $(STAMP)
-	$(BIN)/python -m dppla_bench.bench --config config/config.yaml --out results/benchmarks/engine.csv
+	$(BIN)/snakemake --cores all results/benchmarks/engine.csv
 
 report: $(STAMP)
 	$(BIN)/snakemake --cores all --report results/report.html
+
+# the CI benchmark report: the tiny study and a small engine benchmark, in Markdown
+ci-report: $(STAMP)
+	$(BIN)/snakemake --cores all --configfile config/test.yaml results/benchmark_report.md
+	@cat results/benchmark_report.md
 
 clean:
 	rm -rf results/gestures results/targets results/tables results/figures results/benchmarks logs .snakemake

@@ -175,6 +175,19 @@ def time_figure(df, path):
     figures.save(g.figure, path)
 
 
+def benchmark(cfg, out, log=sys.stderr):
+    """Run the benchmark of a ``benchmark`` config section; write the table and figure."""
+    df = run(cfg, log)
+    if cfg.get("ruptures_sizes"):
+        df = pd.concat([df, ruptures_comparison(cfg["ruptures_sizes"], log=log)], ignore_index=True)
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    df.to_csv(out + ".tmp", index=False, float_format="%.6g")
+    os.replace(out + ".tmp", out)
+    time_figure(df, os.path.splitext(out)[0] + "_time")
+    print(f"wrote {out} ({len(df)} rows)", file=log)
+    return df
+
+
 def main(argv=None):
     import yaml
 
@@ -183,15 +196,7 @@ def main(argv=None):
     p.add_argument("--out", default="results/benchmarks/engine.csv")
     a = p.parse_args(argv)
     with open(a.config) as fh:
-        cfg = yaml.safe_load(fh)["benchmark"]
-    df = run(cfg)
-    if cfg.get("ruptures_sizes"):
-        df = pd.concat([df, ruptures_comparison(cfg["ruptures_sizes"])], ignore_index=True)
-    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    df.to_csv(a.out + ".tmp", index=False, float_format="%.6g")
-    os.replace(a.out + ".tmp", a.out)
-    time_figure(df, os.path.splitext(a.out)[0] + "_time")
-    print(f"wrote {a.out} ({len(df)} rows)", file=sys.stderr)
+        benchmark(yaml.safe_load(fh)["benchmark"], a.out)
 
 
 if __name__ == "__main__":

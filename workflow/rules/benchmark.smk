@@ -14,10 +14,8 @@ rule benchmark_engine:
     log:
         "logs/benchmark_engine.log",
     threads: 2
-    params:
-        configfile=workflow.configfiles[-1],
-    shell:
-        "python -m dppla_bench.bench --config {params.configfile} --out {output.table} 2> {log}"
+    script:
+        "../scripts/benchmark_engine.py"
 
 
 rule benchmark_report:

@@ -1,0 +1,13 @@
+"""The engine benchmark (adapter of dppla_bench.bench)."""
+
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+
+import numba  # noqa: E402
+
+from dppla_bench.bench import benchmark  # noqa: E402
+
+sm = snakemake  # noqa: F821
+numba.set_num_threads(max(1, min(int(sm.threads), numba.config.NUMBA_NUM_THREADS)))
+benchmark(sm.config["benchmark"], sm.output.table)
