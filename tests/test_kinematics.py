@@ -33,7 +33,10 @@ def test_helix_curvature():
     r, c, w = 0.1, 0.05, 3.0
     t = np.arange(2000) / FS
     X = np.c_[r * np.cos(w * t), r * np.sin(w * t), c * w * t]
-    k = db.kinematics(X, FS)
+    k = db.kinematics(X, FS)  # default: Savitzky-Golay over 0.2 s, robust to noise
+    assert np.allclose(interior(k["curvature"]), r / (r**2 + c**2), rtol=1e-3)
+    assert np.allclose(interior(k["speed"]), w * np.hypot(r, c), rtol=1e-3)
+    k = db.kinematics(X, FS, method="savgol", window_s=0.1)
     assert np.allclose(interior(k["curvature"]), r / (r**2 + c**2), rtol=5e-4)
     assert np.allclose(interior(k["speed"]), w * np.hypot(r, c), rtol=1e-4)
 
