@@ -127,8 +127,9 @@ def solve_sequence(targets, q0, lengths, lower, upper, damping, max_iter, tol, l
                    restart_tol):
     """DLS IK for each row of ``targets``, warm-started from the previous solution.
 
-    Where the warm start ends farther than ``restart_tol`` from a target while the
-    previous frame was reached, the postures of ``restarts`` are tried too and the
+    Where the warm start ends farther than ``restart_tol`` from a target within
+    the arm's reach (or the previous frame was reached), the postures of
+    ``restarts`` are tried too and the
     best result is kept (the iterations of every try are counted). Returns joint angles (n, n_joints),
     iterations (n,) and final error norms (n,).
     """
@@ -144,9 +145,10 @@ def solve_sequence(targets, q0, lengths, lower, upper, damping, max_iter, tol, l
         limit = max_iter * (10 if i == 0 else 1)
         q, it, err = _descend(q, targets[i], lengths, lower, upper, lam2, limit, tol, length_scale)
         total = it
-        # restarts when the warm start loses a target the previous frame reached
-        # (not on every frame of an unreachable stretch: that is the same stretch)
-        if err > restart_tol and (prev_ok or i == 0):
+        # restarts when the warm start misses a target within the arm's reach, or
+        # one the previous frame reached (not on every frame of a stretch beyond reach)
+        within = np.sqrt(np.sum(targets[i, :3] ** 2)) <= lengths[0] + lengths[1]
+        if err > restart_tol and (prev_ok or within or i == 0):
             for r in range(restarts.shape[0]):
                 q2, it2, err2 = _descend(restarts[r].copy(), targets[i], lengths, lower, upper, lam2,
                                          2 * max_iter, tol, length_scale)
