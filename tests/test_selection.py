@@ -218,3 +218,15 @@ def test_douglas_peucker_matches_recursive_reference(rng):
         keep = {0, len(X) - 1}
         dp(0, len(X) - 1, tol, keep)
         assert sorted(keep) == list(db.select_targets(X, M, "douglas_peucker"))
+
+
+def test_public_api_of_the_readme():
+    for name in ("budget", "select_targets", "interpolation_error", "lower_bound", "METHODS", "kinematics",
+                 "target_kinematics", "make_gesture", "load_recording", "Gesture", "DpplaError"):
+        assert hasattr(db, name), name
+    X = db.make_gesture("reach", n_samples=800, seed=1, noise_mm=0.5).X
+    M = db.budget(len(X), 0.8)
+    t = db.select_targets(X, M)
+    assert db.lower_bound(X, M) <= db.interpolation_error(X, t) * (1 + 1e-9)
+    assert set(db.METHODS) == {"dppla", "dppla_window", "dppla_reduced", "dppla_nested",
+                               "curvature_extrema", "douglas_peucker", "uniform"}

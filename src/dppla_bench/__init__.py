@@ -2,13 +2,17 @@
 
 Public API
 ----------
-budget, select_targets, interpolation_error, lower_bound, METHODS
-kinematics, target_kinematics
-make_gesture, load_recording, Gesture, preprocess
+Selection: ``budget``, ``select_targets``, ``interpolation_error``, ``lower_bound``, ``METHODS``.
+Kinematics: ``kinematics``, ``target_kinematics``.
+Gestures: ``make_gesture``, ``load_recording``, ``read_markers``, ``Gesture``.
+Preprocessing: ``fill_gaps``, ``resample``, ``lowpass``.
+Errors: ``DpplaError`` and its subclasses.
 """
 
 from .errors import DpplaError, GapError, InputError, RecordingError
+from .gestures import Gesture, load_recording, make_gesture, read_markers
 from .kinematics import kinematics, target_kinematics
+from .preprocess import fill_gaps, lowpass, resample
 from .selection import METHODS, budget, interpolation_error, lower_bound, select_targets
 
 __version__ = "0.1.0"
@@ -17,12 +21,19 @@ __all__ = [
     "METHODS",
     "DpplaError",
     "GapError",
+    "Gesture",
     "InputError",
     "RecordingError",
     "budget",
+    "fill_gaps",
     "interpolation_error",
     "kinematics",
+    "load_recording",
+    "lowpass",
     "lower_bound",
+    "make_gesture",
+    "read_markers",
+    "resample",
     "select_targets",
     "target_kinematics",
 ]

@@ -19,7 +19,3 @@ class RecordingError(DpplaError, ValueError):
 
 class GapError(RecordingError):
     """A channel has a gap longer than allowed: the message names file, channel, frames."""
-
-
-class ConfigError(DpplaError, ValueError):
-    """The study configuration is invalid."""

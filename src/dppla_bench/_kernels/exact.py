@@ -130,10 +130,3 @@ def layered_dp(Xc, M, max_len, n_chunks, block, bound=np.inf):
         m -= 1
         targets[m - 1] = i
     return targets, D[off[n - 1] + (M - lo[n - 1])]
-
-
-@njit(cache=True)
-def band_size(n, M):
-    """Number of float64 cells the band holds (for memory accounting)."""
-    lo, hi, off = _band(n, M)
-    return off[n]
