@@ -2,7 +2,6 @@
 
 import numpy as np
 
-from . import methods as _m
 from ._kernels.segment import total_error
 from ._validation import check_n_targets, check_targets, check_trajectory
 from .errors import InputError
@@ -27,11 +26,6 @@ METHODS = {
     "douglas_peucker": douglas_peucker.select,
     "uniform": uniform.select,
 }
-
-#: methods that minimise the DPPLA objective (optimally or nearly)
-DP_METHODS = ("dppla", "dppla_window", "dppla_reduced", "dppla_nested")
-
-del _m
 
 
 def budget(n_samples, rate):
