@@ -27,7 +27,7 @@ report: $(STAMP)
 
 # the CI benchmark report: the tiny study and a small engine benchmark, in Markdown
 ci-report: $(STAMP)
-	$(BIN)/snakemake --cores all --configfile config/test.yaml results/benchmark_report.md
+	$(BIN)/snakemake --cores all results/benchmark_report.md --configfile config/test.yaml
 	@cat results/benchmark_report.md
 
 clean:
