@@ -330,6 +330,19 @@ def load_result(path):
         return {k: z[k] for k in z.files}
 
 
+def load_results(paths):
+    """``{method: result}`` from target files named ``.../{method}.npz``."""
+    return {os.path.splitext(os.path.basename(str(p)))[0]: load_result(p) for p in paths}
+
+
+def figure_targets(results, config):
+    """Targets shown in the per-gesture figures: exact DPPLA (else the first method)
+    at ``figures.rate``. Returns ``(targets, rate)``."""
+    main = results["dppla"] if "dppla" in results else next(iter(results.values()))
+    k = int(np.argmin(np.abs(main["rates"] - float(config["figures"]["rate"]))))
+    return targets_at(main, k), float(main["rates"][k])
+
+
 def evaluate_differentiation(gid, gesture, candidates, edge_s=0.1):
     """Error of each differentiation candidate against the exact derivatives.
 

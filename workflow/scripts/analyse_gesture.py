@@ -7,12 +7,12 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 import pandas as pd  # noqa: E402
 
 from dppla_bench.gestures import load_gesture  # noqa: E402
-from dppla_bench.study import analyse_gesture, error_table, load_result, write_csv  # noqa: E402
+from dppla_bench.study import analyse_gesture, error_table, load_results, write_csv  # noqa: E402
 
 sm = snakemake  # noqa: F821
 gid = sm.wildcards.gesture
 g = load_gesture(sm.input.gesture)
-results = {p.split("/")[-1][: -len(".npz")]: load_result(p) for p in sm.input.targets}
+results = load_results(sm.input.targets)
 write_csv(analyse_gesture(gid, g, results, sm.config), sm.output.correlations)
 write_csv(error_table(gid, results), sm.output.errors)
 timings = pd.DataFrame(

@@ -9,17 +9,13 @@ import pandas as pd  # noqa: E402
 
 from dppla_bench import figures  # noqa: E402
 from dppla_bench.gestures import load_gesture  # noqa: E402
-from dppla_bench.study import instantaneous, load_result, targets_at  # noqa: E402
+from dppla_bench.study import figure_targets, instantaneous, load_results  # noqa: E402
 from dppla_bench.kinematics import target_kinematics  # noqa: E402
 
 sm = snakemake  # noqa: F821
 gid = sm.wildcards.gesture
 g = load_gesture(sm.input.gesture)
-rate = float(sm.config["figures"]["rate"])
-res = {p.split("/")[-1][: -len(".npz")]: load_result(p) for p in sm.input.targets}
-main = res["dppla"] if "dppla" in res else next(iter(res.values()))
-k = int(np.argmin(np.abs(main["rates"] - rate)))
-tg = targets_at(main, k)
+tg, rate = figure_targets(load_results(sm.input.targets), sm.config)
 fig, _ = figures.fig1_targets(g.X, tg, f"{gid}: {len(tg)} targets at rate {rate:.2f}")
 figures.save(fig, sm.output.fig1[: -len(".png")])
 inst = instantaneous(g, sm.config)["estimated"]

@@ -4,25 +4,21 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
-import numpy as np  # noqa: E402
-
 from dppla_bench import figures  # noqa: E402
 from dppla_bench.gestures import load_gesture  # noqa: E402
 from dppla_bench.kinematics import target_kinematics  # noqa: E402
-from dppla_bench.study import instantaneous, load_result, segment_gesture, targets_at, write_csv  # noqa: E402
+from dppla_bench.study import figure_targets, instantaneous, load_results, segment_gesture, write_csv  # noqa: E402
 
 sm = snakemake  # noqa: F821
 gid = sm.wildcards.gesture
 g = load_gesture(sm.input.gesture)
-res = {p.split("/")[-1][: -len(".npz")]: load_result(p) for p in sm.input.targets}
+res = load_results(sm.input.targets)
 write_csv(segment_gesture(gid, g, res, sm.config), sm.output.table)
-main = res["dppla"] if "dppla" in res else next(iter(res.values()))
-k = int(np.argmin(np.abs(main["rates"] - float(sm.config["figures"]["rate"]))))
-tg = targets_at(main, k)
+tg, rate = figure_targets(res, sm.config)
 inst = instantaneous(g, sm.config)["estimated"]
 tk = target_kinematics(g.X, tg, g.fs, curvature=sm.config["target_curvature"])
 fig, _ = figures.fig4_segmentation(
     g.X, (inst["speed"] * inst["curvature"]).to_numpy(), tg, (tk["speed"] * tk["curvature"]).to_numpy(),
-    f"{gid}: 7-level coding, rate {main['rates'][k]:.2f}",
+    f"{gid}: 7-level coding, rate {rate:.2f}",
 )
 figures.save(fig, sm.output.fig4[: -len(".png")])

@@ -8,12 +8,12 @@ import numpy as np  # noqa: E402
 
 from dppla_bench import figures  # noqa: E402
 from dppla_bench.gestures import load_gesture  # noqa: E402
-from dppla_bench.study import load_result, synthesise_gesture, write_csv  # noqa: E402
+from dppla_bench.study import load_results, synthesise_gesture, write_csv  # noqa: E402
 
 sm = snakemake  # noqa: F821
 gid = sm.wildcards.gesture
 g = load_gesture(sm.input.gesture)
-res = {p.split("/")[-1][: -len(".npz")]: load_result(p) for p in sm.input.targets}
+res = load_results(sm.input.targets)
 table, shown = synthesise_gesture(gid, g, res, sm.config)
 write_csv(table, sm.output.table)
 print(table.to_string(), file=sys.stderr)
