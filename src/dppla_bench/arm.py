@@ -64,13 +64,3 @@ class Arm:
             Rw = Re
         hand = wrist + self.hand * (Rw @ down)
         return np.stack([elbow, wrist, hand], axis=-2)
-
-    def wrist_pose(self, q):
-        """Wrist position (..., 3) and hand rotation matrix (..., 3, 3) for ``q`` (..., 7)."""
-        q = np.asarray(q, dtype=float)
-        Rs = _ry(-q[..., 0]) @ _rx(q[..., 1]) @ _rz(q[..., 2])
-        Re = Rs @ _ry(-q[..., 3])
-        down = np.array([0.0, 0.0, -1.0])
-        wrist = self.upper_arm * (Rs @ down) + self.forearm * (Re @ down)
-        Rw = Re @ _rz(q[..., 4]) @ _ry(-q[..., 5]) @ _rx(q[..., 6])
-        return wrist, Rw
