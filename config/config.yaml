@@ -1,5 +1,5 @@
 # The default study (validated against workflow/schemas/config.schema.yaml).
-data_dir: ../shared/data/mocap
+data_dir: resources/mocap
 fs: 120.0
 seed: 2026
 max_gap_s: 0.1

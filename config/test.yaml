@@ -1,5 +1,5 @@
 # A tiny study for the tests: a short gesture, three rates.
-data_dir: ../shared/data/mocap
+data_dir: resources/mocap
 fs: 120.0
 seed: 7
 max_gap_s: 0.1

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA_DIR = Path(os.environ.get("DPPLA_DATA_DIR", ROOT.parent / "shared" / "data" / "mocap"))
+DATA_DIR = Path(os.environ.get("DPPLA_DATA_DIR", ROOT / "resources" / "mocap"))
 
 
 @pytest.fixture
@@ -16,7 +16,7 @@ def rng():
 @pytest.fixture(scope="session")
 def data_dir():
     if not DATA_DIR.is_dir():
-        pytest.fail(f"shared recordings not found at {DATA_DIR} (set DPPLA_DATA_DIR)")
+        pytest.fail(f"recordings not found at {DATA_DIR} (the clone ships them in resources/mocap)")
     return DATA_DIR
 
 

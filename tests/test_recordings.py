@@ -1,4 +1,4 @@
-"""Readers on the shared recordings (SOURCES.md), gap filling, bad files."""
+"""Readers on the shipped recordings (resources/mocap/README.md), gap filling, bad files."""
 
 import numpy as np
 import pytest

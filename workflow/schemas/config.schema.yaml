@@ -6,7 +6,7 @@ properties:
   data_dir:
     type: string
     description: Directory holding the real recordings (relative to the working directory).
-    default: ../shared/data/mocap
+    default: resources/mocap
   fs:
     type: number
     exclusiveMinimum: 0
