@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: reproduce test bench report ci-report clean
+.PHONY: reproduce test bench report ci-report sweep clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "needs $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
@@ -13,8 +13,16 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[workflow,test]"
 	touch $(STAMP)
 
+TIMED := $(BIN)/python -m dppla_bench.study.timed
+
 reproduce: $(STAMP)
-	$(BIN)/snakemake --cores all --printshellcmds
+	$(TIMED) results/benchmarks/runs.csv reproduce -- $(BIN)/snakemake --cores all --printshellcmds
+
+# a sweep of config/sweeps/NAME.yaml, on CONFIG (default: the whole study)
+CONFIG ?= config/config.yaml
+sweep: $(STAMP)
+	@test -n "$(NAME)" || { echo "usage: make sweep NAME=<name of a file in config/sweeps/> [CONFIG=config/test.yaml]"; exit 2; }
+	$(TIMED) results/benchmarks/runs.csv "sweep $(NAME) $(CONFIG)" -- $(BIN)/snakemake --cores all --configfile $(CONFIG) --config sweep=$(NAME)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
@@ -31,4 +39,4 @@ ci-report: $(STAMP)
 	@cat results/benchmark_report.md
 
 clean:
-	rm -rf results/gestures results/targets results/tables results/figures results/benchmarks logs .snakemake
+	rm -rf results/gestures results/targets results/tables results/figures results/synthesis results/logs results/benchmarks .snakemake

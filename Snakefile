@@ -1,4 +1,4 @@
-# dppla-bench: the study, from gestures to the paper's figures.
+# dppla-bench: the study, from gestures to the paper's figures (and its sweeps).
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -16,6 +16,7 @@ include: "workflow/rules/targets.smk"
 include: "workflow/rules/correlations.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/applications.smk"
+include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/benchmark.smk"
 
 

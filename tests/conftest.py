@@ -30,3 +30,13 @@ def direct_error(X, targets):
         approx = X[a] + s[:, None] * (X[b] - X[a])
         e += float(((X[a : b + 1] - approx) ** 2).sum())
     return e
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory):
+    """A complete run of the tiny study (config/test.yaml) in a temporary copy."""
+    from workflow_support import copy_workflow, run_snakemake
+
+    work = copy_workflow(tmp_path_factory.mktemp("wf"))
+    run_snakemake(work)
+    return work

@@ -1,6 +1,5 @@
 """The workflow end to end on the tiny config, in a temporary copy."""
 
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -8,34 +7,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from conftest import DATA_DIR, ROOT
+from conftest import ROOT
+from workflow_support import STUDY_TABLES, copy_workflow, planned_jobs, run_snakemake
 
-SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
-STUDY_TABLES = ["correlations.csv", "errors.csv", "paper_comparison.csv", "differentiation.csv"]
-
-
-def copy_workflow(dest):
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in ("Snakefile", "workflow", "config", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
-    return dest
-
-
-def run_snakemake(workdir, *extra, check=True):
-    cmd = [SNAKEMAKE, "--cores", "all", "--configfile", "config/test.yaml",
-           "--config", f"data_dir={DATA_DIR}", *extra]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=900)
-    if check and proc.returncode != 0:
-        pytest.fail(f"snakemake failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
-    return proc
-
-
-@pytest.fixture(scope="session")
-def tiny_run(tmp_path_factory):
-    work = copy_workflow(tmp_path_factory.mktemp("wf"))
-    run_snakemake(work)
-    return work
+pytestmark = pytest.mark.slow
 
 
 def test_workflow_writes_the_tables_and_figures(tiny_run):
@@ -63,7 +38,7 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
                 "fig3_correlation_vs_rate/reach-0.5mm.png"]:
         assert (res / "figures" / fig).stat().st_size > 1000
     assert "reach-0.5mm" in (res / "paper_comparison.md").read_text()
-    log = (tiny_run / "logs" / "select_targets" / "reach-0.5mm.log").read_text()
+    log = (res / "logs" / "select_targets" / "reach-0.5mm.log").read_text()
     assert log.count("dppla rate") == 3 and log.count("uniform rate") == 3
 
 
@@ -126,3 +101,26 @@ def test_cluster_generic_executor_runs_each_job_as_its_own_process(tiny_run, tmp
         assert (work / "results" / "tables" / name).read_bytes() == (
             tiny_run / "results" / "tables" / name
         ).read_bytes()
+
+
+FIGURE_RULES = {"plot_gesture", "plot_segmentation", "plot_synthesis"}
+
+
+@pytest.mark.parametrize("change,expected", [
+    ((), set()),
+    (("filter={cutoff_hz: 6.0}",), None),
+    (('bootstrap={"n_resamples": 20}',), {"analyse_gesture", "aggregate_tables", "compare_paper", "plot_summary",
+                                          "plot_gesture"}),
+    (("figures={rate: 0.5}",), FIGURE_RULES),
+])
+def test_a_changed_config_key_reruns_exactly_what_depends_on_it(tiny_run, change, expected):
+    jobs = planned_jobs(tiny_run, *change)
+    if expected is None:  # the filter: every gesture and everything after it
+        assert jobs["make_gesture"] == 2 and jobs["select_targets"] == 2 and jobs["analyse_gesture"] == 2
+    else:
+        assert set(jobs) == expected, jobs
+
+
+def test_a_nested_command_line_value_is_typed_by_the_schema(tiny_run):
+    proc = run_snakemake(tiny_run, "--dry-run", config=['bootstrap={"n_resamples": 20, "level": 0.9}'])
+    assert proc.returncode == 0 and "is not of type" not in proc.stderr

@@ -16,17 +16,15 @@ def _plt():
 
 
 def save(fig, stem):
-    """Save a figure as ``stem.png`` and ``stem.svg``, each written to a temporary
-    name and renamed (atomic); fixed metadata keeps the files byte-stable."""
-    import os
-
+    """Save a figure as ``stem.png`` and ``stem.svg``, each written atomically;
+    fixed metadata keeps the files byte-stable."""
     import matplotlib.pyplot as plt
 
-    os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
+    from .utils import atomic_write
+
     for ext, meta in (("png", {"Software": None}), ("svg", {"Date": None, "Creator": None})):
-        tmp = f"{stem}.tmp.{ext}"
-        fig.savefig(tmp, dpi=130, bbox_inches="tight", metadata=meta, format=ext)
-        os.replace(tmp, f"{stem}.{ext}")
+        with atomic_write(f"{stem}.{ext}", suffix=f".{ext}") as tmp:
+            fig.savefig(tmp, dpi=130, bbox_inches="tight", metadata=meta, format=ext)
     plt.close(fig)
 
 

@@ -3,25 +3,32 @@
 
 rule analyse_gesture:
     input:
-        gesture="results/gestures/{gesture}.npz",
-        targets=method_targets,
+        gesture=gesture_file,
+        targets=target_files,
     output:
-        correlations="results/tables/gestures/{gesture}/correlations.csv",
-        errors="results/tables/gestures/{gesture}/errors.csv",
-        timings="results/tables/gestures/{gesture}/timings.csv",
+        correlations="{study}/tables/gestures/{gesture}/correlations.csv",
+        errors="{study}/tables/gestures/{gesture}/errors.csv",
+        timings="{study}/tables/gestures/{gesture}/timings.csv",
     log:
-        "logs/analyse_gesture/{gesture}.log",
+        "{study}/logs/analyse_gesture/{gesture}.log",
+    params:
+        differentiation=param("differentiation"),
+        target_curvature=param("target_curvature"),
+        bootstrap=param("bootstrap"),
+        seed=param("seed"),
     script:
         "../scripts/analyse_gesture.py"
 
 
 rule evaluate_differentiation:
     input:
-        gesture="results/gestures/{gesture}.npz",
+        gesture=gesture_file,
     output:
-        table="results/tables/gestures/{gesture}/differentiation.csv",
+        table="{study}/tables/gestures/{gesture}/differentiation.csv",
     log:
-        "logs/evaluate_differentiation/{gesture}.log",
+        "{study}/logs/evaluate_differentiation/{gesture}.log",
+    params:
+        candidates=param("differentiation_candidates"),
     script:
         "../scripts/evaluate_differentiation.py"
 
@@ -33,57 +40,57 @@ rule aggregate_tables:
         timings=gesture_tables("timings.csv"),
     output:
         correlations=report(
-            "results/tables/correlations.csv",
+            "{study}/tables/correlations.csv",
             caption="../report/correlations.rst",
             category="Correlations",
         ),
         errors=report(
-            "results/tables/errors.csv",
+            "{study}/tables/errors.csv",
             caption="../report/errors.rst",
             category="Engine",
         ),
-        timings="results/benchmarks/study_timings.csv",
+        timings="{study}/benchmarks/study_timings.csv",
     log:
-        "logs/aggregate_tables.log",
+        "{study}/logs/aggregate_tables.log",
     script:
         "../scripts/aggregate_tables.py"
 
 
 rule aggregate_differentiation:
     input:
-        tables=synthetic_tables("differentiation.csv"),
+        tables=gesture_tables("differentiation.csv", "synthetic", "differentiation"),
     output:
         table=report(
-            "results/tables/differentiation.csv",
+            "{study}/tables/differentiation.csv",
             caption="../report/differentiation.rst",
             category="Kinematics",
         ),
         figure=report(
-            "results/figures/differentiation.png",
+            "{study}/figures/differentiation.png",
             caption="../report/differentiation.rst",
             category="Kinematics",
         ),
     log:
-        "logs/aggregate_differentiation.log",
+        "{study}/logs/aggregate_differentiation.log",
     script:
         "../scripts/aggregate_differentiation.py"
 
 
 rule compare_paper:
     input:
-        correlations="results/tables/correlations.csv",
+        correlations="{study}/tables/correlations.csv",
     output:
         table=report(
-            "results/tables/paper_comparison.csv",
+            "{study}/tables/paper_comparison.csv",
             caption="../report/paper_comparison.rst",
             category="Paper comparison",
         ),
         summary=report(
-            "results/paper_comparison.md",
+            "{study}/paper_comparison.md",
             caption="../report/paper_comparison.rst",
             category="Paper comparison",
         ),
     log:
-        "logs/compare_paper.log",
+        "{study}/logs/compare_paper.log",
     script:
         "../scripts/compare_paper.py"

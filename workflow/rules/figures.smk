@@ -1,61 +1,116 @@
-# The paper's figures 1-3 and the method comparison.
+# The paper's figures 1-6 and the method comparison. Figure jobs only read tables,
+# targets and the synthesis output: changing `figures` reruns them and nothing else.
 
 
 rule plot_gesture:
     input:
-        gesture="results/gestures/{gesture}.npz",
-        targets=method_targets,
-        correlations="results/tables/gestures/{gesture}/correlations.csv",
+        gesture=gesture_file,
+        targets=target_files,
+        correlations="{study}/tables/gestures/{gesture}/correlations.csv",
     output:
         fig1=report(
-            "results/figures/fig1_targets/{gesture}.png",
+            "{study}/figures/fig1_targets/{gesture}.png",
             caption="../report/fig1.rst",
             category="Correlations",
             subcategory="Figure 1: targets",
             labels={"gesture": "{gesture}", "figure": "fig1"},
         ),
         fig2=report(
-            "results/figures/fig2_zscored/{gesture}.png",
+            "{study}/figures/fig2_zscored/{gesture}.png",
             caption="../report/fig2.rst",
             category="Correlations",
             subcategory="Figure 2: z-scored logs",
             labels={"gesture": "{gesture}", "figure": "fig2"},
         ),
         fig3=report(
-            "results/figures/fig3_correlation_vs_rate/{gesture}.png",
+            "{study}/figures/fig3_correlation_vs_rate/{gesture}.png",
             caption="../report/fig3.rst",
             category="Correlations",
             subcategory="Figure 3: correlation vs rate",
             labels={"gesture": "{gesture}", "figure": "fig3"},
         ),
-        svg1="results/figures/fig1_targets/{gesture}.svg",
-        svg2="results/figures/fig2_zscored/{gesture}.svg",
-        svg3="results/figures/fig3_correlation_vs_rate/{gesture}.svg",
+        svg1="{study}/figures/fig1_targets/{gesture}.svg",
+        svg2="{study}/figures/fig2_zscored/{gesture}.svg",
+        svg3="{study}/figures/fig3_correlation_vs_rate/{gesture}.svg",
     log:
-        "logs/plot_gesture/{gesture}.log",
+        "{study}/logs/plot_gesture/{gesture}.log",
+    params:
+        rate=param("figures.rate"),
+        differentiation=param("differentiation"),
+        target_curvature=param("target_curvature"),
     script:
         "../scripts/plot_gesture.py"
 
 
+rule plot_segmentation:
+    input:
+        gesture=gesture_file,
+        targets=target_files,
+    output:
+        fig4=report(
+            "{study}/figures/fig4_segmentation/{gesture}.png",
+            caption="../report/fig4.rst",
+            category="Segmentation",
+            labels={"gesture": "{gesture}", "figure": "fig4"},
+        ),
+        svg4="{study}/figures/fig4_segmentation/{gesture}.svg",
+    log:
+        "{study}/logs/plot_segmentation/{gesture}.log",
+    params:
+        rate=param("figures.rate"),
+        differentiation=param("differentiation"),
+        target_curvature=param("target_curvature"),
+    script:
+        "../scripts/plot_segmentation.py"
+
+
+rule plot_synthesis:
+    input:
+        shown="{study}/synthesis/{gesture}.npz",
+    output:
+        fig5=report(
+            "{study}/figures/fig5_targets_error/{gesture}.png",
+            caption="../report/fig5.rst",
+            category="Synthesis",
+            labels={"gesture": "{gesture}", "figure": "fig5"},
+        ),
+        fig6=report(
+            "{study}/figures/fig6_wrist/{gesture}.png",
+            caption="../report/fig6.rst",
+            category="Synthesis",
+            labels={"gesture": "{gesture}", "figure": "fig6"},
+        ),
+        svg5="{study}/figures/fig5_targets_error/{gesture}.svg",
+        svg6="{study}/figures/fig6_wrist/{gesture}.svg",
+    log:
+        "{study}/logs/plot_synthesis/{gesture}.log",
+    params:
+        rate=param("figures.rate"),
+        method=param("synthesis.methods"),
+        fs=param("fs"),
+    script:
+        "../scripts/plot_synthesis.py"
+
+
 rule plot_summary:
     input:
-        correlations="results/tables/correlations.csv",
-        errors="results/tables/errors.csv",
+        correlations="{study}/tables/correlations.csv",
+        errors="{study}/tables/errors.csv",
     output:
         fig3=report(
-            "results/figures/fig3_correlation_vs_rate.png",
+            "{study}/figures/fig3_correlation_vs_rate.png",
             caption="../report/fig3_summary.rst",
             category="Correlations",
             subcategory="Summary",
         ),
         methods=report(
-            "results/figures/methods_comparison.png",
+            "{study}/figures/methods_comparison.png",
             caption="../report/methods.rst",
             category="Engine",
         ),
-        svg3="results/figures/fig3_correlation_vs_rate.svg",
-        svg_methods="results/figures/methods_comparison.svg",
+        svg3="{study}/figures/fig3_correlation_vs_rate.svg",
+        svg_methods="{study}/figures/methods_comparison.svg",
     log:
-        "logs/plot_summary.log",
+        "{study}/logs/plot_summary.log",
     script:
         "../scripts/plot_summary.py"

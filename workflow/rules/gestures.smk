@@ -2,11 +2,16 @@
 
 
 rule make_gesture:
+    input:
+        recording=recording_file,
     output:
-        gesture="results/gestures/{gesture}.npz",
+        gesture="{study}/gestures/{gesture}.npz",
     log:
-        "logs/make_gesture/{gesture}.log",
+        "{study}/logs/make_gesture/{gesture}.log",
     params:
         entry=gesture_entry,
+        fs=param("fs"),
+        filter=param("filter"),
+        max_gap_s=param("max_gap_s"),
     script:
         "../scripts/make_gesture.py"

@@ -4,11 +4,16 @@
 
 rule select_targets:
     input:
-        gesture="results/gestures/{gesture}.npz",
+        gesture=gesture_file,
     output:
-        targets=expand("results/targets/{{gesture}}/{method}.npz", method=METHOD_NAMES),
+        targets=expand(
+            "{{study}}/targets/{{gesture}}/{method}.npz", method=METHOD_NAMES
+        ),
     log:
-        "logs/select_targets/{gesture}.log",
+        "{study}/logs/select_targets/{gesture}.log",
+    params:
+        rates=param("rates"),
+        options=method_options_of,
     threads: 2
     resources:
         mem_mb=1000,

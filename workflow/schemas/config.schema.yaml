@@ -7,6 +7,15 @@ properties:
     type: string
     description: Directory holding the real recordings (relative to the working directory).
     default: resources/mocap
+  sweep:
+    type: [string, "null"]
+    description: "Name of a sweep in config/sweeps/ (or a path to a sweep file): run the study once per value under results/sweeps/<name>/; null runs the study in results/."
+    default: null
+  synthetic_noise_mm:
+    type: [number, "null"]
+    minimum: 0
+    description: "When set, every synthetic gesture is made at this one noise level (mm) instead of its own noise_mm list (the noise sweep); null keeps each entry's list."
+    default: null
   fs:
     type: number
     exclusiveMinimum: 0
@@ -213,7 +222,7 @@ properties:
       dppla_window:
         type: object
         description: Windowed DPPLA.
-        default: {w: 8.0}
+        default: {w: 16.0}
         additionalProperties: false
         properties:
           w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 16.0}

@@ -1,15 +1,13 @@
-"""Concatenate the per-gesture tables into the study tables."""
+"""Concatenate per-gesture tables into the study's tables (one per named input)."""
 
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
-import pandas as pd  # noqa: E402
-
-from dppla_bench.study import write_csv  # noqa: E402
+from dppla_bench.study import concat_csv, write_csv  # noqa: E402
 
 sm = snakemake  # noqa: F821
-for key in ("correlations", "errors", "timings"):
-    df = pd.concat([pd.read_csv(p) for p in sm.input[key]], ignore_index=True)
+for key, paths in sm.input.items():
+    df = concat_csv(paths)
     write_csv(df, sm.output[key])
     print(f"{key}: {len(df)} rows", file=sys.stderr)

@@ -9,17 +9,18 @@ import pandas as pd  # noqa: E402
 
 from dppla_bench import figures  # noqa: E402
 from dppla_bench.gestures import load_gesture  # noqa: E402
-from dppla_bench.study import figure_targets, instantaneous, load_results  # noqa: E402
 from dppla_bench.kinematics import target_kinematics  # noqa: E402
+from dppla_bench.study import figure_targets, instantaneous, load_sweeps  # noqa: E402
 
 sm = snakemake  # noqa: F821
+p = sm.params
 gid = sm.wildcards.gesture
 g = load_gesture(sm.input.gesture)
-tg, rate = figure_targets(load_results(sm.input.targets), sm.config)
+tg, rate = figure_targets(load_sweeps(sm.input.targets), p.rate)
 fig, _ = figures.fig1_targets(g.X, tg, f"{gid}: {len(tg)} targets at rate {rate:.2f}")
 figures.save(fig, sm.output.fig1[: -len(".png")])
-inst = instantaneous(g, sm.config)["estimated"]
-tk = target_kinematics(g.X, tg, g.fs, curvature=sm.config["target_curvature"])
+inst = instantaneous(g, p.differentiation)["estimated"]
+tk = target_kinematics(g.X, tg, g.fs, curvature=p.target_curvature)
 t = np.arange(g.n_samples) / g.fs
 fig, _ = figures.fig2_zscored(t, inst, tg / g.fs, tk, f"{gid}, rate {rate:.2f}")
 figures.save(fig, sm.output.fig2[: -len(".png")])

@@ -7,13 +7,13 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 import numba  # noqa: E402
 
 from dppla_bench.gestures import load_gesture  # noqa: E402
-from dppla_bench.study import method_options, run_method, save_result  # noqa: E402
+from dppla_bench.study import run_method  # noqa: E402
 
 sm = snakemake  # noqa: F821
 numba.set_num_threads(max(1, min(int(sm.threads), numba.config.NUMBA_NUM_THREADS)))
 g = load_gesture(sm.input.gesture)
-for method, path in zip(sm.config["methods"], sm.output.targets):
-    res = run_method(g, method, sm.config["rates"], method_options(method, sm.config))
-    for rate, M, err, sec in zip(res["rates"], res["n_targets"], res["errors"], res["seconds"]):
+for (method, options), path in zip(sm.params.options.items(), sm.output.targets):
+    res = run_method(g, method, sm.params.rates, options)
+    for rate, M, err, sec in zip(res.rates, res.n_targets, res.errors, res.seconds):
         print(f"{method} rate {rate:.2f}: {M} targets, error {err:.6g}, {sec:.3f} s", file=sys.stderr, flush=True)
-    save_result(res, path)
+    res.save(path)

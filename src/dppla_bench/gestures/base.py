@@ -1,13 +1,12 @@
 """The gesture container and its file format (``.npz`` with JSON metadata)."""
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..errors import InputError
+from ..utils import atomic_write
 
 
 @dataclass
@@ -26,8 +25,6 @@ class Gesture:
         Sample indices of the true stroke boundaries, where known.
     meta : dict
         Provenance: kind, seed, parameters, source file, units, ...
-    raw : array (n_samples, n_dims) or None
-        The trajectory before preprocessing, when ``X`` has been filtered.
     """
 
     X: np.ndarray
@@ -36,7 +33,6 @@ class Gesture:
     ddX: np.ndarray | None = None
     boundaries: np.ndarray | None = None
     meta: dict = field(default_factory=dict)
-    raw: np.ndarray | None = None
 
     @property
     def n_samples(self):
@@ -50,21 +46,13 @@ class Gesture:
 def save_gesture(gesture, path):
     """Write a gesture atomically to ``path`` (``.npz``)."""
     arrays = {"X": gesture.X, "fs": np.array(gesture.fs)}
-    for name in ("dX", "ddX", "boundaries", "raw"):
+    for name in ("dX", "ddX", "boundaries"):
         value = getattr(gesture, name)
         if value is not None:
             arrays[name] = value
     arrays["meta"] = np.array(json.dumps(gesture.meta, sort_keys=True))
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=directory, suffix=".tmp.npz")
-    os.close(fd)
-    try:
+    with atomic_write(path, suffix=".npz") as tmp:
         np.savez(tmp, **arrays)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 def load_gesture(path):
@@ -78,7 +66,6 @@ def load_gesture(path):
                 ddX=z["ddX"] if "ddX" in z else None,
                 boundaries=z["boundaries"] if "boundaries" in z else None,
                 meta=json.loads(str(z["meta"])),
-                raw=z["raw"] if "raw" in z else None,
             )
     except (OSError, KeyError, ValueError) as exc:
         raise InputError(f"{path}: not a gesture file ({exc})") from None

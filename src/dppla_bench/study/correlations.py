@@ -1,0 +1,131 @@
+"""Stage 3: target-based vs instantaneous kinematics, errors and timings."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..correlation import MEASURES, correlate, seed_for
+from ..gestures import Gesture
+from ..kinematics import derivatives, kinematic_measures, kinematics, target_kinematics
+from .targets import TargetSweep, differentiation_options
+
+CORRELATION_COLUMNS = [
+    "gesture", "method", "rate", "n_targets", "measure", "reference",
+    "pearson", "spearman", "ci_low", "ci_high", "n_used", "n_excluded",
+]
+
+
+def instantaneous(gesture: Gesture, differentiation: Mapping[str, Any]) -> dict[str, pd.DataFrame | None]:
+    """Instantaneous kinematics: ``{"estimated": df, "exact": df or None}``.
+
+    ``estimated`` differentiates the filtered trajectory as configured; ``exact``
+    uses the synthetic ground truth where the gesture has it.
+    """
+    est = kinematics(gesture.X, gesture.fs, **differentiation_options(differentiation))
+    exact = None
+    if gesture.dX is not None:
+        sp, acc, curv = kinematic_measures(gesture.dX, gesture.ddX)
+        exact = pd.DataFrame({"speed": sp, "acceleration": acc, "curvature": curv})
+    return {"estimated": est, "exact": exact}
+
+
+def estimated_derivatives(gesture: Gesture, differentiation: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """First and second derivatives of the gesture, estimated as configured."""
+    d = differentiation_options(differentiation)
+    return derivatives(gesture.X, gesture.fs, d.pop("method"), **d)
+
+
+def analyse_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep], *,
+                    differentiation: Mapping[str, Any], target_curvature: str, bootstrap: Mapping[str, Any],
+                    seed: int) -> pd.DataFrame:
+    """Correlation rows for every method x rate x measure x reference of a gesture.
+
+    Parameters
+    ----------
+    gid : str
+        Gesture id (it seeds the bootstrap with the method, rate and measure).
+    gesture : Gesture
+    sweeps : ``{method: TargetSweep}``
+    differentiation : the config's differentiation block.
+    target_curvature : ``"mean"`` or ``"next"`` (see :func:`target_kinematics`).
+    bootstrap : ``{"n_resamples", "block", "level"}``.
+    seed : base seed of the bootstrap.
+    """
+    inst = instantaneous(gesture, differentiation)
+    rows = []
+    for method, res in sweeps.items():
+        for k, rate in enumerate(res.rates):
+            tg = res.at(k)
+            tk = target_kinematics(gesture.X, tg, gesture.fs, curvature=target_curvature)
+            for measure, (col, log) in MEASURES.items():
+                for ref, df in inst.items():
+                    if df is None:
+                        continue
+                    c = correlate(
+                        tk[col].to_numpy(), df[col].to_numpy()[tg], log=log,
+                        n_resamples=int(bootstrap["n_resamples"]), block=int(bootstrap["block"]),
+                        level=float(bootstrap["level"]),
+                        seed=seed_for(seed, gid, method, f"{rate:.2f}", measure, ref),
+                    )
+                    rows.append({"gesture": gid, "method": method, "rate": round(float(rate), 2),
+                                 "n_targets": int(res.n_targets[k]), "measure": measure,
+                                 "reference": ref, **c})
+    return pd.DataFrame(rows, columns=CORRELATION_COLUMNS)
+
+
+def error_table(gid: str, sweeps: Mapping[str, TargetSweep]) -> pd.DataFrame:
+    """Interpolation error of every method and rate, and its ratio to exact DPPLA."""
+    rows = []
+    exact = sweeps.get("dppla")
+    for method, res in sweeps.items():
+        for k, rate in enumerate(res.rates):
+            e = float(res.errors[k])
+            ref = float(exact.errors[k]) if exact is not None else np.nan
+            rows.append({"gesture": gid, "method": method, "rate": round(float(rate), 2),
+                         "n_targets": int(res.n_targets[k]), "error": e,
+                         "error_ratio": e / ref if ref > 0 else (1.0 if e == 0 else np.inf)})
+    return pd.DataFrame(rows)
+
+
+def timing_table(gid: str, n_samples: int, sweeps: Mapping[str, TargetSweep]) -> pd.DataFrame:
+    """Selection time of every method and rate (seconds, after a warm-up)."""
+    return pd.DataFrame([
+        {"gesture": gid, "method": m, "rate": round(float(r), 2), "n_samples": n_samples, "seconds": s}
+        for m, res in sweeps.items() for r, s in zip(res.rates, res.seconds)
+    ])
+
+
+def evaluate_differentiation(gid: str, gesture: Gesture, candidates: Sequence[Mapping[str, Any]],
+                             edge_s: float = 0.1) -> pd.DataFrame:
+    """Error of each differentiation candidate against the exact derivatives.
+
+    Rows: ``gesture, noise_mm, method, params, speed_rel_rmse,
+    acceleration_rel_rmse, curvature_log_mdae, speed_log_r, curvature_log_r``
+    (samples within ``edge_s`` of either end left out).
+    """
+    sp0, acc0, k0 = kinematic_measures(gesture.dX, gesture.ddX)
+    e = int(round(edge_s * gesture.fs))
+    sl = slice(e, gesture.n_samples - e)
+    rows = []
+    for cand in candidates:
+        params = dict(cand.get("params") or {})
+        df = kinematics(gesture.X, gesture.fs, method=cand["method"], **params)
+        sp, acc, k = (df[c].to_numpy()[sl] for c in ("speed", "acceleration", "curvature"))
+        t_sp, t_acc, t_k = sp0[sl], acc0[sl], k0[sl]
+        ok = np.isfinite(k) & np.isfinite(t_k) & (k > 0) & (t_k > 0)
+        lv = (sp > 0) & (t_sp > 0)
+        rows.append({
+            "gesture": gid, "noise_mm": float(gesture.meta.get("noise_mm", np.nan)),
+            "method": cand["method"], "params": json.dumps(params, sort_keys=True),
+            "speed_rel_rmse": float(np.sqrt(np.mean((sp - t_sp) ** 2)) / np.sqrt(np.mean(t_sp**2))),
+            "acceleration_rel_rmse": float(np.sqrt(np.mean((acc - t_acc) ** 2)) / np.sqrt(np.mean(t_acc**2))),
+            "curvature_log_mdae": float(np.median(np.abs(np.log(k[ok]) - np.log(t_k[ok])))),
+            "speed_log_r": float(np.corrcoef(np.log(sp[lv]), np.log(t_sp[lv]))[0, 1]),
+            "curvature_log_r": float(np.corrcoef(np.log(k[ok]), np.log(t_k[ok]))[0, 1]),
+        })
+    return pd.DataFrame(rows)

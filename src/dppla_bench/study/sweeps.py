@@ -1,0 +1,206 @@
+"""Parameter sweeps as first-class runs of the study.
+
+A sweep file (``config/sweeps/<name>.yaml``) names one or two config keys and their
+values::
+
+    description: Low-pass cut-off of the preprocessing.
+    parameters:
+      filter.cutoff_hz: [6.0, 8.0, 10.0, 12.0, 14.0]
+
+or, where a value is a whole block, named presets::
+
+    parameters:
+      differentiation:
+        savgol-0.2s: {method: savgol, params: {window_s: 0.2, polyorder: 3}}
+        spline: {method: spline, params: {}}
+
+Each combination of values is one run of the study under
+``results/sweeps/<name>/<key>~<value>[/<key2>~<value2>]`` (Snakemake's
+``Paramspace`` naming; presets use their name). Work that does not depend on the
+swept keys is done once and shared (see :func:`owner`).
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import os
+import re
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+import jsonschema
+import numpy as np
+import pandas as pd
+import yaml
+
+from ..errors import InputError
+from . import config as cfgs
+
+NAME = re.compile(r"^[A-Za-z0-9_-]+$")
+LABEL = re.compile(r"^[A-Za-z0-9_.+-]+$")
+#: keys a sweep cannot change: they fix the workflow's outputs, not a value
+FIXED = {"methods": "sweep one method's option instead, e.g. methods.dppla_window.w", "sweep": "",
+         "synthetic": "", "recordings": ""}
+
+
+def label(value: Any) -> str:
+    """Path text of a swept value, as ``Paramspace`` writes it (``str``)."""
+    return str(value)
+
+
+def load_sweep(path: str | os.PathLike, schema: Mapping[str, Any], base: Mapping[str, Any]) -> list[dict[str, Any]]:
+    """Read and check a sweep file; return its runs.
+
+    Parameters
+    ----------
+    path : path of the sweep file.
+    schema : the config's JSON Schema (a dict).
+    base : the validated config the sweep starts from.
+
+    Returns
+    -------
+    list of dict
+        One per combination, in file order: ``{"path": "<key>~<v>/...",
+        "values": {key: value}, "labels": {key: label}, "config": dict}``.
+
+    Raises
+    ------
+    InputError
+        Naming the file and what is wrong: an unknown key (with the closest valid
+        one), a fixed key, an empty or malformed list, a value the schema rejects.
+    """
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        folder = os.path.dirname(path) or "."
+        known = sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".yaml")) if os.path.isdir(folder) else []
+        raise InputError(f"sweep file {path} not found; shipped sweeps: {', '.join(known) or 'none'}")
+    with open(path) as fh:
+        spec = yaml.safe_load(fh) or {}
+    where = f"sweep {path}"
+    if not isinstance(spec, dict) or set(spec) - {"description", "parameters"}:
+        raise InputError(f"{where}: expected the keys 'description' and 'parameters'")
+    params = spec.get("parameters")
+    if not isinstance(params, dict) or not 1 <= len(params) <= 2:
+        raise InputError(f"{where}: 'parameters' must map one or two config keys to their values")
+    axes = []
+    for key, values in params.items():
+        if key in FIXED:
+            raise InputError(f"{where}: {key!r} cannot be swept {FIXED.get(key, '')}".rstrip())
+        sub = cfgs.subschema(schema, str(key))
+        axes.append([(key, *choice) for choice in _choices(where, key, values, sub)])
+    runs = []
+    for combo in itertools.product(*axes):
+        conf = dict(base)
+        for key, lab, value in combo:
+            conf = cfgs.with_value(conf, key, value)
+        try:
+            jsonschema.validate(conf, schema)
+        except jsonschema.ValidationError as exc:
+            bad = ", ".join(f"{k}={lab}" for k, lab, _ in combo)
+            raise InputError(f"{where}: {bad} is not a valid config: {exc.message}") from None
+        runs.append({
+            "path": "/".join(f"{k}~{lab}" for k, lab, _ in combo),
+            "values": {k: v for k, _, v in combo},
+            "labels": {k: lab for k, lab, _ in combo},
+            "config": conf,
+        })
+    return runs
+
+
+def _choices(where: str, key: str, values: Any, sub: Mapping[str, Any]) -> list[tuple[str, Any]]:
+    if isinstance(values, dict):  # presets: name -> value
+        pairs = [(str(k), v) for k, v in values.items()]
+    elif isinstance(values, list):
+        pairs = [(label(cfgs.coerce(v, sub)), cfgs.coerce(v, sub)) for v in values]
+    else:
+        raise InputError(f"{where}: {key!r} needs a list of values (or a mapping of named presets)")
+    if not pairs:
+        raise InputError(f"{where}: {key!r} has no values")
+    for lab, value in pairs:
+        if not LABEL.match(lab):
+            raise InputError(f"{where}: {key!r}: {lab!r} cannot name a folder; give it a preset name")
+        try:
+            jsonschema.validate(value, sub)
+        except jsonschema.ValidationError as exc:
+            raise InputError(f"{where}: {key}={lab} is rejected by the schema: {exc.message}") from None
+    labels = [lab for lab, _ in pairs]
+    if len(set(labels)) != len(labels):
+        raise InputError(f"{where}: {key!r} lists a value twice")
+    return pairs
+
+
+def owner(runs: Mapping[str, Mapping[str, Any]], run: str, signature: Callable[[Mapping[str, Any]], Any]) -> str:
+    """The first run whose ``signature`` equals that of ``run``.
+
+    ``signature(config)`` returns everything a stage's job uses (its params and
+    the inputs' own signatures). A job is run once, by that first run, and read
+    by every run that agrees with it: a sweep over a correlation-only key shares
+    the gestures and targets of its first value.
+    """
+    def text(conf):
+        return json.dumps(signature(conf), sort_keys=True, default=str)
+
+    mine = text(runs[run])
+    return next(r for r, conf in runs.items() if text(conf) == mine)
+
+
+def summary(tables: Mapping[str, pd.DataFrame], values: Mapping[str, Mapping[str, Any]]) -> pd.DataFrame:
+    """One table of every run's correlations, the swept keys as first columns.
+
+    Parameters
+    ----------
+    tables : ``{run path: correlations table}``.
+    values : ``{run path: {key: label}}``.
+    """
+    parts = []
+    for run, df in tables.items():
+        df = df.copy()
+        for i, (key, lab) in enumerate(values[run].items()):
+            df.insert(i, key, lab)
+        parts.append(df)
+    return pd.concat(parts, ignore_index=True)
+
+
+def sweep_figure(table: pd.DataFrame, key: str, *, rates: Sequence[float], method: str = "dppla",
+                 reference: str = "estimated"):
+    """Each measure's correlation against the swept value, with its bootstrap band.
+
+    Parameters
+    ----------
+    table : the sweep's :func:`summary` with a ``family`` column.
+    key : the swept key on the x-axis (a second swept key, if any, splits lines).
+    rates : compression rates shown (one line style each).
+
+    Returns
+    -------
+    (fig, axes)
+    """
+    from ..figures import _plt
+
+    plt, sns = _plt()
+    d = table[(table["method"] == method) & (table["reference"] == reference)]
+    d = d[np.isin(d["rate"].round(2), np.round(rates, 2))]
+    measures = ["velocity", "acceleration", "curvature"]
+    fig, axes = plt.subplots(1, 3, figsize=(10, 3.4), sharey=False)
+    numeric = pd.api.types.is_numeric_dtype(d[key])
+    values = sorted(d[key].unique()) if numeric else list(dict.fromkeys(d[key]))
+    x_of = (lambda v: v) if numeric else (lambda v: values.index(v))
+    colours = dict(zip(dict.fromkeys(d["family"]), sns.color_palette("tab10", d["family"].nunique())))
+    styles = dict(zip(sorted(set(np.round(rates, 2))), ["-", "--", ":", "-."]))
+    for ax, measure in zip(axes, measures):
+        m = d[d["measure"] == measure]
+        for (fam, rate), g in m.groupby(["family", m["rate"].round(2)], sort=False):
+            g = g.groupby(key, sort=False)[["pearson", "ci_low", "ci_high"]].mean().reset_index()
+            g = g.assign(x=g[key].map(x_of)).sort_values("x")
+            ax.plot(g["x"], g["pearson"], styles[rate], color=colours[fam], marker="o", ms=3,
+                    label=f"{fam}, rate {rate:.2f}")
+            ax.fill_between(g["x"], g["ci_low"], g["ci_high"], color=colours[fam], alpha=0.15, lw=0)
+        ax.set_title(measure)
+        ax.set_xlabel(key)
+        if not numeric:
+            ax.set_xticks(range(len(values)), values, rotation=30, ha="right")
+    axes[0].set_ylabel(f"r, {method} targets vs instantaneous")
+    axes[-1].legend(fontsize=6, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    fig.tight_layout()
+    return fig, axes

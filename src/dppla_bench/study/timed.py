@@ -1,0 +1,40 @@
+"""Time a whole command and record it: ``python -m dppla_bench.study.timed OUT.csv NAME -- CMD ...``.
+
+Used by ``make sweep`` and ``make reproduce``: the wall time of a workflow run
+cannot be measured inside it. One row is appended to ``OUT.csv`` per run
+(``name, command, cores, seconds, returncode``); the command's exit status is
+passed on.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import subprocess
+import sys
+import time
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command after ``--``, append its wall time to the CSV, return its status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if "--" not in argv or argv.index("--") != 2 or len(argv) < 4:
+        print("usage: python -m dppla_bench.study.timed OUT.csv NAME -- COMMAND ...", file=sys.stderr)
+        return 2
+    out, name, cmd = argv[0], argv[1], argv[3:]
+    t0 = time.perf_counter()
+    rc = subprocess.call(cmd)
+    seconds = time.perf_counter() - t0
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    new = not os.path.exists(out)
+    with open(out, "a", newline="") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        if new:
+            w.writerow(["name", "command", "cores", "seconds", "returncode"])
+        w.writerow([name, " ".join(cmd[1:]), os.cpu_count(), f"{seconds:.1f}", rc])
+    print(f"{name}: {seconds:.1f} s (exit {rc}) -> {out}", file=sys.stderr)
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,85 @@
+"""Two helpers every stage uses: atomic file writes and timing after a warm-up."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+
+@contextmanager
+def atomic_write(path: str | os.PathLike, suffix: str = "") -> Iterator[str]:
+    """Yield a temporary path beside ``path``; on success it replaces ``path``.
+
+    A reader never sees a half-written file, and a crash leaves the previous
+    file (or none) in place: the temporary file is removed on any error.
+
+    Parameters
+    ----------
+    path : str or path-like
+        Final destination; its directory is created if needed.
+    suffix : str
+        Ending of the temporary name (e.g. ``".npz"``, so that numpy does not
+        append its own).
+
+    Yields
+    ------
+    str
+        The temporary path to write.
+    """
+    path = os.fspath(path)
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp-", suffix=suffix)
+    os.close(fd)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def write_text(path: str | os.PathLike, text: str) -> None:
+    """Write a text file atomically (see :func:`atomic_write`)."""
+    with atomic_write(path) as tmp, open(tmp, "w") as fh:
+        fh.write(text)
+
+
+def time_call(fn: Callable[..., Any], *args: Any, repeats: int = 1, warm_up: Callable[[], Any] | None = None,
+              **kwargs: Any) -> tuple[Any, float]:
+    """Call ``fn(*args, **kwargs)`` and time it (JIT compile excluded by a warm-up).
+
+    Parameters
+    ----------
+    fn : callable
+    *args, **kwargs
+        Its arguments.
+    repeats : int
+        Timed calls; the median time is returned.
+    warm_up : callable, optional
+        Called once before timing (e.g. the same function on a tiny input, so
+        that numba's compile or cache load is not timed).
+
+    Returns
+    -------
+    result : object
+        What the last call returned.
+    seconds : float
+        Median wall time of the timed calls.
+    """
+    if warm_up is not None:
+        warm_up()
+    times = []
+    result = None
+    for _ in range(max(1, int(repeats))):
+        t0 = time.perf_counter()
+        result = fn(*args, **kwargs)
+        times.append(time.perf_counter() - t0)
+    times.sort()
+    mid = len(times) // 2
+    seconds = times[mid] if len(times) % 2 else 0.5 * (times[mid - 1] + times[mid])
+    return result, float(seconds)

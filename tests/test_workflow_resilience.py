@@ -1,0 +1,48 @@
+"""The workflow when things go wrong: a killed run, a failing recording."""
+
+import os
+import signal
+import subprocess
+import time
+
+import pytest
+
+from conftest import DATA_DIR
+from workflow_support import SNAKEMAKE, STUDY_TABLES, copy_workflow, run_snakemake
+
+pytestmark = pytest.mark.slow
+
+
+def test_killed_run_resumes_to_the_same_tables(tiny_run, tmp_path):
+    ref = tiny_run
+    work = copy_workflow(tmp_path / "killed")
+    cmd = [SNAKEMAKE, "--cores", "all", "--configfile", "config/test.yaml", "--config", f"data_dir={DATA_DIR}"]
+    proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    log = work / "results" / "logs" / "select_targets" / "reach-0.5mm.log"
+    deadline = time.time() + 300
+    while time.time() < deadline and not (log.exists() and "dppla rate" in log.read_text()):
+        time.sleep(0.05)
+    assert proc.poll() is None, "the run ended before it could be killed"
+    os.killpg(proc.pid, signal.SIGKILL)  # mid-job: targets of some methods written, not all
+    proc.wait()
+    assert not (work / "results" / "tables" / "correlations.csv").exists()
+    run_snakemake(work, "--unlock")
+    run_snakemake(work)  # the default profile has rerun-incomplete
+    for name in STUDY_TABLES:
+        assert (work / "results" / "tables" / name).read_bytes() == (ref / "results" / "tables" / name).read_bytes()
+    assert not list((work / "results").rglob("*.tmp*"))
+
+
+def test_a_failing_recording_fails_its_jobs_only(tmp_path):
+    work = copy_workflow(tmp_path)
+    cfg = work / "config" / "test.yaml"
+    cfg.write_text(cfg.read_text().replace("endpoint: centusrs", "endpoint: centusr"))
+    proc = run_snakemake(work, "--keep-going", check=False)
+    assert proc.returncode != 0
+    log = (work / "results" / "logs" / "make_gesture" / "shoulder_abduction.log").read_text()
+    assert "no marker or joint named 'centusr'" in log and "centusrs" in log
+    per = work / "results" / "tables" / "gestures" / "reach-0.5mm"
+    for name in ("correlations.csv", "segmentation.csv", "synthesis.csv"):
+        assert (per / name).exists()
+    assert not (work / "results" / "gestures" / "shoulder_abduction.npz").exists()
