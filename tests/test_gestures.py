@@ -72,7 +72,7 @@ def test_pose6d_and_joints_dimensions():
     j = make_gesture("joints", n_samples=1000, seed=0)
     assert j.X.shape == (1000, 9)
     # segment lengths of the arm are kept by the joint-space gesture
-    from dppla_bench.arm import Arm
+    from dppla_bench.synthesis import Arm
 
     arm = Arm()
     E, W, H = j.X[:, :3], j.X[:, 3:6], j.X[:, 6:]

@@ -1,6 +1,5 @@
 """Sweep files, their runs and the config helpers (no Snakemake run)."""
 
-from pathlib import Path
 
 import pandas as pd
 import pytest

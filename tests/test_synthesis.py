@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import dppla_bench as db
-from dppla_bench.arm import Arm
+from dppla_bench.synthesis import Arm
 from dppla_bench.gestures import make_gesture
 from dppla_bench.preprocess import lowpass
 from dppla_bench.synthesis import IKSolver, fit_scale, interpolate, synthesise

@@ -10,7 +10,7 @@ from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
 from .._validation import check_positive
-from ..arm import Arm
+from ..synthesis.arm import Arm
 from ..errors import InputError
 from .base import Gesture
 

@@ -1,70 +1,23 @@
-"""Arm forward kinematics and damped-least-squares IK (private numba kernels).
+"""Damped-least-squares IK of the arm chain (private numba kernels).
 
-Joint angles ``q``: shoulder flexion (about -y), abduction (about x), rotation
-(about z), elbow flexion (about -y), forearm rotation (z), wrist flexion (-y) and
-deviation (x). The shoulder is the origin; at zero the arm hangs along -z.
+The end-effector is the wrist position (3), plus for a 6-D pose the hand's
+orientation as a rotation vector times ``length_scale`` (DESIGN.md 1).
 """
 
 import numpy as np
 from numba import njit
 
-
-@njit(cache=True)
-def _rx(a):
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-
-
-@njit(cache=True)
-def _ry(a):
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-
-
-@njit(cache=True)
-def _rz(a):
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
-@njit(cache=True)
-def rotvec(R):
-    """Rotation vector of a rotation matrix."""
-    tr = R[0, 0] + R[1, 1] + R[2, 2]
-    c = min(1.0, max(-1.0, 0.5 * (tr - 1.0)))
-    ang = np.arccos(c)
-    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    s = np.sin(ang)
-    if s < 1e-9:
-        if c > 0:
-            return 0.5 * v
-        # near pi: axis from the diagonal
-        ax = np.sqrt(np.maximum(0.0, (np.array([R[0, 0], R[1, 1], R[2, 2]]) + 1.0) / 2.0))
-        k = np.argmax(ax)
-        if k == 0:
-            ax[1] = np.copysign(ax[1], R[0, 1])
-            ax[2] = np.copysign(ax[2], R[0, 2])
-        elif k == 1:
-            ax[0] = np.copysign(ax[0], R[0, 1])
-            ax[2] = np.copysign(ax[2], R[1, 2])
-        else:
-            ax[0] = np.copysign(ax[0], R[0, 2])
-            ax[1] = np.copysign(ax[1], R[1, 2])
-        return ang * ax
-    return ang / (2.0 * s) * v
+from .arm import chain
+from .rotations import exp_map, rotvec
 
 
 @njit(cache=True)
 def fk(q, lengths, n_out, length_scale):
-    """End-effector of the chain: wrist position (3), plus for ``n_out = 6`` the hand
-    orientation as a rotation vector times ``length_scale``."""
-    Rs = _ry(-q[0]) @ _rx(q[1]) @ _rz(q[2])
-    Re = Rs @ _ry(-q[3])
+    """End-effector of the chain for one posture (see the module docstring)."""
+    P, Rw = chain(q, lengths)
     out = np.empty(n_out)
-    for k in range(3):
-        out[k] = -lengths[0] * Rs[k, 2] - lengths[1] * Re[k, 2]
+    out[:3] = P[1]
     if n_out == 6:
-        Rw = Re @ _rz(q[4]) @ _ry(-q[5]) @ _rx(q[6])
         r = rotvec(Rw)
         for k in range(3):
             out[3 + k] = length_scale * r[k]
@@ -76,22 +29,12 @@ def _error(target, f, n_out, length_scale):
     e = target - f
     if n_out == 6:
         # orientation error as the rotation vector of R_target R_current^T
-        Rt = _exp(target[3:] / length_scale)
-        Rc = _exp(f[3:] / length_scale)
+        Rt = exp_map(target[3:] / length_scale)
+        Rc = exp_map(f[3:] / length_scale)
         r = rotvec(Rt @ Rc.T)
         for k in range(3):
             e[3 + k] = length_scale * r[k]
     return e
-
-
-@njit(cache=True)
-def _exp(r):
-    ang = np.sqrt(r[0] ** 2 + r[1] ** 2 + r[2] ** 2)
-    K = np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
-    if ang < 1e-12:
-        return np.eye(3) + K
-    K = K / ang
-    return np.eye(3) + np.sin(ang) * K + (1.0 - np.cos(ang)) * (K @ K)
 
 
 @njit(cache=True)

@@ -1,12 +1,16 @@
-"""Data-driven synthesis: inverse kinematics of an arm chain from the trajectory
+"""Data-driven synthesis: inverse kinematics of the arm chain from the trajectory
 or from the targets alone (the paper's section 5.2)."""
 
-import numpy as np
+from __future__ import annotations
 
-from ._kernels.ik import forward_sequence, solve_sequence
-from ._validation import check_targets, check_trajectory
+import numpy as np
+import numpy.typing as npt
+
+from .._validation import check_targets, check_trajectory
+from ..errors import InputError
+from ._ik import forward_sequence, solve_sequence
 from .arm import Arm
-from .errors import InputError
+from .rotations import rotation_between
 
 #: joints used for a 3-D end-point (shoulder 3 + elbow 1) and for a 6-D pose (+ forearm, wrist 2)
 N_JOINTS = {3: 4, 6: 7}
@@ -42,8 +46,8 @@ class IKSolver:
         m/rad of the orientation part of a 6-D pose (DESIGN.md 1).
     """
 
-    def __init__(self, arm=None, *, damping=0.02, max_iter=30, tol=1e-5, unreachable_tol=0.01,
-                 length_scale=0.1):
+    def __init__(self, arm: Arm | None = None, *, damping: float = 0.02, max_iter: int = 30, tol: float = 1e-5,
+                 unreachable_tol: float = 0.01, length_scale: float = 0.1):
         self.arm = arm if arm is not None else Arm()
         self.damping = float(damping)
         self.max_iter = int(max_iter)
@@ -51,10 +55,7 @@ class IKSolver:
         self.unreachable_tol = float(unreachable_tol)
         self.length_scale = float(length_scale)
 
-    def _lengths(self):
-        return np.array([self.arm.upper_arm, self.arm.forearm])
-
-    def solve(self, P, q0=None):
+    def solve(self, P: npt.ArrayLike, q0: npt.ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Joint angles for each row of ``P`` (n, 3 or 6).
 
         Returns ``(Q, iterations, errors)``.
@@ -67,43 +68,33 @@ class IKSolver:
         q0 = START[:nj].copy() if q0 is None else np.asarray(q0, float)
         # restarts only for positions: a 6-D pose is often unreachable in orientation
         restarts = np.ascontiguousarray(RESTARTS[:, :nj] if d == 3 else RESTARTS[:0, :nj])
-        Q, it, err = solve_sequence(P, q0, self._lengths(), self.arm.lower[:nj].copy(),
+        Q, it, err = solve_sequence(P, q0, self.arm.lengths, self.arm.lower[:nj].copy(),
                                     self.arm.upper[:nj].copy(), self.damping, self.max_iter, self.tol,
                                     self.length_scale, restarts, self.unreachable_tol / 10)
         return Q, it, err
 
-    def forward(self, Q):
+    def forward(self, Q: npt.ArrayLike) -> np.ndarray:
         """End-effector of each row of joint angles (n, 3 or 6)."""
         Q = np.ascontiguousarray(Q, float)
         n_out = {4: 3, 7: 6}[Q.shape[1]]
-        return forward_sequence(Q, self._lengths(), n_out, self.length_scale)
+        return forward_sequence(Q, self.arm.lengths, n_out, self.length_scale)
 
 
-def fit_scale(P, arm, margin=0.95):
+def fit_scale(P: npt.ArrayLike, arm: Arm, margin: float = 0.95) -> float:
     """Scale factor that brings every position within ``margin`` of the arm's reach."""
     r = np.linalg.norm(np.asarray(P)[:, :3], axis=1).max()
     return float(min(1.0, margin * arm.reach / r)) if r > 0 else 1.0
 
 
-def align_rotation(P, solver):
+def align_rotation(P: npt.ArrayLike, solver: IKSolver) -> tuple[np.ndarray, float]:
     """Rotation taking the mean direction of ``P`` (from the shoulder) onto the
     direction of the arm's start posture: puts a recording given in laboratory axes
     into the arm's frame (x forward, z up). Returns the matrix and its angle (deg)."""
     u = np.asarray(P, float)[:, :3].mean(axis=0)
-    v = solver.forward(START[None, :4])[0]
-    u = u / np.linalg.norm(u)
-    v = v / np.linalg.norm(v)
-    axis = np.cross(u, v)
-    s, c = np.linalg.norm(axis), float(u @ v)
-    if s < 1e-12:
-        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    else:
-        K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]) / s
-        R = np.eye(3) + s * K + (1 - c) * (K @ K)
-    return R, float(np.degrees(np.arctan2(s, c)))
+    return rotation_between(u, solver.forward(START[None, :4])[0])
 
 
-def interpolate(values, targets, n, kind="linear"):
+def interpolate(values: npt.ArrayLike, targets: npt.ArrayLike, n: int, kind: str = "linear") -> np.ndarray:
     """Values at the targets interpolated to every sample: linearly, or by a
     minimum-jerk profile on each segment (``kind="minjerk"``)."""
     targets = np.asarray(targets)
@@ -119,7 +110,8 @@ def interpolate(values, targets, n, kind="linear"):
     return V[seg] + s[:, None] * (V[seg + 1] - V[seg])
 
 
-def synthesise(X, targets, solver, *, full=None, interpolation="linear", space="joint"):
+def synthesise(X: npt.ArrayLike, targets: npt.ArrayLike, solver: IKSolver, *, full: tuple | None = None,
+               interpolation: str = "linear", space: str = "joint") -> dict:
     """IK driven by the full trajectory and by the targets only.
 
     Parameters

@@ -1,0 +1,101 @@
+"""Rotation matrices, one definition for the whole package (numba, usable from
+kernels and from Python): axis rotations, the exponential map (Rodrigues'
+formula) and its inverse."""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+from numba import njit
+
+
+@njit(cache=True)
+def axis_rotation(axis: int, angle: float) -> np.ndarray:
+    """Right-handed rotation by ``angle`` (rad) about axis ``0, 1, 2`` (x, y, z)."""
+    c, s = np.cos(angle), np.sin(angle)
+    R = np.eye(3)
+    j, k = (axis + 1) % 3, (axis + 2) % 3
+    R[j, j] = c
+    R[k, k] = c
+    R[j, k] = -s
+    R[k, j] = s
+    return R
+
+
+@njit(cache=True)
+def axis_rotations(axis: int, angles: np.ndarray) -> np.ndarray:
+    """:func:`axis_rotation` for each angle: array (F, 3, 3)."""
+    out = np.empty((angles.shape[0], 3, 3))
+    for f in range(angles.shape[0]):
+        out[f] = axis_rotation(axis, angles[f])
+    return out
+
+
+@njit(cache=True)
+def _skew(r: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+
+
+@njit(cache=True)
+def rodrigues(axis: np.ndarray, s: float, c: float) -> np.ndarray:
+    """Rotation about the unit vector ``axis`` by the angle whose sine and cosine
+    are ``s`` and ``c``: ``I + s K + (1 - c) K^2`` (Rodrigues' formula)."""
+    K = _skew(axis)
+    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
+
+
+@njit(cache=True)
+def exp_map(r: np.ndarray) -> np.ndarray:
+    """Rotation matrix of a rotation vector ``r`` (axis times angle)."""
+    ang = np.sqrt(r[0] ** 2 + r[1] ** 2 + r[2] ** 2)
+    if ang < 1e-12:
+        return np.eye(3) + _skew(r)
+    return rodrigues(r / ang, np.sin(ang), np.cos(ang))
+
+
+@njit(cache=True)
+def rotvec(R: np.ndarray) -> np.ndarray:
+    """Rotation vector of a rotation matrix (the inverse of :func:`exp_map`)."""
+    tr = R[0, 0] + R[1, 1] + R[2, 2]
+    c = min(1.0, max(-1.0, 0.5 * (tr - 1.0)))
+    ang = np.arccos(c)
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    s = np.sin(ang)
+    if s < 1e-9:
+        if c > 0:
+            return 0.5 * v
+        # near pi: axis from the diagonal
+        ax = np.sqrt(np.maximum(0.0, (np.array([R[0, 0], R[1, 1], R[2, 2]]) + 1.0) / 2.0))
+        k = np.argmax(ax)
+        if k == 0:
+            ax[1] = np.copysign(ax[1], R[0, 1])
+            ax[2] = np.copysign(ax[2], R[0, 2])
+        elif k == 1:
+            ax[0] = np.copysign(ax[0], R[0, 1])
+            ax[2] = np.copysign(ax[2], R[1, 2])
+        else:
+            ax[0] = np.copysign(ax[0], R[0, 2])
+            ax[1] = np.copysign(ax[1], R[1, 2])
+        return ang * ax
+    return ang / (2.0 * s) * v
+
+
+def rotation_between(u: npt.ArrayLike, v: npt.ArrayLike) -> tuple[np.ndarray, float]:
+    """The smallest rotation taking direction ``u`` onto direction ``v``.
+
+    Returns the matrix and its angle in degrees (for opposite directions, a
+    half turn about an axis perpendicular to both).
+    """
+    u = np.asarray(u, float) / np.linalg.norm(u)
+    v = np.asarray(v, float) / np.linalg.norm(v)
+    axis = np.cross(u, v)
+    s, c = float(np.linalg.norm(axis)), float(u @ v)
+    if s < 1e-12 and c > 0:
+        R = np.eye(3)
+    elif s < 1e-12:
+        other = np.eye(3)[int(np.argmin(np.abs(u)))]
+        perp = np.cross(u, other)
+        R = rodrigues(perp / np.linalg.norm(perp), 0.0, -1.0)
+    else:
+        R = rodrigues(axis / s, s, c)
+    return R, float(np.degrees(np.arctan2(s, c)))
