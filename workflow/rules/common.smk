@@ -11,7 +11,9 @@ from dppla_bench.study import gesture_entries, method_options
 from dppla_bench.study import config as cfgs
 from dppla_bench.study.sweeps import load_sweep, owner
 
-with open(os.path.join(workflow.basedir, "workflow", "schemas", "config.schema.yaml")) as fh:
+with open(
+    os.path.join(workflow.basedir, "workflow", "schemas", "config.schema.yaml")
+) as fh:
     SCHEMA = yaml.safe_load(fh)
 config.update(cfgs.coerce(dict(config), SCHEMA))
 validate(config, schema="../schemas/config.schema.yaml")
@@ -74,7 +76,10 @@ def options_of(conf):
     """Every method's options, with the study's fs/differentiation where used."""
     return {
         m: method_options(
-            m, conf["methods"][m], fs=conf["fs"], differentiation=conf["differentiation"]
+            m,
+            conf["methods"][m],
+            fs=conf["fs"],
+            differentiation=conf["differentiation"],
         )
         for m in METHOD_NAMES
     }
@@ -171,13 +176,20 @@ def run_outputs(study, figures=True):
     ]
     synthetic = [g for g, e in gs.items() if e["type"] == "synthetic"]
     if synthetic and conf["differentiation_candidates"]:
-        out += [f"{study}/tables/differentiation.csv", f"{study}/figures/differentiation.png"]
+        out += [
+            f"{study}/tables/differentiation.csv",
+            f"{study}/figures/differentiation.png",
+        ]
     if figures:
         for fig in ("fig1_targets", "fig2_zscored", "fig3_correlation_vs_rate"):
             out += [f"{study}/figures/{fig}/{g}.png" for g in gs]
         out += [f"{study}/figures/fig4_segmentation/{g}.png" for g in gs]
         for fig in ("fig5_targets_error", "fig6_wrist"):
-            out += [f"{study}/figures/{fig}/{g}.png" for g, e in gs.items() if arm_follows(e)]
+            out += [
+                f"{study}/figures/{fig}/{g}.png"
+                for g, e in gs.items()
+                if arm_follows(e)
+            ]
     return out
 
 

@@ -11,12 +11,12 @@ rule select_targets:
         ),
     log:
         "{study}/logs/select_targets/{gesture}.log",
-    params:
-        rates=param("rates"),
-        options=method_options_of,
     threads: 2
     resources:
         mem_mb=1000,
         runtime=60,
+    params:
+        rates=param("rates"),
+        options=method_options_of,
     script:
         "../scripts/select_targets.py"
