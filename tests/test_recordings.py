@@ -58,7 +58,7 @@ def test_body_frame_from_bvh_joint(data_dir):
     m = read_markers(path, units="m")
     R = m.rotations["chest"]
     # the shoulder is rigidly attached to the chest (rCollar channels are all 0):
-    # constant in chest axes, at x = -0.09 (SOURCES.md)
+    # constant in chest axes, at x = -0.09 (resources/mocap/README.md: the salsa notes)
     s = np.einsum("fji,fj->fi", R, m.positions["rShldr"] - m.positions["chest"])
     assert np.allclose(s, s[0], atol=1e-9) and abs(s[0, 0] + 0.09) < 0.005
     g = load_recording(path, endpoint="rHand", origin="rShldr", units="m", axes="chest",

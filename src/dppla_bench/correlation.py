@@ -7,7 +7,7 @@ from scipy.stats import rankdata
 
 from .errors import InputError
 
-#: measures and whether they are correlated on logs (DESIGN.md 3)
+#: measures and whether they are correlated on logs (docs/design.md 3)
 MEASURES = {"velocity": ("speed", True), "acceleration": ("acceleration", False), "curvature": ("curvature", True)}
 
 

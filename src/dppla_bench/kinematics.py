@@ -1,4 +1,4 @@
-"""Instantaneous and target-based kinematics (DESIGN.md section 3).
+"""Instantaneous and target-based kinematics (docs/design.md section 3).
 
 Instantaneous speed, tangential acceleration and curvature come from numerical
 derivatives computed by pysindy; the curvature
@@ -6,7 +6,10 @@ derivatives computed by pysindy; the curvature
 Target-based measures use the targets only.
 """
 
+from __future__ import annotations
+
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 
 from ._validation import check_positive, check_targets, check_trajectory
@@ -50,7 +53,8 @@ def _differentiator(method, fs, order, params):
     return ps.SINDyDerivative(kind="kalman", alpha=float(p["alpha"]))
 
 
-def derivatives(X, fs, method=DEFAULT_DIFFERENTIATION, **params):
+def derivatives(X: npt.ArrayLike, fs: float, method: str = DEFAULT_DIFFERENTIATION,
+                **params: float) -> tuple[np.ndarray, np.ndarray]:
     """First and second time derivatives of ``X`` (each ``(n, d)``).
 
     Parameters
@@ -59,7 +63,13 @@ def derivatives(X, fs, method=DEFAULT_DIFFERENTIATION, **params):
     fs : float
         Sampling rate in Hz.
     method : str
-        One of :data:`DIFFERENTIATORS`; options of that method as keywords.
+        One of :data:`DIFFERENTIATORS`.
+    **params
+        Options of that method (see :data:`DIFFERENTIATORS` for their defaults).
+
+    Returns
+    -------
+    dX, ddX : arrays (n_samples, n_dims)
     """
     X = check_trajectory(X, min_samples=8)
     fs = check_positive(fs, "fs")
@@ -71,10 +81,17 @@ def derivatives(X, fs, method=DEFAULT_DIFFERENTIATION, **params):
     return dX, ddX
 
 
-def kinematic_measures(dX, ddX):
+def kinematic_measures(dX: np.ndarray, ddX: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Speed, tangential acceleration and curvature from the two derivatives.
 
-    Curvature is NaN where the speed is 0 (it is undefined at rest).
+    Parameters
+    ----------
+    dX, ddX : arrays (n_samples, n_dims)
+
+    Returns
+    -------
+    speed, acceleration, curvature : arrays (n_samples,)
+        Curvature is NaN where the speed is 0 (it is undefined at rest).
     """
     speed = np.linalg.norm(dX, axis=1)
     dot = np.einsum("ij,ij->i", dX, ddX)
@@ -86,8 +103,17 @@ def kinematic_measures(dX, ddX):
     return speed, acc, curv
 
 
-def kinematics(X, fs, *, method=DEFAULT_DIFFERENTIATION, **params):
+def kinematics(X: npt.ArrayLike, fs: float, *, method: str = DEFAULT_DIFFERENTIATION,
+               **params: float) -> pd.DataFrame:
     """Instantaneous kinematics, one row per sample.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    fs : float
+        Sampling rate in Hz.
+    method, **params
+        The differentiation (see :func:`derivatives`).
 
     Returns
     -------
@@ -100,11 +126,11 @@ def kinematics(X, fs, *, method=DEFAULT_DIFFERENTIATION, **params):
     return pd.DataFrame({"speed": speed, "acceleration": acc, "curvature": curv})
 
 
-#: variants of the inverse target distance (DESIGN.md 3, *choice*)
+#: variants of the inverse target distance (docs/design.md 3, *choice*)
 TARGET_CURVATURE = ("mean", "next")
 
 
-def target_kinematics(X, targets, fs, *, curvature="mean"):
+def target_kinematics(X: npt.ArrayLike, targets: npt.ArrayLike, fs: float, *, curvature: str = "mean") -> pd.DataFrame:
     """Target-based velocity ``V_Tg``, acceleration ``A_Tg`` and inverse distance ``K_Tg``.
 
     Parameters

@@ -1,6 +1,9 @@
-"""Preprocessing (DESIGN.md 1): gap filling, resampling, zero-phase low-pass."""
+"""Preprocessing (docs/design.md 1): gap filling, resampling, zero-phase low-pass."""
+
+from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 from scipy.interpolate import CubicSpline
 from scipy.signal import butter, sosfiltfilt
 
@@ -15,7 +18,8 @@ def _runs(mask):
     return np.flatnonzero(d == 1), np.flatnonzero(d == -1)
 
 
-def fill_gaps(X, fs, *, max_gap_s=0.1, channel="X", source="array"):
+def fill_gaps(X: npt.ArrayLike, fs: float, *, max_gap_s: float = 0.1, channel: str = "X",
+              source: str = "array") -> np.ndarray:
     """Fill NaN gaps no longer than ``max_gap_s`` by cubic interpolation.
 
     Gaps at either end are filled with the nearest valid sample. A longer gap
@@ -53,7 +57,7 @@ def fill_gaps(X, fs, *, max_gap_s=0.1, channel="X", source="array"):
     return A
 
 
-def resample(X, fs_in, fs_out):
+def resample(X: npt.ArrayLike, fs_in: float, fs_out: float) -> np.ndarray:
     """Resample uniformly sampled ``X`` from ``fs_in`` to ``fs_out`` (cubic spline)."""
     X = check_trajectory(X)
     fs_in = check_positive(fs_in, "fs_in")
@@ -65,7 +69,7 @@ def resample(X, fs_in, fs_out):
     return CubicSpline(t, X, axis=0)(np.arange(n_out) / fs_out)
 
 
-def lowpass(X, fs, *, cutoff_hz=10.0, order=4):
+def lowpass(X: npt.ArrayLike, fs: float, *, cutoff_hz: float = 10.0, order: int = 4) -> np.ndarray:
     """Zero-phase Butterworth low-pass (``butter(..., output="sos")`` + ``sosfiltfilt``)."""
     X = check_trajectory(X)
     fs = check_positive(fs, "fs")
@@ -76,7 +80,3 @@ def lowpass(X, fs, *, cutoff_hz=10.0, order=4):
     padlen = min(3 * (2 * len(sos) + 1), len(X) - 1)
     return sosfiltfilt(sos, X, axis=0, padlen=padlen)
 
-
-def preprocess(X, fs, *, cutoff_hz=10.0, order=4):
-    """The study's preprocessing of a gap-free trajectory: the low-pass filter."""
-    return lowpass(X, fs, cutoff_hz=cutoff_hz, order=order)

@@ -5,7 +5,10 @@ approximation ``P_Tg = V_Tg * K_Tg`` are coded on 7 equal-frequency levels
 (the paper's table 1); phase boundaries are the peaks of the top level.
 """
 
+from __future__ import annotations
+
 import numpy as np
+import numpy.typing as npt
 from scipy.signal import find_peaks
 from scipy.stats import spearmanr
 
@@ -23,7 +26,7 @@ LEVELS = [
 ]
 
 
-def quantize(values, n_levels=7):
+def quantize(values: npt.ArrayLike, n_levels: int = 7) -> np.ndarray:
     """Equal-frequency levels ``0..n_levels-1`` of the finite values (-1 elsewhere).
 
     Level edges are the quantiles ``k / n_levels``; ties go to the lower level.
@@ -40,7 +43,7 @@ def quantize(values, n_levels=7):
     return out
 
 
-def weighted_kappa(a, b, n_levels=7):
+def weighted_kappa(a: npt.ArrayLike, b: npt.ArrayLike, n_levels: int = 7) -> float:
     """Linearly weighted Cohen's kappa of two codings (pairs with a -1 left out)."""
     a = np.asarray(a, np.int64)
     b = np.asarray(b, np.int64)
@@ -58,7 +61,7 @@ def weighted_kappa(a, b, n_levels=7):
     return float(1.0 - (W * O).sum() / den) if den > 0 else np.nan
 
 
-def agreement(p_inst, p_target, n_levels=7):
+def agreement(p_inst: npt.ArrayLike, p_target: npt.ArrayLike, n_levels: int = 7) -> dict[str, float]:
     """Agreement of the codings of two products at the same positions.
 
     Returns ``share_same, kappa_w, spearman, n_used``.
@@ -79,7 +82,8 @@ def agreement(p_inst, p_target, n_levels=7):
     }
 
 
-def product_boundaries(positions, product, fs, *, min_duration_s=0.2, n_levels=7, top=1):
+def product_boundaries(positions: npt.ArrayLike, product: npt.ArrayLike, fs: float, *, min_duration_s: float = 0.2,
+                       n_levels: int = 7, top: int = 1) -> np.ndarray:
     """Phase boundaries: peaks of the coded product in its top ``top`` level(s).
 
     Peaks closer than ``min_duration_s`` are merged (the highest kept).
@@ -105,7 +109,8 @@ def _merge(pos, score, min_gap):
     return np.sort(pos[kept]).astype(np.int64)
 
 
-def velocity_boundaries(speed, dX, fs, *, threshold=0.1, angle_deg=45.0, min_duration_s=0.2, window_s=0.1):
+def velocity_boundaries(speed: npt.ArrayLike, dX: np.ndarray, fs: float, *, threshold: float = 0.1,
+                        angle_deg: float = 45.0, min_duration_s: float = 0.2, window_s: float = 0.1) -> np.ndarray:
     """Classical baseline: movement onsets and ends (speed crossing ``threshold``
     times its 95th percentile) and speed minima inside movements where the direction
     turns by more than ``angle_deg`` (Kita et al.: a change of direction with a
@@ -129,7 +134,8 @@ def velocity_boundaries(speed, dX, fs, *, threshold=0.1, angle_deg=45.0, min_dur
     return _merge(events, score, min_duration_s * fs)
 
 
-def boundary_scores(detected, truth, fs, tolerance_s=0.1):
+def boundary_scores(detected: npt.ArrayLike, truth: npt.ArrayLike, fs: float,
+                    tolerance_s: float = 0.1) -> dict[str, float]:
     """Precision, recall and F1 of detected boundaries within a tolerance
     (one-to-one matching, nearest first)."""
     detected = np.sort(np.asarray(detected, np.int64))

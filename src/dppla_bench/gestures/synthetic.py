@@ -136,7 +136,7 @@ def pose6d(n, fs, rng, *, length_scale=0.1, max_turn=0.5, move_s=(0.5, 1.1), pau
 
     The orientation is a rotation vector that moves with the same submovements
     (each turns it by up to ``max_turn`` rad per axis), scaled by
-    ``length_scale`` m/rad (DESIGN.md 1).
+    ``length_scale`` m/rad (docs/design.md 1).
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     P, dP, ddP = _superpose(t, subs, deltas, start, lat)

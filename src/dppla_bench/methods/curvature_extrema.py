@@ -1,18 +1,29 @@
 """Curvature extrema (the paper's ref. [1]): the strongest local maxima of curvature."""
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.signal import find_peaks
 
 from ..kinematics import DEFAULT_DIFFERENTIATION, derivatives, kinematic_measures
 from ._common import check_float_option
+from .base import MethodSpec, option
 
 
-def select(Xc, n_targets, *, fs=120.0, min_separation_s=0.05, differentiation=None):
+@dataclass(frozen=True)
+class Options:
+    """Options of :func:`select` the config may set."""
+
+    min_separation_s: float = option(0.05, "Least time between two maxima kept as peaks (s).", minimum=0)
+
+
+def select(Xc: np.ndarray, n_targets: int, *, fs: float = 120.0, min_separation_s: float = 0.05,
+           differentiation: dict | None = None) -> np.ndarray:
     """The ``M - 2`` largest local curvature maxima plus both end-points.
 
     A smooth gesture has fewer maxima than the budget at low compression; the
     remaining targets are then the samples of highest curvature not yet chosen
-    (DESIGN.md 2, *choice*). Curvature is undefined at rest (NaN): such samples
+    (docs/design.md 2, *choice*). Curvature is undefined at rest (NaN): such samples
     rank last.
 
     Parameters
@@ -44,3 +55,8 @@ def select(Xc, n_targets, *, fs=120.0, min_separation_s=0.05, differentiation=No
         order = rest[np.argsort(-score[rest], kind="stable")]
         chosen[order[: need - len(peaks)]] = True
     return np.flatnonzero(chosen).astype(np.int64)
+
+
+SPEC = MethodSpec(name="curvature_extrema", select=select, kind="baseline", options=Options,
+                  study_inputs=("fs", "differentiation"),
+                  summary="the M - 2 largest local maxima of the instantaneous curvature (the paper's ref. [1])")

@@ -3,9 +3,10 @@
 import numpy as np
 
 from .._kernels.douglas_peucker import split_thresholds
+from .base import MethodSpec
 
 
-def select(Xc, n_targets):
+def select(Xc: np.ndarray, n_targets: int) -> np.ndarray:
     """The ``M`` points Douglas-Peucker keeps at the tolerance that yields ``M``.
 
     The split tree is built once; each sample's threshold is the largest tolerance
@@ -16,3 +17,7 @@ def select(Xc, n_targets):
     thr = split_thresholds(Xc)
     order = np.argsort(-thr, kind="stable")
     return np.sort(order[:n_targets]).astype(np.int64)
+
+
+SPEC = MethodSpec(name="douglas_peucker", select=select, kind="baseline",
+                  summary="Douglas-Peucker in n dimensions, tolerance bisected exactly to M points")

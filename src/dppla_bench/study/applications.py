@@ -32,7 +32,7 @@ _SCORES = ("precision", "recall", "f1")
 def products(gesture: Gesture, targets: np.ndarray, *, differentiation: Mapping[str, Any],
              target_curvature: str) -> tuple[np.ndarray, np.ndarray]:
     """The instantaneous product ``P = v kappa`` at every sample and the
-    target-based ``P_Tg = V_Tg K_Tg`` at the targets (DESIGN.md 4)."""
+    target-based ``P_Tg = V_Tg K_Tg`` at the targets (docs/design.md 4)."""
     inst = instantaneous(gesture, differentiation)["estimated"]
     tk = target_kinematics(gesture.X, targets, gesture.fs, curvature=target_curvature)
     return (inst["speed"] * inst["curvature"]).to_numpy(), (tk["speed"] * tk["curvature"]).to_numpy()

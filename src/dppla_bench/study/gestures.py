@@ -1,4 +1,4 @@
-"""Stage 1: the study's gestures, made or read, then preprocessed (DESIGN.md 1)."""
+"""Stage 1: the study's gestures, made or read, then preprocessed (docs/design.md 1)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from typing import Any
 
 from ..errors import RecordingError
 from ..gestures import Gesture, load_recording, make_gesture
-from ..preprocess import preprocess
+from ..preprocess import lowpass
 
 
 def noise_label(noise_mm: float) -> str:
@@ -84,6 +84,6 @@ def build_gesture(entry: Mapping[str, Any], *, fs: float, cutoff_hz: float, orde
             max_gap_s=float(spec.get("max_gap_s") or max_gap_s), units=spec.get("units"),
             axes=spec.get("axes"), frames=spec.get("frames"),
         )
-    g.X = preprocess(g.X, g.fs, cutoff_hz=float(cutoff_hz), order=int(order))
+    g.X = lowpass(g.X, g.fs, cutoff_hz=float(cutoff_hz), order=int(order))
     g.meta["filter"] = {"cutoff_hz": cutoff_hz, "order": order}
     return g

@@ -1,7 +1,7 @@
 """Damped-least-squares IK of the arm chain (private numba kernels).
 
 The end-effector is the wrist position (3), plus for a 6-D pose the hand's
-orientation as a rotation vector times ``length_scale`` (DESIGN.md 1).
+orientation as a rotation vector times ``length_scale`` (docs/design.md 1).
 """
 
 import numpy as np

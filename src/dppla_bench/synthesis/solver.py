@@ -43,7 +43,7 @@ class IKSolver:
         A frame whose final error exceeds this (m) is counted as unreachable (the
         chain is left at its closest, clamped posture).
     length_scale : float
-        m/rad of the orientation part of a 6-D pose (DESIGN.md 1).
+        m/rad of the orientation part of a 6-D pose (docs/design.md 1).
     """
 
     def __init__(self, arm: Arm | None = None, *, damping: float = 0.02, max_iter: int = 30, tol: float = 1e-5,

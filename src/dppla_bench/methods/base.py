@@ -1,0 +1,134 @@
+"""What a selection method declares about itself: its spec.
+
+Every method module defines ``SPEC = MethodSpec(...)`` beside its ``select``:
+the name, the options (a frozen dataclass whose fields carry a default, a type,
+bounds and a description) and traits. Everything that lists or configures
+methods is derived from the specs: the registry (:mod:`dppla_bench.methods`),
+the config schema's ``methods`` block (:func:`options_schema`), the README's
+methods table, the benchmark's size lists and the report.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+
+from ..errors import InputError
+
+Kind = Literal["exact", "relaxed", "baseline"]
+_JSON = {int: "integer", float: "number", bool: "boolean", str: "string", dict: "object"}
+
+
+def option(default: Any, description: str, *, minimum: float | None = None, exclusive_minimum: float | None = None,
+           maximum: float | None = None, choices: tuple | None = None) -> Any:
+    """A field of a method's options dataclass: default, description and bounds."""
+    meta = {"description": description, "minimum": minimum, "exclusive_minimum": exclusive_minimum,
+            "maximum": maximum, "choices": choices}
+    if isinstance(default, dict):
+        return dataclasses.field(default_factory=lambda: dict(default), metadata=meta)
+    return dataclasses.field(default=default, metadata=meta)
+
+
+@dataclass(frozen=True)
+class NoOptions:
+    """A method without options."""
+
+
+@dataclass(frozen=True)
+class MethodSpec:
+    """A target-selection method and what it is.
+
+    Attributes
+    ----------
+    name : str
+        Its name in :data:`dppla_bench.METHODS`, the config and every table.
+    select : callable
+        ``select(Xc, n_targets, **options) -> int64 targets`` on a validated,
+        mean-centred ``(n, d)`` array.
+    summary : str
+        One line for the README's table and the config schema.
+    kind : {"exact", "relaxed", "baseline"}
+        Exact optimum, a faster near-optimal DPPLA, or a comparison method.
+    options : type
+        A frozen dataclass of the options the config may set (see :func:`option`).
+    study_inputs : tuple of str
+        Values the study passes besides the options (e.g. ``("fs", "differentiation")``).
+    scales_to_100k : bool
+        Fast enough to run at n = 100000 in the engine benchmark.
+    smooth : bool
+        Chooses keys for a smooth (Bezier or Hermite) reconstruction.
+    """
+
+    name: str
+    select: Callable[..., np.ndarray]
+    summary: str
+    kind: Kind
+    options: type = NoOptions
+    study_inputs: tuple[str, ...] = ()
+    scales_to_100k: bool = True
+    smooth: bool = False
+
+    def defaults(self) -> dict[str, Any]:
+        """The options' defaults."""
+        return dataclasses.asdict(self.options())
+
+    def check(self, options: Mapping[str, Any]) -> dict[str, Any]:
+        """Options checked against their types and bounds (unknown names raise)."""
+        known = {f.name: f for f in dataclasses.fields(self.options)}
+        out = {}
+        for key, value in options.items():
+            if key in self.study_inputs:
+                out[key] = value
+                continue
+            if key not in known:
+                raise InputError(f"method {self.name!r} has no option {key!r}; its options: "
+                                 f"{', '.join(known) or 'none'}")
+            out[key] = _checked(self.name, known[key], value)
+        return out
+
+    def schema(self) -> dict[str, Any]:
+        """The JSON Schema of the method's block in the config."""
+        props = {}
+        for f in dataclasses.fields(self.options):
+            m = f.metadata
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+            p = {"type": _JSON[type(default)], "description": m["description"], "default": default}
+            for key, name in (("minimum", "minimum"), ("exclusive_minimum", "exclusiveMinimum"),
+                              ("maximum", "maximum")):
+                if m[key] is not None:
+                    p[name] = m[key]
+            if m["choices"]:
+                p["enum"] = list(m["choices"])
+            props[f.name] = p
+        return {"type": "object", "description": self.summary, "default": {}, "additionalProperties": False,
+                "properties": props}
+
+
+def _checked(method: str, f: dataclasses.Field, value: Any) -> Any:
+    m = f.metadata
+    default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+    kind = type(default)
+    name = f"{method}: {f.name}"
+    if kind is bool or kind is str or kind is dict:
+        if not isinstance(value, kind):
+            raise InputError(f"{name} must be a {kind.__name__}; got {value!r}")
+        if m["choices"] and value not in m["choices"]:
+            raise InputError(f"{name} must be one of {', '.join(map(str, m['choices']))}; got {value!r}")
+        return value
+    if kind is int and (isinstance(value, bool) or not isinstance(value, (int, np.integer))):
+        raise InputError(f"{name} must be an integer; got {value!r}")
+    try:
+        v = kind(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number; got {value!r}") from None
+    if not np.isfinite(v):
+        raise InputError(f"{name} must be finite; got {value!r}")
+    for key, ok, op in (("minimum", lambda a, b: a >= b, ">="), ("exclusive_minimum", lambda a, b: a > b, ">"),
+                        ("maximum", lambda a, b: a <= b, "<=")):
+        if m[key] is not None and not ok(v, m[key]):
+            raise InputError(f"{name} must be {op} {m[key]}; got {value!r}")
+    return v
