@@ -194,7 +194,7 @@ def run_outputs(study, figures=True):
 
 
 def study_outputs():
-    """Everything `rule all` builds: the study, or every value of the sweep and
+    """Everything the default target builds: the study, or every value of the sweep and
     the sweep's summary (tables and summary figures only, per value)."""
     if not SWEEP:
         return run_outputs("results")
@@ -203,3 +203,28 @@ def study_outputs():
         f"results/sweeps/{SWEEP}/summary.csv",
         f"results/sweeps/{SWEEP}/summary.png",
     ]
+
+
+def sweep_tables(wildcards):
+    return [f"{study}/tables/correlations.csv" for study in SWEEP_RUNS]
+
+
+def sweep_columns(wildcards):
+    """``{run path: {swept key: value}}``: numbers as numbers, presets by name."""
+    return {
+        f"{study}/tables/correlations.csv": {
+            k: (v if isinstance(v, (int, float)) else r["labels"][k])
+            for k, v in r["values"].items()
+        }
+        for study, r in SWEEP_RUNS.items()
+    }
+
+
+def sweep_families(wildcards):
+    """``{gesture id: family}`` over every value (noise sweeps rename gestures)."""
+    return {g: e["spec"]["name"] for gs in GESTURES.values() for g, e in gs.items()}
+
+
+def sweep_rates(wildcards):
+    """Rates shown in the sweep figure: the figure rate and the highest rate."""
+    return sorted({config["figures"]["rate"], max(config["rates"])})

@@ -87,7 +87,10 @@ def load_sweep(path: str | os.PathLike, schema: Mapping[str, Any], base: Mapping
     for key, values in params.items():
         if key in FIXED:
             raise InputError(f"{where}: {key!r} cannot be swept {FIXED.get(key, '')}".rstrip())
-        sub = cfgs.subschema(schema, str(key))
+        try:
+            sub = cfgs.subschema(schema, str(key))
+        except InputError as exc:
+            raise InputError(f"{where}: {exc}") from None
         axes.append([(key, *choice) for choice in _choices(where, key, values, sub)])
     runs = []
     for combo in itertools.product(*axes):
