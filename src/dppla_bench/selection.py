@@ -93,18 +93,27 @@ def select_targets(X, n_targets, method="dppla", **options):
     return targets
 
 
-def interpolation_error(X, targets):
-    """The DPPLA objective: sum of squared errors of the time-linear interpolation.
+def interpolation_error(X, targets, kind="linear", *, V=None, fs=120.0):
+    """Sum of squared errors of the reconstruction from ``targets``.
 
     Parameters
     ----------
     X : array (n_samples, n_dims)
     targets : int array
         Sorted indices, first 0 and last ``n_samples - 1``.
+    kind : {"linear", "bezier", "hermite"}
+        ``"linear"`` is the DPPLA objective (time-linear interpolation); the others
+        are the smooth reconstructions of :func:`dppla_bench.reconstruct.reconstruct`
+        (``V`` and ``fs`` are its Hermite derivative and sampling rate).
     """
-    Xc = _centred(X)
-    t = check_targets(targets, Xc.shape[0])
-    return float(total_error(Xc, t))
+    if kind == "linear":
+        Xc = _centred(X)
+        t = check_targets(targets, Xc.shape[0])
+        return float(total_error(Xc, t))
+    from .reconstruct import reconstruct
+
+    A = check_trajectory(X)
+    return float(((A - reconstruct(A, targets, kind, V=V, fs=fs)) ** 2).sum())
 
 
 def lower_bound(X, n_targets):
