@@ -4,6 +4,7 @@ import numpy as np
 
 from ._kernels.segment import total_error
 from ._validation import check_n_targets, check_targets, check_trajectory
+from .error_bounded import check_mode, fewest_targets
 from .errors import InputError
 from .methods import (
     curvature_extrema,
@@ -53,17 +54,24 @@ def _centred(X):
     return np.ascontiguousarray(X - X.mean(axis=0))
 
 
-def select_targets(X, n_targets, method="dppla", **options):
-    """Select ``n_targets`` key samples ("targets") of a trajectory.
+def select_targets(X, n_targets=None, method="dppla", *, max_error=None, **options):
+    """Select key samples ("targets") of a trajectory: a given number, or the fewest
+    within an error bound.
 
     Parameters
     ----------
     X : array (n_samples, n_dims)
         Uniformly sampled trajectory (any dimension), finite values.
-    n_targets : int
+    n_targets : int, optional
         Exactly this many targets are returned, ``2 <= n_targets <= n_samples``.
     method : str
         A name from :data:`METHODS`.
+    max_error : float, optional
+        Instead of ``n_targets``: the fewest targets whose RMS error per sample
+        (``sqrt(E / n_samples)``, units of X) is at most this. With the exact
+        ``"dppla"`` the count is certified the global fewest; with another method
+        it is the least found by a search, one fewer being above the bound (see
+        :func:`dppla_bench.error_bounded.fewest_targets`).
     **options
         Keyword options of that method (see its module).
 
@@ -74,6 +82,9 @@ def select_targets(X, n_targets, method="dppla", **options):
     """
     if method not in METHODS:
         raise InputError(f"unknown method {method!r}; known methods: {', '.join(METHODS)}")
+    check_mode(n_targets, max_error)
+    if max_error is not None:
+        return fewest_targets(X, max_error, method, **options)[0]
     Xc = _centred(X)
     n = Xc.shape[0]
     M = check_n_targets(n_targets, n)

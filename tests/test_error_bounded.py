@@ -1,0 +1,84 @@
+"""Error-bounded mode: what the search and the certified search guarantee."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+import dppla_bench as db
+from dppla_bench.error_bounded import fewest_targets, least_passing
+from conftest import direct_error
+
+
+def brute_min_error(X, M):
+    n = len(X)
+    return min(direct_error(X, (0, *c, n - 1)) for c in itertools.combinations(range(1, n - 1), M - 2))
+
+
+def test_least_passing_on_a_non_monotone_predicate():
+    """The search only promises that M passes and M - 1 fails."""
+    ok = {3, 7, 8, 9, 10}
+    M, fails = least_passing(lambda m: m in ok, 1, 10)
+    assert M in ok and M - 1 not in ok and M - 1 in fails
+    assert M == 7  # 3 passes too, but it is never probed: 2 fails, then 4, 6 fail
+
+
+def test_non_monotone_case_needs_the_certificate():
+    X = np.array([-0.455, 1.083, -0.518, 0.893, -1.092, 0.36])[:, None]
+    n = len(X)
+    errors = [brute_min_error(X, M) for M in range(2, n + 1)]
+    assert errors[2] < errors[1] and errors[2] < errors[3]  # M = 4 beats M = 3 and M = 5
+    e = np.sqrt(errors[2] * (1 + 1e-9) / n)
+    t, info = fewest_targets(X, e, certify=False)
+    assert info["n_targets"] == 6 and not info["certified"]  # 5 fails, 4 was never tried
+    t, info = fewest_targets(X, e)
+    assert info["n_targets"] == 4 and info["certified"] and info["infeasible_up_to"] == 3
+    assert direct_error(X, t) <= e * e * n
+    assert np.array_equal(db.select_targets(X, max_error=e), t)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_certified_count_is_the_global_fewest(seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(6, 10))
+    X = rng.normal(size=(n, int(rng.integers(1, 3))))
+    errors = {M: brute_min_error(X, M) for M in range(2, n + 1)}
+    for level in rng.uniform(0, max(errors.values()), size=4):
+        e = np.sqrt(level / n)
+        t, info = fewest_targets(X, e)
+        fewest = min(M for M, v in errors.items() if v <= level * (1 + 1e-12))
+        assert info["n_targets"] == fewest == len(t) and info["certified"]
+        assert direct_error(X, t) <= level * (1 + 1e-9) + 1e-12
+
+
+@pytest.mark.parametrize("method", ["dppla_nested", "douglas_peucker", "uniform", "curvature_extrema"])
+def test_search_guarantee_of_other_methods(method):
+    g = db.make_gesture("reach", n_samples=600, seed=2, noise_mm=0.5)
+    n = len(g.X)
+    for e in (1e-3, 3e-4):
+        t, info = fewest_targets(g.X, e, method)
+        M = len(t)
+        assert info["n_targets"] == M and direct_error(g.X, t) <= e * e * n * (1 + 1e-9)
+        worse = db.select_targets(g.X, M - 1, method)
+        assert direct_error(g.X, worse) > e * e * n
+
+
+def test_on_a_gesture_the_certified_count_meets_the_bound():
+    g = db.make_gesture("draw", n_samples=500, seed=4, noise_mm=0.5)
+    n = len(g.X)
+    t, info = fewest_targets(g.X, 5e-4)
+    assert info["certified"]
+    assert direct_error(g.X, t) <= 5e-4**2 * n * (1 + 1e-9)
+    M = len(t)
+    assert db.lower_bound(g.X, M - 1) > 5e-4**2 * n or direct_error(g.X, db.select_targets(g.X, M - 1)) > 5e-4**2 * n
+
+
+def test_mode_errors():
+    X = np.cumsum(np.ones((20, 2)), axis=0)
+    with pytest.raises(db.InputError, match="exactly one of n_targets"):
+        db.select_targets(X)
+    with pytest.raises(db.InputError, match="exactly one of n_targets"):
+        db.select_targets(X, 5, max_error=0.1)
+    with pytest.raises(db.InputError, match="max_error"):
+        db.select_targets(X, max_error=-1.0)
+    assert len(db.select_targets(X, max_error=0.0)) == 2  # a straight line
