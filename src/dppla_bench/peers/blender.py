@@ -1,0 +1,107 @@
+"""Blender's F-curve Decimate (``bpy.ops.graph.decimate``) as a peer, run headless.
+
+Each channel becomes a Bezier F-curve with one key per sample; Blender's greedy
+decimation removes keys (``ratio`` mode: the share of keys removed; ``error`` mode: the
+largest error allowed) and refits the handles. ``bpy`` is the optional extra ``peers``;
+it runs in a subprocess, so a missing or crashing Blender gives a result saying so.
+Blender stores F-curves in float32: values are sent scaled (default: metres to
+millimetres) so that the storage precision is far below any error measured.
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+from dataclasses import dataclass, field
+
+import numpy as np
+import numpy.typing as npt
+
+from .._validation import check_trajectory
+from ..errors import InputError
+
+#: floats Blender stores per key and channel: frame, value, two 2-D handles
+FLOATS_PER_KEY = 6
+
+
+@dataclass
+class BlenderResult:
+    """What Blender kept.
+
+    Attributes
+    ----------
+    available : bool
+        False when Blender could not be run (``message`` says why).
+    message : str
+    keys : list of arrays (k_j, 6)
+        Per channel: frame (= sample index), value, left handle (frame, value),
+        right handle (frame, value), in the units of X.
+    reconstruction : array (n, d) or None
+        The F-curves evaluated at every sample.
+    """
+
+    available: bool
+    message: str
+    keys: list = field(default_factory=list)
+    reconstruction: np.ndarray | None = None
+
+    @property
+    def n_keys(self):
+        """Keys per channel."""
+        return [len(k) for k in self.keys]
+
+    @property
+    def stored_floats(self):
+        """Honest count: frame, value and two 2-D handles per key per channel."""
+        return FLOATS_PER_KEY * sum(self.n_keys)
+
+
+def blender_decimate(X: npt.ArrayLike, *, mode: str = "ratio", ratio: float = 0.5,
+                     max_error: float = 1e-3, scale: float = 1000.0, timeout: float = 1800.0,
+                     python: str | None = None) -> BlenderResult:
+    """Decimate each channel of ``X`` with Blender.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    mode : {"ratio", "error"}
+        ``"ratio"``: remove the share ``ratio`` of the keys of each channel;
+        ``"error"``: remove keys while the error stays below ``max_error`` (units of X).
+    ratio : float
+        In ``(0, 1)``.
+    max_error : float
+        Blender's ``remove_error_margin``, in the units of X.
+    scale : float
+        Values are multiplied by this inside Blender (float32 storage).
+    timeout : float
+        Seconds before the Blender process is stopped.
+    python : str, optional
+        Interpreter with ``bpy`` installed; default this one.
+    """
+    X = check_trajectory(X)
+    if mode not in ("ratio", "error"):
+        raise InputError(f"mode must be 'ratio' or 'error'; got {mode!r}")
+    if mode == "ratio" and not 0.0 < float(ratio) < 1.0:
+        raise InputError(f"ratio must be in (0, 1); got {ratio!r}")
+    if mode == "error" and not float(max_error) > 0.0:
+        raise InputError(f"max_error must be > 0; got {max_error!r}")
+    with tempfile.TemporaryDirectory() as tmp:
+        src, dst = os.path.join(tmp, "in.npz"), os.path.join(tmp, "out.npz")
+        np.savez(src, X=X * scale, mode=np.array(mode), factor=float(ratio), margin=float(max_error) * scale)
+        cmd = [python or sys.executable, "-m", "dppla_bench.peers._blender_worker", src, dst]
+        try:
+            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            return BlenderResult(False, f"Blender not run: {exc}")
+        if proc.returncode == 3:
+            return BlenderResult(False, f"Blender not available (install the 'peers' extra): {proc.stderr.strip()}")
+        if proc.returncode != 0 or not os.path.exists(dst):
+            tail = (proc.stderr.strip().splitlines() or ["no message"])[-1]
+            return BlenderResult(False, f"Blender failed (exit {proc.returncode}): {tail}")
+        with np.load(dst) as z:
+            keys = [z[f"keys{j}"] / scale for j in range(X.shape[1])]
+            for k in keys:
+                k[:, [0, 2, 4]] *= scale  # frames are not scaled
+            Y = z["Y"] / scale
+            version = str(z["version"])
+    return BlenderResult(True, f"Blender {version}", keys, Y)
