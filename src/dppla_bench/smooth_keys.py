@@ -74,3 +74,52 @@ def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *,
     if not np.isfinite(err):  # rounding beat the slack: no pruning
         targets, err = smooth_dp(code, Xc, S, Vs, M, np.inf)
     return targets
+
+
+def choose_keys(X, *, n_targets=None, max_error=None, method="dppla", kind="linear", V=None, fs=120.0):
+    """Keys for a reconstruction ``kind``, by count or by RMS error bound, and what is known.
+
+    ``kind="linear"`` uses :func:`select_targets` (and its error-bounded mode);
+    ``"bezier"``/``"hermite"`` with ``method="dppla"`` use the exact smooth DP (with
+    ``max_error``: the doubling/bisection search, one key fewer being above the bound),
+    with another method its (linear) targets reconstructed in ``kind``.
+
+    Returns ``(targets, info)``; ``info`` has ``sse``, ``rms``, ``optimal`` (the keys
+    are exactly optimal for their count), ``certified_gap`` (0 when optimal, else
+    ``E / bound - 1`` from the Lagrangian bound for linear, None when unknown) and the error-bounded mode's fields.
+    """
+    from .error_bounded import check_mode, fewest_targets, least_passing
+    from .selection import interpolation_error, lower_bound, select_targets
+
+    check_mode(n_targets, max_error)
+    X = check_trajectory(X)
+    n = X.shape[0]
+    smooth = kind != "linear" and method == "dppla"
+    info = {}
+    if kind == "linear":
+        if max_error is not None:
+            targets, info = fewest_targets(X, max_error, method)
+        else:
+            targets = select_targets(X, n_targets, method)
+    elif not smooth:
+        targets = select_targets(X, n_targets, method, max_error=max_error)
+    elif max_error is not None:
+        limit = float(max_error) ** 2 * n
+
+        def passes(M):
+            return smooth_error(X, select_smooth(X, M, kind, V=V, fs=fs), kind, V=V, fs=fs) <= limit
+
+        M = 2 if passes(2) else least_passing(passes, 2, n)[0]
+        targets = select_smooth(X, M, kind, V=V, fs=fs)
+        info = {"certified": M == 2}
+    else:
+        targets = select_smooth(X, n_targets, kind, V=V, fs=fs)
+    sse = interpolation_error(X, targets, kind, V=V, fs=fs)
+    info.update(sse=sse, rms=float(np.sqrt(sse / n)), n_targets=len(targets), kind=kind, method=method)
+    info["optimal"] = method == "dppla" and (kind == "linear" or smooth)
+    gap = 0.0 if info["optimal"] or sse == 0 else None
+    if gap is None and kind == "linear":
+        bound = lower_bound(X, len(targets))
+        gap = float(sse / bound - 1.0) if bound > 0 else None
+    info["certified_gap"] = gap
+    return targets, info

@@ -37,7 +37,7 @@ def allowed_starts(Xc, S, bound):
     return jlow
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def smooth_dp(kind, Xc, S, V, M, bound):
     """Least total cost of ``M`` keys (first 0, last ``n - 1``): ``(targets, error)``.
 

@@ -1,0 +1,214 @@
+"""dppla-bench: optimal key postures (targets) of your own recordings, and their reconstruction.
+
+Bad input exits with status 2 and one line naming the problem; progress goes to
+stderr once a run has taken more than about 2 seconds.
+"""
+
+import argparse
+import json
+import os
+import sys
+import threading
+import time
+
+import numpy as np
+
+from .errors import DpplaError, InputError
+
+EXAMPLES = """examples:
+  dppla-bench targets "my serve.c3d" --endpoint RWRA --origin RSHO --rate 0.9 --out keys.csv
+  dppla-bench targets reach.npy --max-error 0.002 --kind bezier --out keys.json
+  dppla-bench reconstruct walk.bvh --endpoint rHand --origin rShldr --units cm --rate 0.95 \\
+      --kind hermite --frames 100 900 --out recon.csv
+
+Lengths are in metres (recordings are converted; arrays are scaled by --units).
+"""
+UNIT_M = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+RECORDINGS = (".c3d", ".trc", ".bvh")
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, status 2 (argparse prints the usage too)
+        print(f"dppla-bench: error: {message}", file=sys.stderr)
+        sys.exit(2)
+
+
+def _parser():
+    from .reconstruct import KINDS
+    from .selection import METHODS
+
+    p = _Parser(prog="dppla-bench", description=__doc__.splitlines()[0], epilog=EXAMPLES,
+                formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True, metavar="{targets,reconstruct}")
+    for name, what in (("targets", "write the keys (targets): sample, time, position"),
+                       ("reconstruct", "write the reconstruction at every sample")):
+        s = sub.add_parser(name, help=what, description=what, epilog=EXAMPLES,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        s.add_argument("file", metavar="FILE", help="C3D, TRC or BVH recording, or a .npy/.csv array (n, d)")
+        s.add_argument("--endpoint", metavar="E", help="marker or joint followed (recordings; "
+                       "comma-separated names: their midpoint)")
+        s.add_argument("--origin", metavar="O", help="marker or joint subtracted (recordings), e.g. the shoulder")
+        mode = s.add_mutually_exclusive_group(required=True)
+        mode.add_argument("--rate", metavar="R", type=float,
+                          help="compression rate in [0, 1): keep max(3, round((1 - R) n)) keys")
+        mode.add_argument("--max-error", metavar="E", type=float,
+                          help="RMS error per sample allowed (metres): the fewest keys within it")
+        s.add_argument("--method", metavar="M", default="dppla", choices=list(METHODS),
+                       help=f"selection method, default dppla (exact); one of {', '.join(METHODS)}")
+        s.add_argument("--kind", metavar="K", default="linear", choices=list(KINDS),
+                       help=f"reconstruction between keys, default linear; one of {', '.join(KINDS)}")
+        s.add_argument("--units", metavar="U", help="length unit of the file when it declares none "
+                       "(BVH) or of an array's values; one of m, cm, mm")
+        s.add_argument("--frames", metavar=("A", "B"), nargs=2, type=int,
+                       help="use frames A (inclusive) to B (exclusive) only, 0-based")
+        s.add_argument("--fs", metavar="HZ", type=float, default=120.0,
+                       help="sampling rate: recordings are resampled to it, arrays are taken at it (120)")
+        s.add_argument("--max-gap", metavar="S", type=float, default=0.1,
+                       help="longest gap (s) filled by cubic interpolation (0.1)")
+        s.add_argument("--out", metavar="PATH", help="output .csv or .json (default: CSV on stdout)")
+    return p
+
+
+class Progress:
+    """Prints the current step on stderr once the run has lasted ``after`` seconds."""
+
+    def __init__(self, after=2.0):
+        self.t0 = time.perf_counter()
+        self.step = "starting"
+        self.shown = False
+        self._timer = threading.Timer(after, self._show)
+        self._timer.daemon = True
+        self._timer.start()
+
+    def _show(self):
+        self.shown = True
+        print(f"dppla-bench: {self.step} ({time.perf_counter() - self.t0:.0f} s)", file=sys.stderr, flush=True)
+
+    def __call__(self, step):
+        self.step = step
+        if self.shown:
+            self._show()
+
+    def done(self):
+        self._timer.cancel()
+        if self.shown:
+            print(f"dppla-bench: done in {time.perf_counter() - self.t0:.1f} s", file=sys.stderr, flush=True)
+
+
+def _load(args):
+    from .preprocess import fill_gaps
+
+    path = args.file
+    if not os.path.isfile(path):
+        raise InputError(f"{path}: no such file")
+    ext = os.path.splitext(path)[1].lower()
+    if ext in RECORDINGS:
+        if not args.endpoint or not args.origin:
+            raise InputError(f"{path}: a recording needs --endpoint and --origin")
+        from .gestures import load_recording
+
+        split = [n.strip() for n in args.endpoint.split(",")], [n.strip() for n in args.origin.split(",")]
+        g = load_recording(path, endpoint=split[0], origin=split[1], rate=args.fs, max_gap_s=args.max_gap,
+                           units=args.units, frames=args.frames, min_samples=3)
+        return g.X
+    if ext not in (".npy", ".csv"):
+        raise InputError(f"{path}: unknown file type {ext!r}; use C3D, TRC, BVH, .npy or .csv")
+    try:
+        X = np.load(path) if ext == ".npy" else _read_csv(path)
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{path}: cannot read the array ({exc})") from None
+    X = np.asarray(X, dtype=np.float64)
+    if X.ndim == 1:
+        X = X[:, None]
+    if args.frames is not None:
+        a, b = args.frames
+        if not 0 <= a < b <= len(X):
+            raise InputError(f"{path}: --frames {a} {b} outside the array's 0..{len(X)}")
+        X = X[a:b]
+    if args.units is not None and args.units not in UNIT_M:
+        raise InputError(f"--units must be one of {', '.join(UNIT_M)}; got {args.units!r}")
+    X = X * UNIT_M.get(args.units or "m")
+    return fill_gaps(X, args.fs, max_gap_s=args.max_gap, channel="columns", source=path)
+
+
+def _read_csv(path):
+    try:
+        return np.loadtxt(path, delimiter=",", ndmin=2)
+    except ValueError:
+        return np.loadtxt(path, delimiter=",", ndmin=2, skiprows=1)  # a header row
+
+
+def _write(rows, header, meta, out):
+    if out is not None and out.lower().endswith(".json"):
+        doc = dict(meta, columns=header, rows=rows.tolist())
+        with open(out, "w") as fh:
+            json.dump(doc, fh, indent=1)
+        return
+    if out is not None and not out.lower().endswith(".csv"):
+        raise InputError(f"--out must end in .csv or .json; got {out!r}")
+    fh = open(out, "w") if out else sys.stdout
+    try:
+        for k, v in meta.items():
+            fh.write(f"# {k}: {json.dumps(v)}\n")
+        fh.write(",".join(header) + "\n")
+        for r in rows:
+            fh.write(",".join(f"{int(v)}" if i == 0 else f"{v:.10g}" for i, v in enumerate(r)) + "\n")
+    finally:
+        if out:
+            fh.close()
+
+
+def run(args, progress):
+    from .reconstruct import reconstruct
+    from .selection import budget
+    from .smooth_keys import choose_keys
+
+    progress(f"reading {args.file}")
+    X = _load(args)
+    n, d = X.shape
+    M = None
+    if args.rate is not None:
+        M = budget(n, args.rate)
+    if args.max_error is not None and not args.max_error >= 0:
+        raise InputError(f"--max-error must be >= 0; got {args.max_error}")
+    progress(f"choosing keys ({args.method}, {args.kind}, {n} samples)")
+    targets, info = choose_keys(X, n_targets=M, max_error=args.max_error, method=args.method,
+                                kind=args.kind, fs=args.fs)
+    progress("writing")
+    meta = {k: info[k] for k in ("kind", "method", "n_targets", "sse", "rms", "optimal", "certified_gap")}
+    meta.update({k: info[k] for k in ("certified", "infeasible_up_to") if k in info})
+    meta.update(n_samples=n, fs=args.fs, units="m")
+    names = [f"x{j}" for j in range(d)]
+    if args.command == "targets":
+        rows = np.column_stack([targets, targets / args.fs, X[targets]])
+        header = ["sample", "time_s", *names]
+    else:
+        Y = reconstruct(X, targets, args.kind, fs=args.fs)
+        rows = np.column_stack([np.arange(n), np.arange(n) / args.fs, Y])
+        header = ["sample", "time_s", *names]
+        meta["targets"] = targets.tolist()
+    _write(rows, header, meta, args.out)
+
+
+def main(argv=None):
+    progress = Progress()
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit:
+        progress.done()
+        raise
+    try:
+        run(args, progress)
+    except (DpplaError, OSError) as exc:
+        print(f"dppla-bench: error: {exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a bug: still one line, not a traceback
+        print(f"dppla-bench: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
+    finally:
+        progress.done()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
