@@ -160,3 +160,32 @@ def plot_rate_distortion(df):
     axes[0][-1].legend(fontsize=7, loc="best")
     fig.tight_layout()
     return fig, axes
+
+
+def blender_comparison(X, fs=120.0, *, ratios=(0.8, 0.95), blender_python=None):
+    """Blender's ratio mode against DPPLA at equal keys and at equal stored floats.
+
+    One row per ratio: Blender's keys per channel, floats and SSE; linear DPPLA with as
+    many keys as a Blender channel; linear, Bezier and Hermite DPPLA within Blender's
+    float budget (not run when that budget exceeds the raw ``n d``). SSE in units of X^2.
+    """
+    X = np.asarray(X, dtype=np.float64)
+    n, d = X.shape
+    V = derivative(X, None, fs)
+    rows = []
+    for ratio in ratios:
+        res = blender_decimate(X, mode="ratio", ratio=ratio, python=blender_python)
+        if not res.available:
+            rows.append({"ratio": ratio, "status": res.message})
+            continue
+        k = max(res.n_keys)
+        row = {"ratio": ratio, "blender_keys": k, "blender_floats": res.stored_floats,
+               "blender_sse": float(((X - res.reconstruction) ** 2).sum()),
+               "linear_equal_keys_sse": float(((X - _keyed(X, V, fs, "dppla_linear", k)[1]) ** 2).sum())}
+        for scheme in ("dppla_linear", "dppla_bezier", "dppla_hermite"):
+            M = keys_within(SCHEMES[scheme][0], res.stored_floats, n, d) if res.stored_floats <= n * d else 0
+            sse = float(((X - _keyed(X, V, fs, scheme, M)[1]) ** 2).sum()) if M else np.nan
+            row[f"{scheme}_keys"], row[f"{scheme}_sse"] = M, sse
+        row["status"] = res.message
+        rows.append(row)
+    return pd.DataFrame(rows)
