@@ -55,14 +55,10 @@ def brute_force(cost, n, M):
 
 
 def naive_dp(cost, n, M):
-    """O(M n^2) DP over directly evaluated costs."""
-    C = np.zeros((n, n))
-    for a in range(n):
-        for b in range(a + 1, n):
-            C[a, b] = cost(a, b)
-    D = np.full((M + 1, n), np.inf)
-    D[1, 0] = 0.0
-    for m in range(2, M + 1):
-        for i in range(1, n):
-            D[m, i] = np.min(D[m - 1, :i] + C[:i, i])
-    return D[M, n - 1]
+    """O(M n^2) DP over directly evaluated costs: one more segment per pass."""
+    C = np.array([[cost(a, b) if a < b else np.inf for b in range(n)] for a in range(n)])
+    D = np.full(n, np.inf)
+    D[0] = 0.0
+    for _ in range(M - 1):
+        D = np.min(D[:, None] + C, axis=0)  # least cost of one more segment, ending at each b
+    return D[n - 1]

@@ -54,3 +54,20 @@ def test_uniform_spline_and_budgets():
             M = keys_within(kind, budget, 10_000, 3)
             assert stored_floats(kind, M, 3) <= budget < stored_floats(kind, M + 1, 3)
     assert keys_within("spline", 61, 1000, 3) == 20
+
+
+def test_rate_distortion_counts_floats_honestly():
+    g = db.make_gesture("draw", n_samples=300, seed=1, noise_mm=0.5)
+    n, d = g.X.shape
+    df = rate_distortion(g.X, g.fs, shares=(0.05, 0.2, 0.5), blender=False)
+    assert set(df["scheme"]) == {"dppla_linear", "dppla_bezier", "dppla_hermite", "douglas_peucker",
+                                 "curvature_extrema", "uniform_spline"}
+    for _, r in df.iterrows():
+        kind = {"dppla_bezier": "bezier", "dppla_hermite": "hermite"}.get(r["scheme"], "linear")
+        expected = stored_floats(kind, r["n_keys"], d, uniform_times=r["scheme"] == "uniform_spline")
+        assert r["stored_floats"] == expected <= n * d and np.isclose(r["share"], expected / (n * d))
+        assert np.isclose(r["rmse"], np.sqrt(r["sse"] / n))
+    # the exact linear optimum beats Douglas-Peucker at the same budget
+    lin = df[df["scheme"] == "dppla_linear"].set_index("n_keys")["sse"]
+    dp = df[df["scheme"] == "douglas_peucker"].set_index("n_keys")["sse"]
+    assert np.all(lin <= dp * (1 + 1e-9))

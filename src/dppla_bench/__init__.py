@@ -3,6 +3,7 @@
 Public API
 ----------
 Selection: ``budget``, ``select_targets``, ``interpolation_error``, ``lower_bound``, ``METHODS``.
+Reconstruction: ``reconstruct`` (linear, Bezier, Hermite), ``stored_floats``.
 Kinematics: ``kinematics``, ``target_kinematics``.
 Gestures: ``make_gesture``, ``load_recording``, ``read_markers``, ``Gesture``.
 Preprocessing: ``fill_gaps``, ``resample``, ``lowpass``.
@@ -13,6 +14,7 @@ from .errors import DpplaError, GapError, InputError, RecordingError
 from .gestures import Gesture, load_recording, make_gesture, read_markers
 from .kinematics import kinematics, target_kinematics
 from .preprocess import fill_gaps, lowpass, resample
+from .reconstruct import reconstruct, stored_floats
 from .selection import METHODS, budget, interpolation_error, lower_bound, select_targets
 
 __version__ = "0.1.0"
@@ -33,7 +35,9 @@ __all__ = [
     "lower_bound",
     "make_gesture",
     "read_markers",
+    "reconstruct",
     "resample",
     "select_targets",
+    "stored_floats",
     "target_kinematics",
 ]

@@ -39,6 +39,7 @@ from .ddsum import dd_add, dd_mul, moments, split
 DIRECT_MAX = 8
 #: per-length constants: G11 G12 G22 Gi11 Gi12 Gi22 sb1 sb2 ssb1 ssb2 s1 s2
 NTAB = 12
+@njit(cache=True, inline="always")
 def _power_sums(L):
     """``sum_{u=1}^{L-1} u^k`` for ``k = 0..6`` (Faulhaber, products of factors)."""
     N = L
@@ -53,14 +54,11 @@ def _power_sums(L):
     )
 
 
-_power_sums_nb = njit(cache=True, inline="always")(_power_sums)
-
-
 @njit(cache=True)
 def _length_table(T, col):
     """Fill ``T[L, col:col + NTAB]`` with the constants of a segment of length ``L``."""
     for L in range(2, T.shape[0]):
-        I0, I1, I2, I3, I4, I5, I6 = _power_sums_nb(float(L))
+        I0, I1, I2, I3, I4, I5, I6 = _power_sums(float(L))
         Lf = float(L)
         P1, P2, P3 = I1 / Lf, I2 / Lf**2, I3 / Lf**3
         P4, P5, P6 = I4 / Lf**4, I5 / Lf**5, I6 / Lf**6
