@@ -16,6 +16,8 @@ from .reconstruct import derivative
 
 #: relative slack on the pruning bound, far above the rounding of the costs
 SLACK = 1e-6
+#: the interim DP keeps an (n, M) table: refuse what would not fit (bytes)
+MAX_TABLE_BYTES = 4e9
 _CODES = {"bezier": BEZIER, "hermite": HERMITE}
 
 
@@ -64,6 +66,11 @@ def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *,
     M = check_n_targets(n_targets, n)
     if M == n:
         return np.arange(n, dtype=np.int64)
+    if 8.0 * n * M > MAX_TABLE_BYTES:
+        raise InputError(
+            f"the smooth DP for n_samples={n}, n_targets={M} needs {8e-9 * n * M:.1f} GB; "
+            "use fewer samples (e.g. frames=) or fewer targets"
+        )
     from .selection import select_targets
 
     # an upper bound: the linear optimum's keys (near-optimal, O(n)) under this cost

@@ -18,10 +18,12 @@ A block-shifted time origin does not remove this, because the sum from sample 0 
 block's ``(t - c)^p X_t`` is as large as the unshifted one. So the prefix sums are
 *compensated*: each is kept as a double-double (``hi + lo``, error-free products and
 sums, about 32 digits), the differences and the Taylor shift to origin ``a`` are done in
-double-double, and only the shifted moments (about ``L^p |X|``, now exact to the last
-bit) are rounded to float64. The error of a cost is then that of the float64 formula
-on moments of the segment alone: ``O(eps L |X|^2)``, independent of ``a`` and ``n``.
-Segments up to ``DIRECT_MAX`` are summed directly.
+double-double, and only the shifted moments (about ``L^p |X|``) are rounded to float64,
+each with a relative error of a few ``eps``. The error of a cost is then that of the float64 formula
+on moments of the segment alone: ``O(eps L |X|^2)``, independent of ``a`` and ``n``
+(tested at ``n = 1e5`` with a 1e4 m offset, centred first as every caller does).
+Segments up to ``DIRECT_MAX`` are summed directly. The per-length constants come from
+Faulhaber's sums (cancellation below a factor 200: relative error ~1e-14).
 
 Layout of ``S = smooth_prefix(Xc)``, shape ``(n + 1, 2 + 8 d + NTAB)``, row ``k`` the
 sums over samples ``< k``: columns ``0, 1`` the double-double of ``|X|^2``; columns
@@ -39,6 +41,8 @@ from .ddsum import dd_add, dd_mul, moments, split
 DIRECT_MAX = 8
 #: per-length constants: G11 G12 G22 Gi11 Gi12 Gi22 sb1 sb2 ssb1 ssb2 s1 s2
 NTAB = 12
+
+
 @njit(cache=True, inline="always")
 def _power_sums(L):
     """``sum_{u=1}^{L-1} u^k`` for ``k = 0..6`` (Faulhaber, products of factors)."""
@@ -58,7 +62,7 @@ def _power_sums(L):
 def _length_table(T, col):
     """Fill ``T[L, col:col + NTAB]`` with the constants of a segment of length ``L``."""
     for L in range(2, T.shape[0]):
-        I0, I1, I2, I3, I4, I5, I6 = _power_sums(float(L))
+        _, I1, I2, I3, I4, I5, I6 = _power_sums(float(L))
         Lf = float(L)
         P1, P2, P3 = I1 / Lf, I2 / Lf**2, I3 / Lf**3
         P4, P5, P6 = I4 / Lf**4, I5 / Lf**5, I6 / Lf**6
