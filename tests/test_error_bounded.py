@@ -82,3 +82,17 @@ def test_mode_errors():
     with pytest.raises(db.InputError, match="max_error"):
         db.select_targets(X, max_error=-1.0)
     assert len(db.select_targets(X, max_error=0.0)) == 2  # a straight line
+
+
+@pytest.mark.parametrize("kind,method", [("bezier", "dppla"), ("hermite", "dppla"), ("hermite", "dppla_nested")])
+def test_smooth_kinds_meet_the_bound_and_one_fewer_does_not(kind, method):
+    from dppla_bench.smooth_keys import choose_keys, select_smooth
+
+    g = db.make_gesture("reach", n_samples=400, seed=5, noise_mm=0.5)
+    n = len(g.X)
+    e = 1e-3
+    t, info = choose_keys(g.X, max_error=e, kind=kind, method=method)
+    assert info["rms"] <= e and len(t) == info["n_targets"]
+    M = len(t)
+    fewer = select_smooth(g.X, M - 1, kind) if method == "dppla" else db.select_targets(g.X, M - 1, method)
+    assert db.interpolation_error(g.X, fewer, kind) > e * e * n

@@ -87,13 +87,15 @@ def choose_keys(X, *, n_targets=None, max_error=None, method="dppla", kind="line
     """Keys for a reconstruction ``kind``, by count or by RMS error bound, and what is known.
 
     ``kind="linear"`` uses :func:`select_targets` (and its error-bounded mode);
-    ``"bezier"``/``"hermite"`` with ``method="dppla"`` use the exact smooth DP (with
-    ``max_error``: the doubling/bisection search, one key fewer being above the bound),
-    with another method its (linear) targets reconstructed in ``kind``.
+    ``"bezier"``/``"hermite"`` with ``method="dppla"`` use the exact smooth DP, with
+    another method its (linear) targets reconstructed in ``kind``; with ``max_error``
+    a doubling/bisection search on the count under the ``kind``'s own error (the
+    bound is met, one key fewer is above it).
 
     Returns ``(targets, info)``; ``info`` has ``sse``, ``rms``, ``optimal`` (the keys
     are exactly optimal for their count), ``certified_gap`` (0 when optimal, else
-    ``E / bound - 1`` from the Lagrangian bound for linear, None when unknown) and the error-bounded mode's fields.
+    ``E / bound - 1`` from the Lagrangian bound for linear, None when unknown) and
+    the error-bounded mode's fields.
     """
     from .error_bounded import check_mode, fewest_targets, least_passing
     from .selection import interpolation_error, lower_bound, select_targets
@@ -102,25 +104,26 @@ def choose_keys(X, *, n_targets=None, max_error=None, method="dppla", kind="line
     X = check_trajectory(X)
     n = X.shape[0]
     smooth = kind != "linear" and method == "dppla"
+    if kind == "hermite":
+        V = derivative(X, V, fs)  # once, not per evaluation
     info = {}
-    if kind == "linear":
-        if max_error is not None:
-            targets, info = fewest_targets(X, max_error, method)
-        else:
-            targets = select_targets(X, n_targets, method)
-    elif not smooth:
-        targets = select_targets(X, n_targets, method, max_error=max_error)
-    elif max_error is not None:
-        limit = float(max_error) ** 2 * n
-
-        def passes(M):
-            return smooth_error(X, select_smooth(X, M, kind, V=V, fs=fs), kind, V=V, fs=fs) <= limit
-
-        M = 2 if passes(2) else least_passing(passes, 2, n)[0]
-        targets = select_smooth(X, M, kind, V=V, fs=fs)
-        info = {"certified": M == 2}
+    if kind == "linear" and max_error is not None:
+        targets, info = fewest_targets(X, max_error, method)
+    elif kind == "linear":
+        targets = select_targets(X, n_targets, method)
     else:
-        targets = select_smooth(X, n_targets, kind, V=V, fs=fs)
+        def keys(M):
+            return select_smooth(X, M, kind, V=V, fs=fs) if smooth else select_targets(X, M, method)
+
+        if max_error is not None:
+            limit = float(max_error) ** 2 * n
+
+            def passes(M):
+                return interpolation_error(X, keys(M), kind, V=V, fs=fs) <= limit
+
+            n_targets = 2 if passes(2) else least_passing(passes, 2, n)[0]
+            info = {"certified": n_targets == 2}
+        targets = keys(n_targets)
     sse = interpolation_error(X, targets, kind, V=V, fs=fs)
     info.update(sse=sse, rms=float(np.sqrt(sse / n)), n_targets=len(targets), kind=kind, method=method)
     info["optimal"] = method == "dppla" and (kind == "linear" or smooth)
