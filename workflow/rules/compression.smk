@@ -1,7 +1,8 @@
 # Compression as its users measure it: error against stored floats, per gesture, for
 # linear / Bezier / Hermite DPPLA, Blender's Decimate (the optional `peers` extra: without
 # it the table says Blender was not run), Douglas-Peucker, uniform keys + cubic spline and
-# curvature extrema. Not part of `rule all` until the lead wires it.
+# curvature extrema. Not part of `rule all` until the lead wires it; the values below
+# are defaults that a `rate_distortion` config key (not yet in the schema) overrides.
 
 RATE_DISTORTION = {
     "shares": [0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5],
@@ -22,11 +23,11 @@ RATE_DISTORTION.update(config.get("rate_distortion", {}))
 
 rule rate_distortion_gesture:
     input:
-        gesture="results/gestures/{gesture}.npz",
+        gesture=gesture_file,
     output:
-        table="results/tables/gestures/{gesture}/rate_distortion.csv",
+        table="{study}/tables/gestures/{gesture}/rate_distortion.csv",
     log:
-        "logs/rate_distortion_gesture/{gesture}.log",
+        "{study}/logs/rate_distortion_gesture/{gesture}.log",
     params:
         shares=RATE_DISTORTION["shares"],
         schemes=RATE_DISTORTION["schemes"],
@@ -42,17 +43,17 @@ rule rate_distortion:
         tables=gesture_tables("rate_distortion.csv"),
     output:
         table=report(
-            "results/tables/rate_distortion.csv",
+            "{study}/tables/rate_distortion.csv",
             caption="../report/rate_distortion.rst",
             category="Compression",
         ),
         figure=report(
-            "results/figures/rate_distortion.png",
+            "{study}/figures/rate_distortion.png",
             caption="../report/rate_distortion.rst",
             category="Compression",
         ),
-        svg="results/figures/rate_distortion.svg",
+        svg="{study}/figures/rate_distortion.svg",
     log:
-        "logs/rate_distortion.log",
+        "{study}/logs/rate_distortion.log",
     script:
         "../scripts/plot_rate_distortion.py"
