@@ -16,6 +16,7 @@ include: "workflow/rules/targets.smk"
 include: "workflow/rules/correlations.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/applications.smk"
+include: "workflow/rules/compression.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/benchmark.smk"
 

@@ -180,7 +180,13 @@ def run_outputs(study, figures=True):
             f"{study}/tables/differentiation.csv",
             f"{study}/figures/differentiation.png",
         ]
-    if figures:
+    if (
+        figures
+    ):  # the per-gesture figures and the compression benchmark: not per sweep value
+        out += [
+            f"{study}/tables/rate_distortion.csv",
+            f"{study}/figures/rate_distortion.png",
+        ]
         for fig in ("fig1_targets", "fig2_zscored", "fig3_correlation_vs_rate"):
             out += [f"{study}/figures/{fig}/{g}.png" for g in gs]
         out += [f"{study}/figures/fig4_segmentation/{g}.png" for g in gs]

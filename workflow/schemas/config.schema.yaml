@@ -295,6 +295,38 @@ properties:
       tol: {type: number, exclusiveMinimum: 0, description: IK tolerance (m)., default: 1.0e-5}
       unreachable_tol: {type: number, exclusiveMinimum: 0, description: Final error above which a frame counts as unreachable (m)., default: 0.01}
       length_scale: {type: number, exclusiveMinimum: 0, description: m/rad of the orientation of a 6-D pose., default: 0.1}
+  rate_distortion:
+    type: object
+    description: Reconstruction error against stored floats per gesture (the compression benchmark).
+    default: {}
+    additionalProperties: false
+    properties:
+      shares:
+        type: array
+        description: Float budgets as shares of the raw n*d numbers (Blender's own shares are added).
+        default: [0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5]
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+      schemes:
+        type: array
+        description: Schemes compared (keys of dppla_bench.rate_distortion.SCHEMES).
+        default: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline]
+        minItems: 1
+        items: {type: string, enum: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline]}
+      blender:
+        type: boolean
+        description: Run Blender's F-curve Decimate (the optional peers extra); without bpy the table says it was not run.
+        default: true
+      blender_ratios:
+        type: array
+        description: Blender Decimate ratio mode, shares of keys removed.
+        default: [0.8, 0.9, 0.95, 0.98, 0.99, 0.995]
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      blender_errors_m:
+        type: array
+        description: Blender Decimate error mode, error margins in metres.
+        default: [1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3]
+        items: {type: number, exclusiveMinimum: 0}
   figures:
     type: object
     description: Figure options.
