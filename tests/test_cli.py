@@ -109,3 +109,29 @@ def test_help_documents_every_option():
     for opt in ("--endpoint", "--origin", "--rate", "--max-error", "--method", "--kind", "--units",
                 "--frames", "--out", "examples:"):
         assert opt in r.stdout
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+def test_smooth_keys_written_are_enough_to_rebuild_the_curve(kind, tmp_path):
+    """From the CSV alone (values plus handles or tangents), the curve of each segment
+    is the library's reconstruction."""
+    X = db.make_gesture("reach", n_samples=500, seed=3).X
+    np.save(tmp_path / "x.npy", X)
+    proc = cli("targets", tmp_path / "x.npy", "--rate", "0.9", "--kind", kind, "--out", tmp_path / "k.csv")
+    assert proc.returncode == 0, proc.stderr
+    meta, header, rows = read_csv(tmp_path / "k.csv")
+    t = rows[:, 0].astype(int)
+    P0 = rows[:, 2:5]
+    if kind == "bezier":
+        P1, P2 = rows[:-1, 5:8], rows[:-1, 8:11]
+    else:
+        V = rows[:, 5:8] / meta["fs"]  # per sample
+        L = np.diff(t)[:, None]
+        P1, P2 = P0[:-1] + L * V[:-1] / 3, P0[1:] - L * V[1:] / 3
+    Y = np.empty_like(X)
+    for k, (a, b) in enumerate(zip(t[:-1], t[1:])):
+        s = ((np.arange(a, b + 1) - a) / (b - a))[:, None]
+        Y[a:b + 1] = ((1 - s) ** 3 * P0[k] + 3 * (1 - s) ** 2 * s * P1[k] + 3 * (1 - s) * s**2 * P2[k]
+                      + s**3 * P0[k + 1])
+    assert np.allclose(Y, db.reconstruct(X, t, kind), atol=1e-9)
+    assert np.isclose(((X - Y) ** 2).sum(), meta["sse"], rtol=1e-6)

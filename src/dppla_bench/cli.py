@@ -40,7 +40,9 @@ def _parser():
     p = _Parser(prog="dppla-bench", description=__doc__.splitlines()[0], epilog=EXAMPLES,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True, metavar="{targets,reconstruct}")
-    for name, what in (("targets", "write the keys (targets): sample, time, position"),
+    keys = ("write the keys (targets): sample, time, position, and the Bezier handles p1, p2 (on the "
+            "row of the segment's first key) or the Hermite tangents v (units per second)")
+    for name, what in (("targets", keys),
                        ("reconstruct", "write the reconstruction at every sample")):
         s = sub.add_parser(name, help=what, description=what, epilog=EXAMPLES,
                            formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -159,7 +161,7 @@ def _write(rows, header, meta, out):
 
 
 def run(args, progress):
-    from .reconstruct import reconstruct
+    from .reconstruct import make_keys, reconstruct
     from .selection import budget
     from .smooth_keys import choose_keys
 
@@ -180,8 +182,17 @@ def run(args, progress):
     meta.update(n_samples=n, fs=args.fs, units="m")
     names = [f"x{j}" for j in range(d)]
     if args.command == "targets":
-        rows = np.column_stack([targets, targets / args.fs, X[targets]])
-        header = ["sample", "time_s", *names]
+        keys = make_keys(X, targets, args.kind, fs=args.fs)
+        cols, header = [targets, targets / args.fs, keys.values], ["sample", "time_s", *names]
+        if keys.handles is not None:  # a segment's handles on the row of its first key (last row: NaN)
+            pad = np.full((1, 2, d), np.nan)
+            H = np.concatenate([keys.handles, pad])
+            cols += [H[:, 0], H[:, 1]]
+            header += [f"p1_{n}" for n in names] + [f"p2_{n}" for n in names]
+        if keys.tangents is not None:
+            cols.append(keys.tangents)
+            header += [f"v_{n}" for n in names]
+        rows = np.column_stack(cols)
     else:
         Y = reconstruct(X, targets, args.kind, fs=args.fs)
         rows = np.column_stack([np.arange(n), np.arange(n) / args.fs, Y])
