@@ -228,6 +228,8 @@ def write_timings(run, cluster):
          "run on the node minus the local run (Snakemake start-up in the job, srun)"),
         ("median_seen_s", median("seen_s"), "end on the node to Snakemake seeing it (status polling)"),
         ("median_overhead_s", median("overhead_s"), "per job: submission to seen, minus the local run"),
+        ("median_overhead_free_node_s", statistics.median(r["run_s"] - r["local_s"] + r["seen_s"] for r in rows),
+         "the same without the wait for a free CPU: start-up in the job plus polling"),
         ("mean_overhead_s", statistics.mean(r["overhead_s"] for r in rows), ""),
         ("status_init_s", STATUS_INIT_S, "--slurm-init-seconds-before-status-checks"),
     ]
