@@ -49,9 +49,14 @@ def cluster():
     if shutil.which("sinfo") is None:
         reason = "no SLURM cluster: sinfo not found"
     else:
-        proc = _sh("sinfo", "-h", "-o", "%P")
-        if proc.returncode != 0:
-            reason = f"no SLURM cluster answers: sinfo failed: {proc.stderr.strip()[-300:]}"
+        try:
+            proc = _sh("sinfo", "-h", "-o", "%P")
+        except subprocess.TimeoutExpired:
+            reason = "no SLURM cluster answers: sinfo did not answer in 30 s"
+        else:
+            if proc.returncode != 0:
+                last = (proc.stderr.strip().splitlines() or ["no message"])[-1]
+                reason = f"no SLURM cluster answers: sinfo failed ({last})"
     if reason:
         if os.environ.get("DPPLA_REQUIRE_SLURM") == "1":
             pytest.fail(f"DPPLA_REQUIRE_SLURM=1 but {reason}")
