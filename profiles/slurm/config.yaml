@@ -1,5 +1,8 @@
 # Run the study on a SLURM cluster through snakemake-executor-plugin-slurm (installed by
-# `make`), from the login node:  .venv/bin/snakemake --profile profiles/slurm
+# `make`), from the login node:
+#   .venv/bin/snakemake --profile profiles/slurm --workflow-profile none
+# (without `--workflow-profile none` Snakemake also loads profiles/default, whose local
+# default-resources then replace the ones below, account and partition included)
 #
 # Set your account and partition under default-resources. Snakemake reads every string
 # there as a Python expression, so keep the inner quotes: "'my_account'" is the string
