@@ -7,7 +7,7 @@ rule select_targets:
         gesture=gesture_file,
     output:
         targets=expand(
-            "{{study}}/targets/{{gesture}}/{method}.npz", method=METHOD_NAMES
+            "{{study}}/targets/{{gesture}}/{method}.npz", method=RUNS.methods
         ),
     log:
         "{study}/logs/select_targets/{gesture}.log",
