@@ -85,3 +85,28 @@ def test_summary_puts_the_swept_keys_first():
     t = pd.DataFrame({"gesture": ["g"], "pearson": [0.5]})
     s = summary({"r1": t, "r2": t.assign(pearson=0.7)}, {"r1": {"k": 1.0}, "r2": {"k": 2.0}})
     assert list(s.columns) == ["k", "gesture", "pearson"] and list(s["k"]) == [1.0, 2.0]
+
+
+class W:  # a stand-in for Snakemake's wildcards
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+
+def test_runs_share_what_a_sweep_does_not_change(tmp_path, base, monkeypatch):
+    from dppla_bench.study.runs import Runs
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "config" / "sweeps").mkdir(parents=True)
+    sweep(tmp_path / "config" / "sweeps", {"bootstrap.block": [5, 10]}).rename(tmp_path / "config/sweeps/b.yaml")
+    runs = Runs(dict(base, sweep="b"), SCHEMA)
+    first, second = runs.configs
+    assert first.endswith("bootstrap.block~5") and second.endswith("bootstrap.block~10")
+    w = W(study=second, gesture="reach-0.5mm")
+    assert runs.target_files(w)[0] == f"{first}/targets/reach-0.5mm/dppla.npz"  # shared
+    assert runs.gesture_tables("correlations.csv")(w)[0].startswith(second)  # per value
+    assert runs.param("bootstrap.block")(w) == 10
+    outs = runs.outputs()
+    assert "results/sweeps/b/summary.csv" in outs and not any("fig1_targets" in o for o in outs)
+    main = Runs(base, SCHEMA)
+    assert list(main.configs) == ["results"] and "results/figures/fig1_targets/reach-0.5mm.png" in main.outputs()
+    assert main.constraints()["study"] == "results"
