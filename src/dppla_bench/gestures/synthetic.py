@@ -2,131 +2,74 @@
 
 Each generator returns a :class:`Gesture` whose ``dX`` and ``ddX`` come from the
 noise-free generator itself (analytic, or from the generator evaluated off the
-sample grid), never from differentiating the output.
+sample grid), never from differentiating the output. Reaches and drawings can be
+traversed at constant speed within each stroke (``timing="constant_speed"``): the
+same paths, with speed carrying no geometry.
 """
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.spatial.transform import Rotation
 
 from .._validation import check_positive
 from ..arm import Arm
 from ..errors import InputError
+from ._clock import invert_cumulative, panel_edges
+from ._drawing import draw
+from ._minjerk import _boundaries, _reach_parts, _superpose, _timeline
+from ._space import WORKSPACE_CENTRE, WORKSPACE_HALF, check_timing
+from ._strokes import draw_varied
 from .base import Gesture
 
-#: reach workspace in the shoulder frame (m): centre and half-extent of a box
-WORKSPACE_CENTRE = np.array([0.35, -0.10, -0.05])
-WORKSPACE_HALF = np.array([0.15, 0.20, 0.20])
+__all__ = ["GENERATORS", "WORKSPACE_CENTRE", "WORKSPACE_HALF", "make_gesture"]
 
 
-def _mj(tau):
-    """Minimum-jerk profile (Flash & Hogan) and its first two derivatives in tau."""
-    t = np.clip(tau, 0.0, 1.0)
-    s = 10 * t**3 - 15 * t**4 + 6 * t**5
-    ds = 30 * t**2 - 60 * t**3 + 30 * t**4
-    dds = 60 * t - 180 * t**2 + 120 * t**3
-    inside = (tau > 0) & (tau < 1)
-    return s, np.where(inside, ds, 0.0), np.where(inside, dds, 0.0)
+def _constant_speed(t, subs, deltas, lat, start, onsets, ends):
+    """Reaches along their own paths at constant speed within each stroke.
 
-
-def _timeline(rng, duration, move_s, pause_s, overlap):
-    """Reaches of two overlapping minimum-jerk submovements, separated by pauses.
-
-    Returns a list of submovements ``(t0, T, reach_index)`` and the onset and end
-    time of each reach.
+    Stroke ``k`` (``onsets[k]`` to ``ends[k]``, length ``L``) is traversed at speed
+    ``c = L / (ends[k] - onsets[k])``: the sample at time ``u`` sits where the arc
+    length from the stroke's start is ``c (u - onset)``, found by inverting the
+    arc length of the natural path (time ``tau(u)``). By the chain rule
+    ``Y' = c X'/|X'|`` and ``Y'' = c^2 (X'' - X' (X'.X'')/|X'|^2) / |X'|^2`` at ``tau``.
+    Pauses stay at rest.
     """
-    subs, onsets, ends = [], [], []
-    t = float(rng.uniform(*pause_s))
-    k = 0
-    while t < duration:
-        T1 = float(rng.uniform(*move_s))
-        T2 = float(rng.uniform(*move_s))
-        t2 = t + float(rng.uniform(*overlap)) * T1
-        subs.append((t, T1, k))
-        subs.append((t2, T2, k))
-        onsets.append(t)
-        end = max(t + T1, t2 + T2)
-        ends.append(end)
-        t = end + float(rng.uniform(*pause_s))
-        k += 1
-    return subs, np.array(onsets), np.array(ends)
+    X, dX, ddX = _superpose(t, subs, deltas, start, lat)
+    for k, (t0, t1) in enumerate(zip(onsets, ends)):
+        idx = np.flatnonzero((t > t0) & (t < t1))
+        mine = [j for j, s in enumerate(subs) if s[2] == k]
+        if not len(idx):
+            continue
+        p0 = start + deltas[: mine[0]].sum(axis=0)
+        ks, kd, kl = [subs[j] for j in mine], deltas[mine], lat[mine]
 
+        def speed(tt):
+            return np.linalg.norm(_superpose(tt, ks, kd, p0, kl)[1], axis=1)
 
-def _bump(tau):
-    """Lateral bump ``64 tau^3 (1 - tau)^3`` (0 with zero velocity and acceleration
-    at both ends, 1 at mid-movement) and its first two derivatives in tau."""
-    t = np.clip(tau, 0.0, 1.0)
-    u = t * (1 - t)
-    b = 64 * u**3
-    du = 1 - 2 * t
-    db = 192 * u**2 * du
-    ddb = 384 * u * du**2 - 384 * u**2
-    inside = (tau > 0) & (tau < 1)
-    return b, np.where(inside, db, 0.0), np.where(inside, ddb, 0.0)
-
-
-def _superpose(t, subs, deltas, start, laterals=None):
-    """Sum of minimum-jerk submovements: position, velocity, acceleration.
-
-    Submovement ``k`` moves by ``deltas[k]`` along a path bowed sideways by
-    ``laterals[k]`` at mid-movement (none when ``laterals`` is None).
-    """
-    X = np.tile(start, (len(t), 1)).astype(float)
-    dX = np.zeros_like(X)
-    ddX = np.zeros_like(X)
-    if laterals is None:
-        laterals = np.zeros_like(np.asarray(deltas, float))
-    for (t0, T, _), D, H in zip(subs, deltas, laterals):
-        tau = (t - t0) / T
-        s, ds, dds = _mj(tau)
-        b, db, ddb = _bump(tau)
-        X += s[:, None] * D + b[:, None] * H
-        dX += (ds / T)[:, None] * D + (db / T)[:, None] * H
-        ddX += (dds / T**2)[:, None] * D + (ddb / T**2)[:, None] * H
+        edges = panel_edges([t0, t1] + [s[0] for s in ks] + [min(s[0] + s[1], t1) for s in ks], 0.02)
+        _, cum = invert_cumulative(speed, edges, np.zeros(0))
+        c = cum[-1] / (t1 - t0)
+        tau, _ = invert_cumulative(speed, edges, c * (t[idx] - t0))
+        P, d1, d2 = _superpose(tau, ks, kd, p0, kl)
+        sp2 = np.einsum("ij,ij->i", d1, d1)
+        normal = d2 - d1 * (np.einsum("ij,ij->i", d1, d2) / sp2)[:, None]
+        X[idx], dX[idx], ddX[idx] = P, c * d1 / np.sqrt(sp2)[:, None], c**2 * normal / sp2[:, None]
     return X, dX, ddX
 
 
-def _laterals(rng, deltas, bow):
-    """Random sideways offsets, perpendicular to each displacement, ``bow`` times its length."""
-    out = []
-    for D in deltas:
-        r = rng.normal(size=3)
-        r -= r @ D / max(D @ D, 1e-300) * D
-        r /= max(np.linalg.norm(r), 1e-300)
-        out.append(r * np.linalg.norm(D) * rng.uniform(*bow))
-    return np.array(out)
-
-
-def _boundaries(onsets, ends, n, fs):
-    b = np.round(np.concatenate([onsets, ends]) * fs).astype(np.int64)
-    return np.unique(b[(b > 0) & (b < n - 1)])
-
-
-def _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow):
-    duration = (n - 1) / fs
-    subs, onsets, ends = _timeline(rng, duration, move_s, pause_s, overlap)
-    start = WORKSPACE_CENTRE + rng.uniform(-1, 1, 3) * WORKSPACE_HALF
-    points = [start]
-    deltas = []
-    for _ in subs:  # each submovement goes to a new random point (via, then goal)
-        nxt = WORKSPACE_CENTRE + rng.uniform(-1, 1, 3) * WORKSPACE_HALF
-        deltas.append(nxt - points[-1])
-        points.append(nxt)
-    t = np.arange(n) / fs
-    deltas = np.array(deltas)
-    return t, subs, deltas, _laterals(rng, deltas, bow), start, onsets, ends
-
-
-def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0.7), bow=(0.1, 0.3)):
+def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0.7), bow=(0.1, 0.3),
+          timing="natural"):
     """Minimum-jerk reaches through a random via point, with pauses (3-D).
 
     Each reach is two overlapping minimum-jerk submovements (start -> via,
     via -> goal; Flash & Henis superposition), each bowed sideways by a smooth
     bump of ``bow`` times its length, so the path is curved everywhere. Stroke
-    boundaries are the onsets and ends of the reaches.
+    boundaries are the onsets and ends of the reaches. ``timing="constant_speed"``
+    traverses the same paths at constant speed within each reach.
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
-    X, dX, ddX = _superpose(t, subs, deltas, start, lat)
+    if check_timing(timing) == "constant_speed":
+        X, dX, ddX = _constant_speed(t, subs, deltas, lat, start, onsets, ends)
+    else:
+        X, dX, ddX = _superpose(t, subs, deltas, start, lat)
     return X, dX, ddX, _boundaries(onsets, ends, n, fs)
 
 
@@ -144,87 +87,6 @@ def pose6d(n, fs, rng, *, length_scale=0.1, max_turn=0.5, move_s=(0.5, 1.1), pau
     R, dR, ddR = _superpose(t, subs, turns, np.zeros(3))
     bounds = _boundaries(onsets, ends, n, fs)
     return np.hstack([P, R]), np.hstack([dP, dR]), np.hstack([ddP, ddR]), bounds
-
-
-def _shape(name, a, b, phases):
-    """A closed plane curve ``C(phi)`` with ``C'`` and ``C''`` (each (..., 2))."""
-    if name == "ellipse":
-        def f(p):
-            return (np.stack([a * np.cos(p), b * np.sin(p)], -1),
-                    np.stack([-a * np.sin(p), b * np.cos(p)], -1),
-                    np.stack([-a * np.cos(p), -b * np.sin(p)], -1))
-    elif name == "figure8":
-        def f(p):
-            return (np.stack([a * np.sin(p), 0.5 * b * np.sin(2 * p)], -1),
-                    np.stack([a * np.cos(p), b * np.cos(2 * p)], -1),
-                    np.stack([-a * np.sin(p), -2 * b * np.sin(2 * p)], -1))
-    elif name == "blob":
-        p1, p2 = phases
-
-        def f(p):
-            r = a * (1 + 0.15 * np.cos(3 * p + p1) + 0.1 * np.cos(2 * p + p2))
-            dr = a * (-0.45 * np.sin(3 * p + p1) - 0.2 * np.sin(2 * p + p2))
-            ddr = a * (-1.35 * np.cos(3 * p + p1) - 0.4 * np.cos(2 * p + p2))
-            c, s = np.cos(p), np.sin(p)
-            C = np.stack([r * c, r * s], -1)
-            dC = np.stack([dr * c - r * s, dr * s + r * c], -1)
-            ddC = np.stack([ddr * c - 2 * dr * s - r * c, ddr * s + 2 * dr * c - r * s], -1)
-            return C, dC, ddC
-    else:
-        raise InputError(f"unknown draw shape {name!r}; known: ellipse, figure8, blob")
-    return f
-
-
-def draw(n, fs, rng, *, shape="ellipse", beta=1.0 / 3.0, period_s=1.2, size=(0.08, 0.16),
-         aspect=(0.3, 0.7), kappa_floor=0.0):
-    """Drawing movement obeying the power law ``v = K kappa^(-beta)`` in a tilted plane.
-
-    ``beta = 1/3`` is the 2/3 power law; ``beta = 0`` switches it off (constant
-    speed). The semi-axes are ``a`` in ``size`` and ``b = a * aspect``. The phase obeys ``phi' = K kappa(phi)^(-beta) / |C'(phi)|``, integrated
-    to 1e-12; ``K`` is set for a mean cycle of ``period_s`` seconds. Where the
-    curve has inflections (figure8, blob) the law uses ``sqrt(kappa^2 + floor^2)``
-    with ``kappa_floor`` defaulting to a fifth of the curve's mean curvature.
-    """
-    a = float(rng.uniform(*size))
-    b = a * float(rng.uniform(*aspect))
-    f = _shape(shape, a, b, rng.uniform(0, 2 * np.pi, 2))
-
-    def kappa(p):
-        _, d1, d2 = f(p)
-        sp = np.hypot(d1[..., 0], d1[..., 1])
-        return np.abs(d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]) / sp**3, sp
-
-    grid = np.linspace(0, 2 * np.pi, 4097)
-    kg, _ = kappa(grid)
-    floor = float(kappa_floor) if kappa_floor else (0.2 * kg.mean() if shape != "ellipse" else 0.0)
-
-    def g_unit(p):
-        k, sp = kappa(p)
-        return np.sqrt(k**2 + floor**2) ** (-beta) / sp
-
-    inv = 1.0 / g_unit(grid)
-    cycle = np.trapezoid(inv, grid)  # time of one cycle for K = 1
-    K = cycle / period_s
-
-    def g(p):
-        return K * g_unit(p)
-
-    t = np.arange(n) / fs
-    sol = solve_ivp(lambda _t, y: g(y), (0.0, t[-1]), [0.0], method="DOP853",
-                    t_eval=t, rtol=1e-12, atol=1e-12)
-    phi = sol.y[0]
-    h = 1e-6
-    gp = g(phi)
-    dg = (g(phi + h) - g(phi - h)) / (2 * h)
-    C, dC, ddC = f(phi)
-    v1 = dC * gp[:, None]
-    v2 = ddC * (gp**2)[:, None] + dC * (dg * gp)[:, None]
-    R = Rotation.random(random_state=rng.integers(2**31)).as_matrix()
-    centre = WORKSPACE_CENTRE
-    emb = np.zeros((3, 2))
-    emb[0, 0] = emb[1, 1] = 1.0
-    M = R @ emb
-    return centre + C @ M.T, v1 @ M.T, v2 @ M.T, None
 
 
 def joints(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0.7)):
@@ -260,7 +122,7 @@ def joints(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 
 
 
 #: generator name -> function(n, fs, rng, **params)
-GENERATORS = {"reach": reach, "draw": draw, "pose6d": pose6d, "joints": joints}
+GENERATORS = {"reach": reach, "draw": draw, "draw_varied": draw_varied, "pose6d": pose6d, "joints": joints}
 
 
 def make_gesture(kind, *, n_samples=10000, seed=0, noise_mm=0.0, fs=120.0, **params):
@@ -268,7 +130,7 @@ def make_gesture(kind, *, n_samples=10000, seed=0, noise_mm=0.0, fs=120.0, **par
 
     Parameters
     ----------
-    kind : {"reach", "draw", "pose6d", "joints"}
+    kind : {"reach", "draw", "draw_varied", "pose6d", "joints"}
     n_samples : int
         Number of samples (default 10000, the paper's scale).
     seed : int
