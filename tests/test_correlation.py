@@ -51,3 +51,75 @@ def test_too_few_values_give_nan_not_an_error():
 def test_mismatched_inputs():
     with pytest.raises(ValueError, match="same length"):
         paired_values(np.ones(3), np.ones(4), log=False)
+
+
+# ---- partial correlation (DESIGN.md 8) ------------------------------------------------
+
+from dppla_bench.correlation import PARTIAL_MEASURE, partial_correlation, partial_curvature_rows  # noqa: E402
+
+
+def _residual_r(x, y, z):
+    """Obvious reference: Pearson r of the residuals of x and y regressed on [1, z]."""
+    A = np.c_[np.ones_like(z), z]
+    rx = x - A @ np.linalg.lstsq(A, x, rcond=None)[0]
+    ry = y - A @ np.linalg.lstsq(A, y, rcond=None)[0]
+    return np.corrcoef(rx, ry)[0, 1]
+
+
+def test_partial_correlation_equals_the_residual_correlation(rng):
+    from scipy.stats import rankdata
+
+    for _ in range(10):
+        z = rng.normal(size=300)
+        x = 0.8 * z + rng.normal(size=300)
+        y = -0.5 * z + 0.4 * x + rng.normal(size=300)
+        c = partial_correlation(x, y, z, log=False, n_resamples=0)
+        assert np.isclose(c["pearson"], _residual_r(x, y, z), atol=1e-12)
+        assert np.isclose(c["spearman"], _residual_r(*(rankdata(v) for v in (x, y, z))), atol=1e-12)
+        assert c["n_used"] == 300 and c["n_excluded"] == 0
+
+
+def test_partial_correlation_removes_a_common_cause(rng):
+    """x and y both follow z: plainly correlated, not once z is held fixed; on logs."""
+    z = rng.normal(size=2000)
+    x, y = np.exp(z + 0.5 * rng.normal(size=2000)), np.exp(z + 0.5 * rng.normal(size=2000))
+    plain = correlate(x, y, log=True, n_resamples=0)
+    part = partial_correlation(x, y, np.exp(z), log=True, n_resamples=200, block=10, seed=3)
+    assert plain["pearson"] > 0.7 and abs(part["pearson"]) < 0.08
+    assert part["ci_low"] < 0.03 and part["ci_high"] > -0.03 and part["ci_high"] - part["ci_low"] < 0.2
+    again = partial_correlation(x, y, np.exp(z), log=True, n_resamples=200, block=10, seed=3)
+    assert again == part
+
+
+def test_partial_correlation_exclusions_and_too_few_values():
+    x = np.exp(np.linspace(0, 1, 50))
+    y = x**2 * np.exp(np.sin(np.arange(50.0)))
+    z = np.exp(np.cos(np.arange(50.0)))
+    x[3], y[7], z[9] = 0.0, np.nan, -1.0
+    c = partial_correlation(x, y, z, log=True, n_resamples=0)
+    assert c["n_used"] == 47 and c["n_excluded"] == 3
+    assert np.isnan(partial_correlation(x[:3], y[:3], z[:3], log=True)["pearson"])
+    with pytest.raises(ValueError, match="same length"):
+        partial_correlation(np.ones(3), np.ones(3), np.ones(4))
+
+
+def test_partial_curvature_rows_per_method_and_reference():
+    from dppla_bench.gestures import make_gesture
+    from dppla_bench.kinematics import target_kinematics
+    from dppla_bench.study import instantaneous, run_method
+
+    g = make_gesture("reach", n_samples=900, seed=2, noise_mm=0.2)
+    config = {"differentiation": {"method": "savgol", "params": {"window_s": 0.2, "polyorder": 3}}}
+    refs = instantaneous(g, config)
+    results = {m: run_method(g, m, [0.5, 0.8], {}) for m in ("dppla", "uniform")}
+    rows = partial_curvature_rows("r", g.X, g.fs, results, refs, n_resamples=50, block=5, base_seed=1)
+    assert len(rows) == 2 * 2 * 2 and set(rows["measure"]) == {PARTIAL_MEASURE}
+    row = rows[(rows["method"] == "uniform") & (rows["rate"] == 0.8) & (rows["reference"] == "exact")].iloc[0]
+    tg = results["uniform"]["targets"][results["uniform"]["offsets"][1]: results["uniform"]["offsets"][2]]
+    K = target_kinematics(g.X, tg, g.fs)["curvature"].to_numpy()
+    ex = refs["exact"]
+    direct = partial_correlation(K, ex["curvature"].to_numpy()[tg], ex["speed"].to_numpy()[tg], log=True,
+                                 n_resamples=50, block=5,
+                                 seed=seed_for(1, "r", "uniform", "0.80", PARTIAL_MEASURE, "exact"))
+    assert row["pearson"] == direct["pearson"] and row["ci_low"] == direct["ci_low"]
+    assert row["n_targets"] == len(tg)

@@ -1,14 +1,25 @@
-"""Correlations of target-based and instantaneous measures, with a block bootstrap."""
+"""Correlations of target-based and instantaneous measures, with a block bootstrap;
+the speed-controlled (partial) curvature correlation (DESIGN.md 8)."""
 
 import zlib
 
 import numpy as np
+import pandas as pd
 from scipy.stats import rankdata
 
 from .errors import InputError
 
 #: measures and whether they are correlated on logs (DESIGN.md 3)
 MEASURES = {"velocity": ("speed", True), "acceleration": ("acceleration", False), "curvature": ("curvature", True)}
+
+#: the partial correlation's measure name: log K_Tg with log kappa given log v
+PARTIAL_MEASURE = "curvature_given_speed"
+
+#: columns of a correlation table (one row per gesture, method, rate, measure, reference)
+CORRELATION_COLUMNS = [
+    "gesture", "method", "rate", "n_targets", "measure", "reference",
+    "pearson", "spearman", "ci_low", "ci_high", "n_used", "n_excluded",
+]
 
 
 def seed_for(base_seed, *keys):
@@ -35,9 +46,7 @@ def paired_values(x, y, log):
     y = np.asarray(y, float)
     if x.shape != y.shape or x.ndim != 1:
         raise InputError(f"x and y must be 1-D of the same length; got {x.shape} and {y.shape}")
-    ok = np.isfinite(x) & np.isfinite(y)
-    if log:
-        ok &= (x > 0) & (y > 0)
+    ok = _usable(x, log) & _usable(y, log)
     a, b = x[ok], y[ok]
     if log:
         a, b = np.log(a), np.log(b)
@@ -75,13 +84,122 @@ def correlate(x, y, *, log, n_resamples=200, block=10, level=0.95, seed=0):
     out["pearson"] = float(_pearson_rows(a[None], b[None])[0])
     out["spearman"] = float(_pearson_rows(rankdata(a)[None], rankdata(b)[None])[0])
     if n_resamples and n >= 2 * block:
-        rng = np.random.default_rng(seed)
-        n_blocks = int(np.ceil(n / block))
-        starts = rng.integers(0, n - block + 1, size=(n_resamples, n_blocks))
-        idx = (starts[:, :, None] + np.arange(block)).reshape(n_resamples, -1)[:, :n]
-        r = _pearson_rows(a[idx], b[idx])
-        r = r[np.isfinite(r)]
-        if len(r):
-            q = (1 - level) / 2
-            out["ci_low"], out["ci_high"] = (float(v) for v in np.quantile(r, [q, 1 - q]))
+        idx = _block_indices(n, n_resamples, block, seed)
+        out["ci_low"], out["ci_high"] = _percentile_interval(_pearson_rows(a[idx], b[idx]), level)
     return out
+
+
+def _block_indices(n, n_resamples, block, seed):
+    """Moving-block bootstrap: ``(n_resamples, n)`` indices made of random blocks."""
+    rng = np.random.default_rng(seed)
+    n_blocks = int(np.ceil(n / block))
+    starts = rng.integers(0, n - block + 1, size=(n_resamples, n_blocks))
+    return (starts[:, :, None] + np.arange(block)).reshape(n_resamples, -1)[:, :n]
+
+
+def _percentile_interval(r, level):
+    r = r[np.isfinite(r)]
+    if not len(r):
+        return np.nan, np.nan
+    q = (1 - level) / 2
+    lo, hi = np.quantile(r, [q, 1 - q])
+    return float(lo), float(hi)
+
+
+def _partial_rows(A, B, C):
+    """Partial correlation of each row pair of A and B given the row of C."""
+    rab, rac, rbc = _pearson_rows(A, B), _pearson_rows(A, C), _pearson_rows(B, C)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return (rab - rac * rbc) / np.sqrt((1 - rac**2) * (1 - rbc**2))
+
+
+def partial_correlation(x, y, z, *, log=True, n_resamples=200, block=10, level=0.95, seed=0):
+    """Correlation of ``x`` with ``y`` given ``z``, with a moving-block bootstrap interval.
+
+    ``r_xy.z = (r_xy - r_xz r_yz) / sqrt((1 - r_xz^2)(1 - r_yz^2))`` on the values
+    (on their logs when ``log``; a triple with a non-finite value, or a value <= 0 on
+    logs, is left out and counted); Spearman's version uses the ranks. The bootstrap
+    resamples the same blocks of triples as :func:`correlate` does for pairs.
+
+    Parameters
+    ----------
+    x, y, z : 1-D arrays of the same length
+        In time order, e.g. ``K_Tg``, the curvature and the speed at the targets.
+    log, n_resamples, block, level, seed
+        As for :func:`correlate`.
+
+    Returns
+    -------
+    dict
+        ``pearson, spearman, ci_low, ci_high, n_used, n_excluded`` (partial).
+    """
+    x, y, z = (np.asarray(v, float) for v in (x, y, z))
+    if not x.shape == y.shape == z.shape or x.ndim != 1:
+        raise InputError(f"x, y and z must be 1-D of the same length; got {x.shape}, {y.shape} and {z.shape}")
+    ok = _usable(x, log) & _usable(y, log) & _usable(z, log)
+    a, b, c = (np.log(v[ok]) if log else v[ok] for v in (x, y, z))
+    n = len(a)
+    out = {"pearson": np.nan, "spearman": np.nan, "ci_low": np.nan, "ci_high": np.nan,
+           "n_used": n, "n_excluded": int((~ok).sum())}
+    if n < 4:
+        return out
+    out["pearson"] = float(_partial_rows(a[None], b[None], c[None])[0])
+    ranks = [rankdata(v)[None] for v in (a, b, c)]
+    out["spearman"] = float(_partial_rows(*ranks)[0])
+    if n_resamples and n >= 2 * block:
+        idx = _block_indices(n, n_resamples, block, seed)
+        out["ci_low"], out["ci_high"] = _percentile_interval(_partial_rows(a[idx], b[idx], c[idx]), level)
+    return out
+
+
+def _usable(v, log):
+    return np.isfinite(v) & (v > 0) if log else np.isfinite(v)
+
+
+def partial_curvature_rows(gesture_id, X, fs, results, references, *, target_curvature="mean", n_resamples=200,
+                           block=10, level=0.95, base_seed=0):
+    """The partial correlation of ``log K_Tg`` with ``log kappa`` given ``log v``, per method.
+
+    Parameters
+    ----------
+    gesture_id : str
+    X : array (n_samples, n_dims)
+        The (filtered) trajectory the targets were chosen on.
+    fs : float
+    results : dict
+        ``{method: result}`` of ``study.run_method`` (``rates``, ``n_targets``,
+        ``targets``, ``offsets``).
+    references : dict
+        ``{reference: DataFrame or None}`` of instantaneous ``speed`` and
+        ``curvature`` per sample (``study.instantaneous``: estimated, exact).
+    target_curvature : {"mean", "next"}
+    n_resamples, block, level
+        The bootstrap.
+    base_seed : int
+        The study's seed; each row's bootstrap seed is
+        ``seed_for(base_seed, gesture_id, method, "0.80", PARTIAL_MEASURE, reference)``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows with :data:`CORRELATION_COLUMNS`, ``measure`` = :data:`PARTIAL_MEASURE`.
+    """
+    from .kinematics import target_kinematics
+
+    rows = []
+    for method, res in results.items():
+        for k, rate in enumerate(res["rates"]):
+            tg = res["targets"][res["offsets"][k]: res["offsets"][k + 1]]
+            K = target_kinematics(X, tg, fs, curvature=target_curvature)["curvature"].to_numpy()
+            for ref, df in references.items():
+                if df is None:
+                    continue
+                c = partial_correlation(
+                    K, df["curvature"].to_numpy()[tg], df["speed"].to_numpy()[tg], log=True,
+                    n_resamples=int(n_resamples), block=int(block), level=float(level),
+                    seed=seed_for(base_seed, gesture_id, method, f"{rate:.2f}", PARTIAL_MEASURE, ref),
+                )
+                rows.append({"gesture": gesture_id, "method": method, "rate": round(float(rate), 2),
+                             "n_targets": int(res["n_targets"][k]), "measure": PARTIAL_MEASURE,
+                             "reference": ref, **c})
+    return pd.DataFrame(rows, columns=CORRELATION_COLUMNS)
