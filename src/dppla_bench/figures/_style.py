@@ -1,0 +1,98 @@
+"""What every figure shares: the theme, labels with symbols and units, the paper's
+levels, method styles, data-driven axis limits and atomic saving."""
+
+import os
+
+import numpy as np
+
+#: width of one column and of the whole page, inches
+COLUMN_IN = 3.4
+PAGE_IN = 7.0
+
+RATE_LABEL = "compression rate $1 - M/n$"
+#: y-axis label of each correlation measure
+LABELS = {
+    "velocity": r"$r$ of $\log V_{Tg}$ vs $\log v$",
+    "acceleration": r"$r$ of $A_{Tg}$ vs $a_t$",
+    "curvature": r"$r$ of $\log K_{Tg}$ vs $\log \kappa$",
+    "curvature_given_speed": r"partial $r$ of $\log K_{Tg}$ vs $\log \kappa$ | $\log v$",
+}
+TITLES = {"velocity": "velocity", "acceleration": "tangential acceleration", "curvature": "curvature",
+          "curvature_given_speed": "curvature given speed"}
+MEASURE_ORDER = ("velocity", "acceleration", "curvature", "curvature_given_speed")
+#: the paper's levels (its figure 3): r, over rates from .. to
+PAPER_LEVELS = {"velocity": (1.0, 0.50, 0.95), "acceleration": (0.90, 0.50, 0.70), "curvature": (0.85, 0.50, 0.80)}
+VARIANTS = ("dppla_window", "dppla_reduced", "dppla_nested")
+
+
+def plt_sns():
+    """matplotlib (Agg) and seaborn with the figures' theme: small type for one column."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import seaborn as sns
+
+    sns.set_theme(style="whitegrid", context="paper", rc={
+        "font.size": 7, "axes.titlesize": 7, "axes.labelsize": 7, "xtick.labelsize": 6, "ytick.labelsize": 6,
+        "legend.fontsize": 6, "legend.title_fontsize": 6, "lines.linewidth": 1.0, "lines.markersize": 3,
+        "axes.linewidth": 0.6, "grid.linewidth": 0.4, "svg.hashsalt": "dppla-bench"})
+    return plt, sns
+
+
+def save(fig, stem, dpi=300):
+    """Save ``stem.png`` and ``stem.svg``, each written to a temporary name and renamed
+    (atomic); fixed metadata keeps the files byte-stable."""
+    import matplotlib.pyplot as plt
+
+    os.makedirs(os.path.dirname(os.path.abspath(stem)), exist_ok=True)
+    for ext, meta in (("png", {"Software": None}), ("svg", {"Date": None, "Creator": None})):
+        tmp = f"{stem}.tmp.{ext}"
+        fig.savefig(tmp, dpi=dpi, bbox_inches="tight", metadata=meta, format=ext)
+        os.replace(tmp, f"{stem}.{ext}")
+    plt.close(fig)
+
+
+def method_style(method, palette):
+    """Line style of a method: exact DPPLA black, thick, on top; its relaxed variants
+    thin and dashed beneath it; baselines in colour."""
+    if method == "dppla":
+        return {"color": "black", "lw": 1.6, "zorder": 6, "marker": "o", "ms": 3.2, "label": "dppla (exact)"}
+    if method in VARIANTS:
+        return {"color": palette[method], "lw": 0.8, "ls": "--", "zorder": 4, "marker": "x", "ms": 2.6,
+                "label": method}
+    return {"color": palette[method], "lw": 1.0, "zorder": 5, "marker": "s", "ms": 2.4, "label": method}
+
+
+def method_palette(methods, sns):
+    """Colours: greys-blues for the variants, a colour-blind palette for the others."""
+    others = [m for m in methods if m not in VARIANTS and m != "dppla"]
+    pal = dict(zip(others, sns.color_palette("colorblind", max(3, len(others)))[: len(others)]))
+    pal.update(dict(zip(VARIANTS, sns.color_palette("Blues_d", 3))))
+    return pal
+
+
+def paper_level(ax, measure):
+    """The paper's level as a dotted line over the rates it claims it for."""
+    if measure in PAPER_LEVELS:
+        r, lo, hi = PAPER_LEVELS[measure]
+        ax.plot([lo, hi], [r, r], color="tab:red", ls=":", lw=1.0, zorder=3, label="paper")
+
+
+def fit_ylim(ax, values, measure=None, pad=0.05):
+    """y range from the data (never clipped), widened to show the paper's level of
+    ``measure`` when it has one."""
+    v = np.asarray(np.ravel(values), float)
+    v = v[np.isfinite(v)]
+    if measure in PAPER_LEVELS:
+        v = np.r_[v, PAPER_LEVELS[measure][0]]
+    lo, hi = (v.min(), v.max()) if len(v) else (0.0, 1.0)
+    span = max(hi - lo, 0.05)
+    ax.set_ylim(lo - pad * span, hi + pad * span)
+
+
+def rate_axis(ax, rates):
+    """x limits and ticks (every 0.1) covering the rates shown."""
+    lo, hi = float(np.min(rates)), float(np.max(rates))
+    ax.set_xlim(lo - 0.02, hi + 0.02)
+    ax.set_xticks(np.round(np.arange(np.floor(lo * 10) / 10, hi + 1e-9, 0.1), 1))

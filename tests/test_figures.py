@@ -1,0 +1,150 @@
+"""The figure functions run, write PNG and SVG, label their axes and clip no data."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dppla_bench import figures
+
+RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
+METHODS = ["dppla", "dppla_window", "dppla_reduced", "dppla_nested", "curvature_extrema", "douglas_peucker",
+           "uniform"]
+
+
+def _corr(rng):
+    """A correlation table: a synthetic family of 5 seeds (estimated and exact rows)
+    and two recordings, one with a negative curvature r (as basket_sprint's -0.287)."""
+    rows = []
+    gestures = [(f"reach-s{s}", "reach", s, ("estimated", "exact")) for s in range(5)]
+    gestures += [("basket", None, None, ("estimated",)), ("salsa", None, None, ("estimated",))]
+    for gid, fam, seed, refs in gestures:
+        for m in METHODS:
+            for ref in refs:
+                for measure, base in (("velocity", 0.98), ("acceleration", 0.9), ("curvature", 0.8),
+                                      ("curvature_given_speed", 0.4)):
+                    r = base - 0.3 * (RATES - 0.5) ** 2 + rng.normal(0, 0.02, len(RATES))
+                    if gid == "basket" and measure == "curvature":
+                        r = np.linspace(0.3, -0.287, len(RATES))
+                    for k, rate in enumerate(RATES):
+                        rows.append({"gesture": gid, "method": m, "rate": rate, "n_targets": int((1 - rate) * 2000),
+                                     "measure": measure, "reference": ref, "pearson": r[k], "spearman": r[k],
+                                     "ci_low": r[k] - 0.03, "ci_high": min(1.0, r[k] + 0.03), "n_used": 100,
+                                     "n_excluded": 0, "family": fam or gid, "seed": seed if seed is not None else 0})
+    return pd.DataFrame(rows)
+
+
+def _within(ax):
+    """Every finite y of the axis's lines and bands lies inside its y range."""
+    lo, hi = ax.get_ylim()
+    ys = [np.asarray(line.get_ydata(), float) for line in ax.get_lines()]
+    for coll in ax.collections:
+        for path in coll.get_paths():
+            ys.append(path.vertices[:, 1])
+    ys = np.concatenate([y[np.isfinite(y)] for y in ys]) if ys else np.zeros(0)
+    return len(ys) > 0 and ys.min() >= lo and ys.max() <= hi
+
+
+def _saved(fig, tmp_path, name):
+    figures.save(fig, str(tmp_path / name))
+    assert (tmp_path / f"{name}.png").stat().st_size > 1000 and (tmp_path / f"{name}.svg").stat().st_size > 1000
+    assert not list(tmp_path.glob("*.tmp.*"))
+
+
+def test_fig3_summary_separates_synthetic_and_recorded_and_clips_nothing(rng, tmp_path):
+    corr = _corr(rng)
+    fig, axes = figures.fig3_summary(corr)
+    assert axes.shape == (3, 2)
+    assert "synthetic" in axes[0, 0].get_title() and "recording" in axes[0, 1].get_title()
+    assert axes[0, 0].get_ylabel() == figures.LABELS["velocity"] and "V_{Tg}" in axes[0, 0].get_ylabel()
+    assert axes[-1, 0].get_xlabel() == figures.RATE_LABEL and "1 - M/n" in figures.RATE_LABEL
+    for ax in axes.ravel():
+        assert _within(ax)
+    assert axes[2, 1].get_ylim()[0] < -0.287  # basket's curvature is shown, not cut at -0.2
+    labels = [t.get_text() for leg in fig.legends for t in leg.get_texts()]
+    assert "reach" in labels and "basket" in labels and "paper" in labels
+    # the paper's level is drawn over the rates it is claimed for
+    paper = [ln for ln in axes[1, 0].get_lines() if ln.get_label() == "paper"][0]
+    assert list(paper.get_xdata()) == [0.5, 0.7] and list(paper.get_ydata()) == [0.9, 0.9]
+    _saved(fig, tmp_path, "fig3")
+
+
+def test_fig3_correlation_keeps_exact_dppla_on_top(rng, tmp_path):
+    corr = _corr(rng)
+    d = corr[(corr["gesture"] == "reach-s0") & (corr["reference"] == "exact")]
+    fig, axes = figures.fig3_correlation(d, "reach-s0")
+    assert len(axes) == 4 and all(_within(ax) for ax in axes)
+    lines = {ln.get_label(): ln for ln in axes[0].get_lines()}
+    assert lines["dppla (exact)"].get_zorder() > max(lines[m].get_zorder() for m in METHODS[1:])
+    assert lines["dppla (exact)"].get_color() == "black"
+    assert axes[3].get_ylabel() == figures.LABELS["curvature_given_speed"]
+    _saved(fig, tmp_path, "fig3g")
+
+
+def test_fig_methods_and_geometry(rng, tmp_path):
+    corr = _corr(rng)
+    errors = corr[["gesture", "method", "rate", "n_targets"]].drop_duplicates()
+    errors = errors.assign(error=1.0, error_ratio=np.where(errors["method"] == "dppla", 1.0,
+                                                           1.0 + rng.uniform(0, 2, len(errors))))
+    fig, axes = figures.fig_methods(errors, corr[corr["reference"] == "estimated"].drop(columns="family")
+                                    .assign(source=lambda d: np.where(d["gesture"].str.startswith("reach"),
+                                                                      "synthetic", "recorded")))
+    assert axes.shape == (2, 4) and "error" in axes[0, 0].get_ylabel()
+    for ax in axes[:, 1:].ravel():
+        assert _within(ax)
+        top = max(ax.get_lines(), key=lambda ln: ln.get_zorder())
+        assert top.get_label() == "dppla (exact)"
+    _saved(fig, tmp_path, "methods")
+    fig, axes = figures.fig_geometry(corr)
+    assert axes.shape == (2, 2) and all(_within(ax) for ax in axes.ravel())
+    assert "given" in axes[0, 1].get_title() and "exact" in axes[1, 0].get_ylabel()
+    _saved(fig, tmp_path, "geometry")
+
+
+def test_per_gesture_figures(tmp_path):
+    from dppla_bench.gestures import make_gesture
+    from dppla_bench.kinematics import kinematic_measures, target_kinematics
+    from dppla_bench.selection import budget, select_targets
+
+    g = make_gesture("draw_varied", n_samples=2400, seed=1, noise_mm=0.2)
+    tg = select_targets(g.X, budget(g.n_samples, 0.8))
+    sp, _, k = kinematic_measures(g.dX, g.ddX)
+    inst = pd.DataFrame({"speed": sp, "curvature": k})
+    tk = target_kinematics(g.X, tg, g.fs)
+    t = np.arange(g.n_samples) / g.fs
+    fig, axes = figures.fig4_segmentation(g.X, sp * k, tg, (tk["speed"] * tk["curvature"]).to_numpy(), "f4",
+                                          fs=g.fs, boundaries=g.boundaries, window_s=(0.0, 10.0))
+    assert "time" in axes[-1].get_xlabel() and "V_{Tg}" in axes[2].get_ylabel() and "kappa" in axes[1].get_ylabel()
+    dashed = [ln for ln in axes[1].get_lines() if ln.get_linestyle() == "--"]
+    assert len(dashed) == int(np.sum(g.boundaries / g.fs <= 10.0)) > 3
+    assert axes[0].get_xlim()[1] < 11.0  # the window, not the whole gesture
+    _saved(fig, tmp_path, "fig4")
+    fig, axes = figures.fig2_zscored(t, inst, tg / g.fs, tk, "f2", window_s=(0, 8))
+    assert "time" in axes[-1].get_xlabel() and "log" in axes[0].get_ylabel()
+    _saved(fig, tmp_path, "fig2")
+    fig, _ = figures.fig1_targets(g.X, tg, "f1")
+    _saved(fig, tmp_path, "fig1")
+    fig, axes = figures.fig5_targets_error(g.n_samples, tg, np.abs(np.sin(t)) * 1e-3, g.fs, "f5")
+    assert "mm" in axes[1].get_ylabel()
+    _saved(fig, tmp_path, "fig5")
+    fig, ax = figures.fig6_wrist(g.X, tg, g.X + 1e-3, "f6")
+    assert ax.get_xlabel() == "x (m)"
+    _saved(fig, tmp_path, "fig6")
+
+
+def test_fig_differentiation(tmp_path):
+    df = pd.DataFrame({"method": ["savgol", "savgol", "spline", "spline"], "params": ['{"w": 1}'] * 2 + ["{}"] * 2,
+                       "noise_mm": [0.5, 2.0, 0.5, 2.0], "speed_rel_rmse": [0.01, 0.02, 0.03, 0.05],
+                       "acceleration_rel_rmse": [0.1, 0.2, 0.3, 0.5], "curvature_log_mdae": [0.1, 0.2, 0.2, 0.4]})
+    fig, axes = figures.fig_differentiation(df)
+    assert "kappa" in axes[2].get_xlabel()
+    _saved(fig, tmp_path, "diff")
+
+
+@pytest.mark.parametrize("stem", ["a", "b"])
+def test_save_is_byte_stable(rng, tmp_path, stem):
+    corr = _corr(np.random.default_rng(0))
+    for name in ("one", "two"):
+        fig, _ = figures.fig3_summary(corr)
+        figures.save(fig, str(tmp_path / f"{stem}{name}"))
+    for ext in ("png", "svg"):
+        assert (tmp_path / f"{stem}one.{ext}").read_bytes() == (tmp_path / f"{stem}two.{ext}").read_bytes()
