@@ -1,0 +1,136 @@
+"""``results/summary.md`` from the tables, and the README's "Measured" section from it.
+
+Every number in the summary is computed here from the tables (correlations,
+segmentation, verdicts, breakpoints), so the README cannot drift from the results:
+:func:`update_readme` rewrites the text between :data:`BEGIN` and :data:`END` with
+the summary's headline, :func:`check_readme` says whether they disagree.
+"""
+
+import numpy as np
+
+from .claims import units
+from .errors import InputError
+
+BEGIN = "<!-- measured:begin (generated from results/summary.md; do not edit) -->"
+END = "<!-- measured:end -->"
+_HEAD = ("<!-- headline:begin -->", "<!-- headline:end -->")
+
+
+def _span(values, fmt="{:.2f}"):
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return "n/a" if not len(v) else f"{fmt.format(v.min())} to {fmt.format(v.max())}"
+
+
+def _counts(verdicts, claim, reference=None):
+    v = verdicts[verdicts["claim"] == claim]
+    if reference is not None:
+        v = v[v["reference"] == reference]
+    c = v["verdict"].value_counts()
+    return f"holds {c.get('holds', 0)}, fails {c.get('fails', 0)}, inconclusive {c.get('inconclusive', 0)}"
+
+
+def _unit_list(verdicts, claim, verdict, reference="estimated"):
+    v = verdicts[(verdicts["claim"] == claim) & (verdicts["verdict"] == verdict)
+                 & (verdicts["reference"] == reference)]
+    return ", ".join(v["unit"]) if len(v) else "none"
+
+
+def headline(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
+    """The headline bullets (Markdown), every number from the tables."""
+    t = units(corr)
+    d = t[t["method"] == method]
+    est, exact = d[d["reference"] == "estimated"], d[d["reference"] == "exact"]
+    fam = t[t["source"] == "synthetic"].groupby("unit")["seed"].nunique()
+    rec = sorted(set(t.loc[t["source"] == "recorded", "unit"]))
+
+    def r(frame, measure, lo=0.5, hi=0.95):
+        m = frame[(frame["measure"] == measure) & (frame["rate"] >= lo - 1e-9) & (frame["rate"] <= hi + 1e-9)]
+        return _span(m["pearson"])
+
+    seeds = ", ".join(f"{k} {v} seed{'s' if v > 1 else ''}" for k, v in fam.items())
+    lines = [f"- Gestures: {len(fam)} synthetic families ({seeds}) and {len(rec)} recordings; method {method}; "
+             "Pearson r of single gestures and rates, against the estimated instantaneous measures unless said.",
+             f"- Velocity, r {r(est, 'velocity')} (rates 0.50-0.95); \"close to 1\" (r >= 0.95): "
+             f"{_counts(verdicts, 'velocity', 'estimated')}.",
+             f"- Acceleration, r {r(est, 'acceleration', hi=0.70)} up to 0.70; \"about 0.9\" (0.85-0.95): "
+             f"{_counts(verdicts, 'acceleration', 'estimated')}; the abrupt fall beyond 0.70: "
+             f"{_counts(verdicts, 'acceleration_drop', 'estimated')} (holds: "
+             f"{_unit_list(verdicts, 'acceleration_drop', 'holds')})."]
+    if breaks is not None and len(breaks):
+        b = breaks[breaks["method"] == method]
+        lines.append(f"- Acceleration breakpoints: r first below 0.8 at rates {_span(b['rate_below'])} "
+                     f"({int(b['rate_below'].isna().sum())} of {len(b)} gestures never); largest one-step drop "
+                     f"{_span(b['drop'], '{:.3f}')}; mean target gap over stroke duration at the break "
+                     f"{_span(b['gap_over_stroke_below'])}.")
+    lines.append(f"- Curvature, r {r(est, 'curvature', hi=0.80)} up to 0.80 against the estimate, "
+                 f"{r(exact, 'curvature', hi=0.80)} against the exact curvature (synthetic); \"about 0.85\" "
+                 f"(0.80-0.90): {_counts(verdicts, 'curvature', 'estimated')} (estimate), "
+                 f"{_counts(verdicts, 'curvature', 'exact')} (exact).")
+    if (d["measure"] == "curvature_given_speed").any():
+        lines.append(f"- Curvature given speed (partial r, given log v): {r(est, 'curvature_given_speed', hi=0.80)}"
+                     f" (estimate), {r(exact, 'curvature_given_speed', hi=0.80)} (exact) up to 0.80.")
+    for measure in ("curvature", "curvature_given_speed"):
+        claim = f"beats_uniform_{measure}"
+        if (verdicts["claim"] == claim).any():
+            lines.append(f"- DPPLA beats uniform sampling beyond the seed spread ({measure}, rates 0.50-0.80): "
+                         f"{_counts(verdicts, claim)} (holds: {_unit_list(verdicts, claim, 'holds', 'exact')} "
+                         "against the exact curvature).")
+    if seg is not None and len(seg):
+        s = seg[seg["method"] == method]
+        lines.append(f"- Segmentation: weighted kappa of the codings {_span(s['kappa_w'])}; boundary F1 of the "
+                     f"targets {_span(s['f1_target'])} vs {_span(s['f1_instantaneous'])} (instantaneous "
+                     f"product) and {_span(s['f1_velocity'])} (velocity baseline); agreement claim "
+                     f"(kappa >= 0.60): {_counts(verdicts, 'segmentation_agreement')}; boundary claim: "
+                     f"{_counts(verdicts, 'segmentation_boundaries')}.")
+    return "\n".join(lines)
+
+
+def summary_markdown(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
+    """The content of ``results/summary.md``: the headline (between markers, for the
+    README) and the count of verdicts per claim and reference."""
+    rows = ["| claim | tolerance | reference | holds | fails | inconclusive |", "|---|---|---|---|---|---|"]
+    for (claim, ref), v in verdicts.groupby(["claim", "reference"], sort=False):
+        c = v["verdict"].value_counts()
+        rows.append(f"| {claim} | {v['tolerance'].iloc[0]} | {ref} | {c.get('holds', 0)} | {c.get('fails', 0)} | "
+                    f"{c.get('inconclusive', 0)} |")
+    return "\n".join(["# Summary of the study", "", "Generated from `results/tables/`; every number below comes from",
+                      "the tables. Per-unit verdicts: `results/verdicts.md`.", "", _HEAD[0],
+                      headline(verdicts, corr, seg, breaks, method=method), _HEAD[1], "", "## Verdicts", "",
+                      *rows]) + "\n"
+
+
+def measured_section(summary):
+    """The README's "Measured" block: the summary's headline between :data:`BEGIN` and :data:`END`."""
+    try:
+        body = summary.split(_HEAD[0], 1)[1].split(_HEAD[1], 1)[0].strip("\n")
+    except IndexError:
+        raise InputError("summary has no headline markers; make it with summary_markdown") from None
+    return f"{BEGIN}\n{body}\n{END}"
+
+
+def _split(readme):
+    if readme.count(BEGIN) != 1 or readme.count(END) != 1 or readme.index(BEGIN) > readme.index(END):
+        raise InputError(f"README needs exactly one {BEGIN!r} ... {END!r} block")
+    head, rest = readme.split(BEGIN, 1)
+    return head, rest.split(END, 1)[1]
+
+
+def update_readme(readme, summary):
+    """``readme`` with its measured block replaced by :func:`measured_section` of ``summary``."""
+    head, tail = _split(readme)
+    return head + measured_section(summary) + tail
+
+
+def check_readme(readme, summary):
+    """Differences between the README's measured block and the summary ([] when in sync)."""
+    head, tail = _split(readme)
+    current = readme[len(head): len(readme) - len(tail)]
+    wanted = measured_section(summary)
+    if current == wanted:
+        return []
+    have, want = current.splitlines(), wanted.splitlines()
+    diff = [f"README: {a!r}\nsummary: {b!r}" for a, b in zip(have, want) if a != b]
+    if len(have) != len(want):
+        diff.append(f"README block has {len(have)} lines, the summary's {len(want)}")
+    return diff
