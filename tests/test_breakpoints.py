@@ -14,7 +14,8 @@ def _table(r, gesture="g", method="dppla", n=1000, half_width=0.02, measure="acc
     r = np.asarray(r, float)
     return pd.DataFrame({"gesture": gesture, "method": method, "rate": RATES, "n_targets": M,
                          "measure": measure, "reference": "estimated", "pearson": r, "spearman": r,
-                         "ci_low": r - half_width, "ci_high": r + half_width, "n_used": M - 4, "n_excluded": 0})
+                         "ci_low": r - half_width, "ci_high": r + half_width, "n_used": M - 4,
+                         "n_excluded": 0})
 
 
 def test_late_fall_is_located_where_an_average_would_hide_it():

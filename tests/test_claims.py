@@ -15,8 +15,9 @@ RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
 def _rows(gesture, measure, r, half=0.01, method="dppla", reference="estimated", **extra):
     r = np.broadcast_to(np.asarray(r, float), RATES.shape)
     M = np.round((1 - RATES) * 2000).astype(int)
-    return pd.DataFrame({"gesture": gesture, "method": method, "rate": RATES, "n_targets": M, "measure": measure,
-                         "reference": reference, "pearson": r, "spearman": r, "ci_low": r - half,
+    return pd.DataFrame({"gesture": gesture, "method": method, "rate": RATES, "n_targets": M,
+                         "measure": measure, "reference": reference, "pearson": r, "spearman": r,
+                         "ci_low": r - half,
                          "ci_high": r + half, "n_used": M - 4, "n_excluded": 0, **extra})
 
 
@@ -66,11 +67,12 @@ def test_family_verdict_uses_the_envelope_and_reports_the_seed_spread():
     # the envelope [0.86, 0.94] crosses 0.90: inconclusive, though every seed's r is about 0.9
     assert row["verdict"] == "inconclusive" and row["n_seeds"] == 5 and row["source"] == "synthetic"
     assert np.isclose(row["value"], np.mean(seeds)) and np.isclose(row["seed_sd"], np.std(seeds, ddof=1))
-    assert np.isclose(row["seed_min"], 0.88) and np.isclose(row["low"], 0.86) and np.isclose(row["high"], 0.94)
+    assert np.isclose(row["seed_min"], 0.88)
+    assert np.isclose(row["low"], 0.86) and np.isclose(row["high"], 0.94)
     tight = pd.concat([_rows(f"d-{s}", "curvature", 0.85 + 0.005 * s, half=0.01, family="d", seed=s)
                        for s in range(5)])
-    assert _claim(verdict_table(tight, baseline=None, references=("estimated",)), "d", "curvature")["verdict"] \
-        == "holds"
+    v = verdict_table(tight, baseline=None, references=("estimated",))
+    assert _claim(v, "d", "curvature")["verdict"] == "holds"
 
 
 def test_drop_is_judged_on_the_breakpoint_not_an_average():
@@ -119,10 +121,12 @@ def test_dppla_beats_uniform_beyond_the_seed_spread():
                                  seed=s, reference="exact"))
         return pd.concat(out)
 
-    corr = pd.concat([fam("clear", 0.8, 0.6, 0.02), fam("close", 0.8, 0.75, 0.02), fam("worse", 0.5, 0.7, 0.01)])
+    corr = pd.concat([fam("clear", 0.8, 0.6, 0.02), fam("close", 0.8, 0.75, 0.02),
+                      fam("worse", 0.5, 0.7, 0.01)])
     vs = versus_uniform(corr, references=("exact",))
     winners = vs.groupby("unit")["winner"].agg(set)
-    assert winners["clear"] == {"dppla"} and winners["close"] == {"overlap"} and winners["worse"] == {"uniform"}
+    assert winners["clear"] == {"dppla"} and winners["close"] == {"overlap"}
+    assert winners["worse"] == {"uniform"}
     row = vs[(vs["unit"] == "clear") & (vs["rate"] == 0.5)].iloc[0]
     assert np.isclose(row["dppla_low"], 0.76) and np.isclose(row["uniform_high"], 0.64)
     assert np.isclose(row["diff_min"], 0.2) and row["n_seeds"] == 5

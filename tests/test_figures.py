@@ -26,10 +26,12 @@ def _corr(rng):
                     if gid == "basket" and measure == "curvature":
                         r = np.linspace(0.3, -0.287, len(RATES))
                     for k, rate in enumerate(RATES):
-                        rows.append({"gesture": gid, "method": m, "rate": rate, "n_targets": int((1 - rate) * 2000),
-                                     "measure": measure, "reference": ref, "pearson": r[k], "spearman": r[k],
+                        rows.append({"gesture": gid, "method": m, "rate": rate,
+                                     "n_targets": int((1 - rate) * 2000), "measure": measure,
+                                     "reference": ref, "pearson": r[k], "spearman": r[k],
                                      "ci_low": r[k] - 0.03, "ci_high": min(1.0, r[k] + 0.03), "n_used": 100,
-                                     "n_excluded": 0, "family": fam or gid, "seed": seed if seed is not None else 0})
+                                     "n_excluded": 0, "family": fam or gid,
+                                     "seed": seed if seed is not None else 0})
     return pd.DataFrame(rows)
 
 
@@ -46,7 +48,8 @@ def _within(ax):
 
 def _saved(fig, tmp_path, name):
     figures.save(fig, str(tmp_path / name))
-    assert (tmp_path / f"{name}.png").stat().st_size > 1000 and (tmp_path / f"{name}.svg").stat().st_size > 1000
+    for ext in ("png", "svg"):
+        assert (tmp_path / f"{name}.{ext}").stat().st_size > 1000
     assert not list(tmp_path.glob("*.tmp.*"))
 
 
@@ -113,7 +116,8 @@ def test_per_gesture_figures(tmp_path):
     t = np.arange(g.n_samples) / g.fs
     fig, axes = figures.fig4_segmentation(g.X, sp * k, tg, (tk["speed"] * tk["curvature"]).to_numpy(), "f4",
                                           fs=g.fs, boundaries=g.boundaries, window_s=(0.0, 10.0))
-    assert "time" in axes[-1].get_xlabel() and "V_{Tg}" in axes[2].get_ylabel() and "kappa" in axes[1].get_ylabel()
+    assert "time" in axes[-1].get_xlabel()
+    assert "V_{Tg}" in axes[2].get_ylabel() and "kappa" in axes[1].get_ylabel()
     dashed = [ln for ln in axes[1].get_lines() if ln.get_linestyle() == "--"]
     assert len(dashed) == int(np.sum(g.boundaries / g.fs <= 10.0)) > 3
     assert axes[0].get_xlim()[1] < 11.0  # the window, not the whole gesture
@@ -132,9 +136,11 @@ def test_per_gesture_figures(tmp_path):
 
 
 def test_fig_differentiation(tmp_path):
-    df = pd.DataFrame({"method": ["savgol", "savgol", "spline", "spline"], "params": ['{"w": 1}'] * 2 + ["{}"] * 2,
+    df = pd.DataFrame({"method": ["savgol", "savgol", "spline", "spline"],
+                       "params": ['{"w": 1}'] * 2 + ["{}"] * 2,
                        "noise_mm": [0.5, 2.0, 0.5, 2.0], "speed_rel_rmse": [0.01, 0.02, 0.03, 0.05],
-                       "acceleration_rel_rmse": [0.1, 0.2, 0.3, 0.5], "curvature_log_mdae": [0.1, 0.2, 0.2, 0.4]})
+                       "acceleration_rel_rmse": [0.1, 0.2, 0.3, 0.5],
+                       "curvature_log_mdae": [0.1, 0.2, 0.2, 0.4]})
     fig, axes = figures.fig_differentiation(df)
     assert "kappa" in axes[2].get_xlabel()
     _saved(fig, tmp_path, "diff")

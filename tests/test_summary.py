@@ -20,10 +20,12 @@ def _tables():
             for ref in refs:
                 for measure, base in (("velocity", 0.97), ("acceleration", 0.93), ("curvature", 0.83),
                                       ("curvature_given_speed", 0.3)):
-                    r = base - 0.2 * (RATES - 0.5) + rng.normal(0, 0.01, len(RATES)) - (0.1 if m == "uniform" else 0)
+                    r = base - 0.2 * (RATES - 0.5) + rng.normal(0, 0.01, len(RATES))
+                    r -= 0.1 if m == "uniform" else 0
                     for k, rate in enumerate(RATES):
-                        rows.append({"gesture": gid, "method": m, "rate": rate, "n_targets": int((1 - rate) * 1000),
-                                     "measure": measure, "reference": ref, "pearson": r[k], "spearman": r[k] - 0.01,
+                        rows.append({"gesture": gid, "method": m, "rate": rate,
+                                     "n_targets": int((1 - rate) * 1000), "measure": measure,
+                                     "reference": ref, "pearson": r[k], "spearman": r[k] - 0.01,
                                      "ci_low": r[k] - 0.02, "ci_high": r[k] + 0.02, "n_used": 100,
                                      "n_excluded": 0, "family": fam, "seed": seed})
             for rate in RATES:
@@ -38,7 +40,8 @@ def test_summary_numbers_come_from_the_tables():
     corr, seg = _tables()
     v = verdict_table(corr, seg)
     md = summary_markdown(v, corr, seg, breakpoints(corr))
-    d = corr[(corr["method"] == "dppla") & (corr["reference"] == "estimated") & (corr["measure"] == "velocity")]
+    d = corr[(corr["method"] == "dppla") & (corr["reference"] == "estimated")
+             & (corr["measure"] == "velocity")]
     assert f"Velocity, r {d['pearson'].min():.2f} to {d['pearson'].max():.2f}" in md
     ex = corr[(corr["method"] == "dppla") & (corr["reference"] == "exact") & (corr["measure"] == "curvature")
               & (corr["rate"] <= 0.8)]

@@ -156,8 +156,8 @@ def _usable(v, log):
     return np.isfinite(v) & (v > 0) if log else np.isfinite(v)
 
 
-def partial_curvature_rows(gesture_id, X, fs, results, references, *, target_curvature="mean", n_resamples=200,
-                           block=10, level=0.95, base_seed=0):
+def partial_curvature_rows(gesture_id, X, fs, results, references, *, target_curvature="mean",
+                           n_resamples=200, block=10, level=0.95, base_seed=0):
     """The partial correlation of ``log K_Tg`` with ``log kappa`` given ``log v``, per method.
 
     Parameters

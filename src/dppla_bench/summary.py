@@ -23,6 +23,7 @@ def _span(values, fmt="{:.2f}"):
 
 
 def _counts(verdicts, claim, reference=None):
+    """``holds h, fails f, inconclusive i`` of a claim (and reference)."""
     v = verdicts[verdicts["claim"] == claim]
     if reference is not None:
         v = v[v["reference"] == reference]
@@ -42,47 +43,52 @@ def headline(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
     d = t[t["method"] == method]
     est, exact = d[d["reference"] == "estimated"], d[d["reference"] == "exact"]
     fam = t[t["source"] == "synthetic"].groupby("unit")["seed"].nunique()
-    rec = sorted(set(t.loc[t["source"] == "recorded", "unit"]))
+    n_rec = len(set(t.loc[t["source"] == "recorded", "unit"]))
 
-    def r(frame, measure, lo=0.5, hi=0.95):
-        m = frame[(frame["measure"] == measure) & (frame["rate"] >= lo - 1e-9) & (frame["rate"] <= hi + 1e-9)]
+    def r(frame, measure, hi=0.95):
+        m = frame[(frame["measure"] == measure) & (frame["rate"] <= hi + 1e-9)]
         return _span(m["pearson"])
 
+    def n(claim, ref="estimated"):
+        return _counts(verdicts, claim, ref)
+
     seeds = ", ".join(f"{k} {v} seed{'s' if v > 1 else ''}" for k, v in fam.items())
-    lines = [f"- Gestures: {len(fam)} synthetic families ({seeds}) and {len(rec)} recordings; method {method}; "
-             "Pearson r of single gestures and rates, against the estimated instantaneous measures unless said.",
-             f"- Velocity, r {r(est, 'velocity')} (rates 0.50-0.95); \"close to 1\" (r >= 0.95): "
-             f"{_counts(verdicts, 'velocity', 'estimated')}.",
-             f"- Acceleration, r {r(est, 'acceleration', hi=0.70)} up to 0.70; \"about 0.9\" (0.85-0.95): "
-             f"{_counts(verdicts, 'acceleration', 'estimated')}; the abrupt fall beyond 0.70: "
-             f"{_counts(verdicts, 'acceleration_drop', 'estimated')} (holds: "
-             f"{_unit_list(verdicts, 'acceleration_drop', 'holds')})."]
+    lines = [
+        f"- Gestures: {len(fam)} synthetic families ({seeds}) and {n_rec} recordings; method {method}; "
+        "Pearson r per gesture and rate, against the estimated instantaneous measures unless said.",
+        f"- Velocity, r {r(est, 'velocity')} (rates 0.50-0.95); \"close to 1\" (r >= 0.95): {n('velocity')}.",
+        f"- Acceleration, r {r(est, 'acceleration', 0.70)} up to 0.70; \"about 0.9\" (0.85-0.95): "
+        f"{n('acceleration')}; the abrupt fall beyond 0.70: {n('acceleration_drop')} "
+        f"(holds: {_unit_list(verdicts, 'acceleration_drop', 'holds')}).",
+    ]
     if breaks is not None and len(breaks):
         b = breaks[breaks["method"] == method]
+        never = int(b["rate_below"].isna().sum())
         lines.append(f"- Acceleration breakpoints: r first below 0.8 at rates {_span(b['rate_below'])} "
-                     f"({int(b['rate_below'].isna().sum())} of {len(b)} gestures never); largest one-step drop "
-                     f"{_span(b['drop'], '{:.3f}')}; mean target gap over stroke duration at the break "
+                     f"({never} of {len(b)} gestures never); largest one-step drop "
+                     f"{_span(b['drop'], '{:.3f}')}; mean target gap over stroke duration there "
                      f"{_span(b['gap_over_stroke_below'])}.")
-    lines.append(f"- Curvature, r {r(est, 'curvature', hi=0.80)} up to 0.80 against the estimate, "
-                 f"{r(exact, 'curvature', hi=0.80)} against the exact curvature (synthetic); \"about 0.85\" "
-                 f"(0.80-0.90): {_counts(verdicts, 'curvature', 'estimated')} (estimate), "
-                 f"{_counts(verdicts, 'curvature', 'exact')} (exact).")
+    lines.append(f"- Curvature, r {r(est, 'curvature', 0.80)} up to 0.80 against the estimate, "
+                 f"{r(exact, 'curvature', 0.80)} against the exact curvature (synthetic); \"about 0.85\" "
+                 f"(0.80-0.90): {n('curvature')} (estimate), {n('curvature', 'exact')} (exact).")
     if (d["measure"] == "curvature_given_speed").any():
-        lines.append(f"- Curvature given speed (partial r, given log v): {r(est, 'curvature_given_speed', hi=0.80)}"
-                     f" (estimate), {r(exact, 'curvature_given_speed', hi=0.80)} (exact) up to 0.80.")
+        lines.append(f"- Curvature given speed (partial r, given log v), up to 0.80: "
+                     f"{r(est, 'curvature_given_speed', 0.80)} (estimate), "
+                     f"{r(exact, 'curvature_given_speed', 0.80)} (exact).")
     for measure in ("curvature", "curvature_given_speed"):
         claim = f"beats_uniform_{measure}"
         if (verdicts["claim"] == claim).any():
-            lines.append(f"- DPPLA beats uniform sampling beyond the seed spread ({measure}, rates 0.50-0.80): "
-                         f"{_counts(verdicts, claim)} (holds: {_unit_list(verdicts, claim, 'holds', 'exact')} "
-                         "against the exact curvature).")
+            won = _unit_list(verdicts, claim, "holds", "exact")
+            lines.append(f"- DPPLA beats uniform sampling beyond the seed spread ({measure}, rates "
+                         f"0.50-0.80): {_counts(verdicts, claim)} (holds against the exact curvature: "
+                         f"{won}).")
     if seg is not None and len(seg):
         s = seg[seg["method"] == method]
-        lines.append(f"- Segmentation: weighted kappa of the codings {_span(s['kappa_w'])}; boundary F1 of the "
-                     f"targets {_span(s['f1_target'])} vs {_span(s['f1_instantaneous'])} (instantaneous "
-                     f"product) and {_span(s['f1_velocity'])} (velocity baseline); agreement claim "
-                     f"(kappa >= 0.60): {_counts(verdicts, 'segmentation_agreement')}; boundary claim: "
-                     f"{_counts(verdicts, 'segmentation_boundaries')}.")
+        lines.append(f"- Segmentation: weighted kappa of the codings {_span(s['kappa_w'])}; boundary F1 of "
+                     f"the targets {_span(s['f1_target'])} vs {_span(s['f1_instantaneous'])} (instantaneous "
+                     f"product) and {_span(s['f1_velocity'])} (velocity baseline); agreement "
+                     f"(kappa >= 0.60): {n('segmentation_agreement')}; boundaries: "
+                     f"{n('segmentation_boundaries')}.")
     return "\n".join(lines)
 
 
@@ -92,12 +98,12 @@ def summary_markdown(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
     rows = ["| claim | tolerance | reference | holds | fails | inconclusive |", "|---|---|---|---|---|---|"]
     for (claim, ref), v in verdicts.groupby(["claim", "reference"], sort=False):
         c = v["verdict"].value_counts()
-        rows.append(f"| {claim} | {v['tolerance'].iloc[0]} | {ref} | {c.get('holds', 0)} | {c.get('fails', 0)} | "
-                    f"{c.get('inconclusive', 0)} |")
-    return "\n".join(["# Summary of the study", "", "Generated from `results/tables/`; every number below comes from",
-                      "the tables. Per-unit verdicts: `results/verdicts.md`.", "", _HEAD[0],
-                      headline(verdicts, corr, seg, breaks, method=method), _HEAD[1], "", "## Verdicts", "",
-                      *rows]) + "\n"
+        counts = " | ".join(str(c.get(k, 0)) for k in ("holds", "fails", "inconclusive"))
+        rows.append(f"| {claim} | {v['tolerance'].iloc[0]} | {ref} | {counts} |")
+    intro = ["# Summary of the study", "", "Generated from `results/tables/`: every number below comes from",
+             "the tables. Per-unit verdicts: `results/verdicts.md`.", ""]
+    body = [_HEAD[0], headline(verdicts, corr, seg, breaks, method=method), _HEAD[1]]
+    return "\n".join(intro + body + ["", "## Verdicts", "", *rows]) + "\n"
 
 
 def measured_section(summary):

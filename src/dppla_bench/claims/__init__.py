@@ -9,7 +9,8 @@ from ._segmentation import F1_MARGIN, MIN_KAPPA, segmentation_claims
 from ._uniform import VERSUS_COLUMNS, beats_uniform_claims, versus_uniform
 
 __all__ = [
-    "DROP_FROM", "F1_MARGIN", "MIN_DROP", "MIN_KAPPA", "RATE_CLAIMS", "VERDICT_COLUMNS", "VERSUS_COLUMNS", "Claim",
+    "DROP_FROM", "F1_MARGIN", "MIN_DROP", "MIN_KAPPA", "RATE_CLAIMS", "VERDICT_COLUMNS", "VERSUS_COLUMNS",
+    "Claim",
     "beats_uniform_claims", "combine", "drop_claim", "interval_status", "judge", "rate_claim",
     "segmentation_claims", "units", "verdict_table", "verdicts_markdown", "versus_uniform",
 ]
@@ -53,6 +54,6 @@ def verdict_table(corr, seg=None, gestures=None, *, method="dppla", baseline="un
     if seg is not None:
         parts.append(segmentation_claims(seg, method=method, sources=sources))
     if baseline in set(t["method"]):
-        parts.append(beats_uniform_claims(versus_uniform(t, references=references, method=method,
-                                                         baseline=baseline), method=method, baseline=baseline))
+        versus = versus_uniform(t, references=references, method=method, baseline=baseline)
+        parts.append(beats_uniform_claims(versus, method=method, baseline=baseline))
     return pd.concat([p for p in parts if len(p)], ignore_index=True).reindex(columns=VERDICT_COLUMNS)

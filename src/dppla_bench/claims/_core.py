@@ -81,7 +81,8 @@ def judge(points, lo_tol, hi_tol):
     sp_verdict = "" if sp.isna().all() else ("holds" if ((sp >= lo_tol) & (sp <= hi_tol)).all() else "fails")
     w = agg.loc[worst]
     return {"verdict": verdict, "direction": side, "at": float(worst), "verdict_spearman": sp_verdict,
-            **{k: float(w[k]) for k in ("value", "low", "high", "seed_sd", "seed_min", "seed_max", "spearman")},
+            **{k: float(w[k]) for k in ("value", "low", "high", "seed_sd", "seed_min", "seed_max",
+                                        "spearman")},
             "agg": agg, "statuses": st}
 
 

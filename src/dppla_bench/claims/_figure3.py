@@ -22,7 +22,9 @@ class Claim:
 
     @property
     def tolerance(self):
-        return f"r >= {self.low:.2f}" if not np.isfinite(self.high) else f"r in [{self.low:.2f}, {self.high:.2f}]"
+        if not np.isfinite(self.high):
+            return f"r >= {self.low:.2f}"
+        return f"r in [{self.low:.2f}, {self.high:.2f}]"
 
 
 RATE_CLAIMS = (

@@ -40,15 +40,16 @@ def verdicts_markdown(verdicts, title="Paper claims: verdicts"):
         counts = v["verdict"].value_counts()
         lines += [f"## {claim}: {first['paper']}", "",
                   f"Tolerance: {first['tolerance']} (rates {first['rates']}). "
-                  + ", ".join(f"{k} {counts.get(k, 0)}" for k in ("holds", "fails", "inconclusive")) + ".", "",
+                  + ", ".join(f"{k} {counts.get(k, 0)}" for k in ("holds", "fails", "inconclusive"))
+                  + ".", "",
                   "| unit | source | seeds | reference | verdict | value [interval] | Spearman | detail |",
                   "|---|---|---|---|---|---|---|---|"]
         for _, r in v.iterrows():
             mark = {"holds": "**holds**", "fails": "**FAILS**"}.get(r["verdict"], "*inconclusive*")
             if r["direction"]:
                 mark += f" ({r['direction']})"
-            sp = f"{_num(r['spearman'])} {r['verdict_spearman']}".strip() if isinstance(r["verdict_spearman"], str) \
-                else ""
+            sp = r["verdict_spearman"] if isinstance(r["verdict_spearman"], str) else ""
+            sp = f"{_num(r['spearman'])} {sp}".strip() if sp else ""
             lines.append(f"| {r['unit']} | {r['source']} | {r['n_seeds']} | {r['reference']} | {mark} | "
                          f"{_cell(r)} | {sp} | {r['detail']} |")
         lines.append("")

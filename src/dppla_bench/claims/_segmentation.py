@@ -71,6 +71,6 @@ def segmentation_claims(seg, *, method="dppla", sources=None):
                   f"rates {known['f1_target'].min():.2f} to {known['f1_target'].max():.2f}")
         rows.append(verdict_row(known, method, "estimated", "segmentation_boundaries",
                                 "the coded V_Tg K_Tg segments gestures",
-                                f"F1(targets) >= F1(instantaneous) - {F1_MARGIN:.2f} at the best rate", "best",
-                                res, detail))
+                                f"F1(targets) >= F1(instantaneous) - {F1_MARGIN:.2f} at the best rate",
+                                "best", res, detail))
     return pd.DataFrame(rows, columns=VERDICT_COLUMNS)

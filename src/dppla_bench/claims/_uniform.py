@@ -19,8 +19,8 @@ VERSUS_COLUMNS = [
 RATES = (0.50, 0.80)
 
 
-def versus_uniform(corr, *, measures=("curvature", "curvature_given_speed"), references=("estimated", "exact"),
-                   method="dppla", baseline="uniform"):
+def versus_uniform(corr, *, measures=("curvature", "curvature_given_speed"),
+                   references=("estimated", "exact"), method="dppla", baseline="uniform"):
     """Per-rate comparison of ``method`` and ``baseline`` (:data:`VERSUS_COLUMNS`).
 
     ``*_low, *_high`` are the seed range of r for a family and the bootstrap
@@ -29,7 +29,8 @@ def versus_uniform(corr, *, measures=("curvature", "curvature_given_speed"), ref
     "overlap".
     """
     t = units(corr)
-    t = t[t["measure"].isin(measures) & t["reference"].isin(references) & t["method"].isin([method, baseline])]
+    t = t[t["measure"].isin(measures) & t["reference"].isin(references)
+          & t["method"].isin([method, baseline])]
     rows = []
     for (unit, measure, ref, rate), g in t.groupby(["unit", "measure", "reference", "rate"], sort=False):
         m, b = (g[g["method"] == x].set_index("gesture") for x in (method, baseline))
@@ -54,7 +55,8 @@ def beats_uniform_claims(versus, *, method="dppla", baseline="uniform"):
     v = versus[(versus["rate"] >= RATES[0] - 1e-9) & (versus["rate"] <= RATES[1] + 1e-9)]
     rows = []
     for (unit, measure, ref), g in v.groupby(["unit", "measure", "reference"], sort=False):
-        st = np.where(g["winner"] == method, "inside", np.where(g["winner"] == baseline, "below", "straddles"))
+        won, lost = g["winner"] == method, g["winner"] == baseline
+        st = np.where(won, "inside", np.where(lost, "below", "straddles"))
         verdict, side = combine(st)
         k = g["diff_mean"].idxmin()
         family = int(g["n_seeds"].iloc[0]) > 1
@@ -63,12 +65,12 @@ def beats_uniform_claims(versus, *, method="dppla", baseline="uniform"):
                "high": g.loc[k, "dppla_high"] - g.loc[k, "uniform_low"],
                "seed_min": g.loc[k, "diff_min"] if family else np.nan,
                "seed_max": g.loc[k, "diff_max"] if family else np.nan}
-        wins = g.loc[g["winner"] == method, "rate"]
+        wins = g.loc[won, "rate"]
         detail = (f"{method} wins at {len(wins)} of {len(g)} rates, {baseline} at "
-                  f"{int((g['winner'] == baseline).sum())}; r(dppla) - r(uniform) {g['diff_mean'].min():+.3f} "
-                  f"to {g['diff_mean'].max():+.3f}")
+                  f"{int(lost.sum())}; r(dppla) - r(uniform) {g['diff_mean'].min():+.3f} to "
+                  f"{g['diff_mean'].max():+.3f}")
         rows.append(verdict_row(g.assign(seed=0), method, ref,
                                 f"beats_uniform_{measure}", "(control) DPPLA beats uniform sampling",
-                                "seed ranges (families) or intervals apart", f"{RATES[0]:.2f}-{RATES[1]:.2f}", res,
-                                detail, n_seeds=int(g["n_seeds"].iloc[0])))
+                                "seed ranges (families) or intervals apart", f"{RATES[0]:.2f}-{RATES[1]:.2f}",
+                                res, detail, n_seeds=int(g["n_seeds"].iloc[0])))
     return pd.DataFrame(rows, columns=VERDICT_COLUMNS)

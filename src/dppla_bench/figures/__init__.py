@@ -2,9 +2,13 @@
 matplotlib is imported lazily (Agg backend). Sized for one column (3.4 in) unless a
 docstring says page wide; :func:`save` writes PNG and SVG."""
 
-from ._gesture import fig1_targets, fig2_zscored, fig4_segmentation, fig5_targets_error, fig6_wrist, zscore_log
+from ._gesture import (
+    fig1_targets, fig2_zscored, fig4_segmentation, fig5_targets_error, fig6_wrist, zscore_log,
+)
 from ._style import COLUMN_IN, LABELS, PAGE_IN, PAPER_LEVELS, RATE_LABEL, save
-from ._summary import fig3_correlation, fig3_summary, fig_differentiation, fig_geometry, fig_methods, unit_series
+from ._summary import (
+    fig3_correlation, fig3_summary, fig_differentiation, fig_geometry, fig_methods, unit_series,
+)
 
 __all__ = [
     "COLUMN_IN", "LABELS", "PAGE_IN", "PAPER_LEVELS", "RATE_LABEL", "fig1_targets", "fig2_zscored",

@@ -88,7 +88,8 @@ def fig4_segmentation(X, P, targets, P_tg, title="", *, fs=120.0, boundaries=Non
     t = np.arange(len(X)) / fs
     ws, wt = _window(t, window_s), _window(targets / fs, window_s)
     colours = [c for c, _, _ in LEVELS][:n_levels]
-    fig, axes = plt.subplots(3, 1, figsize=(COLUMN_IN, 4.2), sharex=True, gridspec_kw={"height_ratios": [1.2, 1, 1]})
+    fig, axes = plt.subplots(3, 1, figsize=(COLUMN_IN, 4.2), sharex=True,
+                             gridspec_kw={"height_ratios": [1.2, 1, 1]})
     for k, name in enumerate("xyz"[: min(3, X.shape[1])]):
         axes[0].plot(t[ws], X[ws, k], lw=0.7, label=name)
     axes[0].plot(targets[wt] / fs, X[targets[wt], 0], ".", ms=2, color="black", label="targets")
@@ -119,7 +120,8 @@ def fig5_targets_error(n, targets, error, fs, title=""):
     """Targets as vertical bars along the frame axis (top); end-point error of the
     target-driven IK against the original (bottom)."""
     plt, _ = plt_sns()
-    fig, axes = plt.subplots(2, 1, figsize=(COLUMN_IN, 2.8), sharex=True, gridspec_kw={"height_ratios": [1, 2]})
+    fig, axes = plt.subplots(2, 1, figsize=(COLUMN_IN, 2.8), sharex=True,
+                             gridspec_kw={"height_ratios": [1, 2]})
     axes[0].vlines(targets, 0, 1, lw=0.3, color="black")
     axes[0].set_yticks([])
     axes[0].set_title(f"{len(targets)} targets")

@@ -21,7 +21,8 @@ TITLES = {"velocity": "velocity", "acceleration": "tangential acceleration", "cu
           "curvature_given_speed": "curvature given speed"}
 MEASURE_ORDER = ("velocity", "acceleration", "curvature", "curvature_given_speed")
 #: the paper's levels (its figure 3): r, over rates from .. to
-PAPER_LEVELS = {"velocity": (1.0, 0.50, 0.95), "acceleration": (0.90, 0.50, 0.70), "curvature": (0.85, 0.50, 0.80)}
+PAPER_LEVELS = {"velocity": (1.0, 0.50, 0.95), "acceleration": (0.90, 0.50, 0.70),
+                "curvature": (0.85, 0.50, 0.80)}
 VARIANTS = ("dppla_window", "dppla_reduced", "dppla_nested")
 
 

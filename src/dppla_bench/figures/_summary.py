@@ -170,8 +170,8 @@ def fig_geometry(corr, method="dppla", baseline="uniform"):
         ax.set_xlabel(RATE_LABEL)
         rate_axis(ax, t["rate"] if len(t) else [0.5, 0.95])
     h, lab = axes[0, 0].get_legend_handles_labels()
-    fig.legend(h[: len(names)], lab[: len(names)], loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=3, frameon=False,
-               title=f"solid: {method}, dashed: {baseline}; partial = given $\\log v$")
+    fig.legend(h[: len(names)], lab[: len(names)], loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=3,
+               frameon=False, title=f"solid: {method}, dashed: {baseline}; partial = given $\\log v$")
     fig.tight_layout()
     return fig, axes
 
