@@ -99,6 +99,14 @@ def test_partial_correlation_exclusions_and_too_few_values():
     c = partial_correlation(x, y, z, log=True, n_resamples=0)
     assert c["n_used"] == 47 and c["n_excluded"] == 3
     assert np.isnan(partial_correlation(x[:3], y[:3], z[:3], log=True)["pearson"])
+    # a 2/3-law ellipse: log v is a linear function of log kappa, so nothing is left given v
+    from dppla_bench.gestures import make_gesture
+    from dppla_bench.kinematics import kinematic_measures
+
+    ell = make_gesture("draw", n_samples=600, seed=1)
+    sp, _, k = kinematic_measures(ell.dX, ell.ddX)
+    target_like = k * (1 + 0.1 * np.sin(np.arange(600.0)))
+    assert np.isnan(partial_correlation(target_like, k, sp, n_resamples=0)["pearson"])
     with pytest.raises(ValueError, match="same length"):
         partial_correlation(np.ones(3), np.ones(3), np.ones(4))
 

@@ -107,10 +107,12 @@ def _percentile_interval(r, level):
 
 
 def _partial_rows(A, B, C):
-    """Partial correlation of each row pair of A and B given the row of C."""
+    """Partial correlation of each row pair of A and B given the row of C (NaN where
+    A or B is, to rounding, a linear function of C: the partial is undefined)."""
     rab, rac, rbc = _pearson_rows(A, B), _pearson_rows(A, C), _pearson_rows(B, C)
+    den = (1 - rac**2) * (1 - rbc**2)
     with np.errstate(invalid="ignore", divide="ignore"):
-        return (rab - rac * rbc) / np.sqrt((1 - rac**2) * (1 - rbc**2))
+        return np.where(den > 1e-12, (rab - rac * rbc) / np.sqrt(den), np.nan)
 
 
 def partial_correlation(x, y, z, *, log=True, n_resamples=200, block=10, level=0.95, seed=0):
