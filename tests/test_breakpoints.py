@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from dppla_bench.breakpoints import breakpoints, mean_target_gap, stroke_duration
+from dppla_bench.breakpoints import breakpoints, gesture_info, mean_target_gap, stroke_duration
 
 RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
 
@@ -58,3 +58,15 @@ def test_groups_nan_rates_and_other_rows_ignored():
 def test_stroke_duration():
     assert stroke_duration(1200, 120.0, [300, 600, 900]) == 2.5
     assert np.isnan(stroke_duration(1200, 120.0, None)) and np.isnan(stroke_duration(1200, 120.0, []))
+
+
+def test_gesture_info_from_known_or_given_boundaries():
+    from dppla_bench.gestures import Gesture, make_gesture
+
+    g = make_gesture("draw_varied", n_samples=2400, seed=1)
+    row = gesture_info("d", g)
+    assert row["n_samples"] == 2400 and row["fs"] == 120.0
+    assert np.isclose(row["stroke_s"], 20.0 / (len(g.boundaries) + 1))
+    rec = Gesture(X=g.X, fs=120.0)
+    assert np.isnan(gesture_info("r", rec)["stroke_s"])
+    assert gesture_info("r", rec, boundaries=[600, 1200, 1800])["stroke_s"] == 5.0

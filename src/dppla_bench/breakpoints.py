@@ -30,6 +30,16 @@ def stroke_duration(n_samples, fs, boundaries):
     return float(n_samples) / float(fs) / (len(boundaries) + 1)
 
 
+def gesture_info(gesture_id, gesture, boundaries=None):
+    """A row of the ``gestures`` table of :func:`breakpoints`: ``gesture, n_samples,
+    fs, stroke_s``, the stroke duration from the gesture's known boundaries, else
+    from ``boundaries`` (e.g. :func:`dppla_bench.segmentation.velocity_boundaries` of
+    a recording), else NaN."""
+    b = gesture.boundaries if gesture.boundaries is not None else boundaries
+    return {"gesture": gesture_id, "n_samples": gesture.n_samples, "fs": float(gesture.fs),
+            "stroke_s": stroke_duration(gesture.n_samples, gesture.fs, b)}
+
+
 def mean_target_gap(n_samples, n_targets, fs):
     """Mean time between consecutive targets, s: ``(n_samples - 1) / (n_targets - 1) / fs``."""
     return (np.asarray(n_samples, float) - 1) / (np.asarray(n_targets, float) - 1) / float(fs)
