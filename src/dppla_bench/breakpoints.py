@@ -7,6 +7,7 @@ different sampling rates and tempi compare.
 """
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 
 from .errors import InputError
@@ -18,7 +19,7 @@ BREAKPOINT_COLUMNS = [
 ]
 
 
-def stroke_duration(n_samples, fs, boundaries):
+def stroke_duration(n_samples: int, fs: float, boundaries: npt.ArrayLike | None) -> float:
     """Mean duration (s) of the phases that known boundaries cut a gesture into.
 
     ``n_samples / fs / (len(boundaries) + 1)``; NaN when no boundary is known
@@ -30,7 +31,7 @@ def stroke_duration(n_samples, fs, boundaries):
     return float(n_samples) / float(fs) / (len(boundaries) + 1)
 
 
-def gesture_info(gesture_id, gesture, boundaries=None):
+def gesture_info(gesture_id: str, gesture, boundaries: npt.ArrayLike | None = None) -> dict:
     """A row of the ``gestures`` table of :func:`breakpoints`: ``gesture, n_samples,
     fs, stroke_s``, the stroke duration from the gesture's known boundaries, else
     from ``boundaries`` (e.g. :func:`dppla_bench.segmentation.velocity_boundaries` of
@@ -40,7 +41,7 @@ def gesture_info(gesture_id, gesture, boundaries=None):
             "stroke_s": stroke_duration(gesture.n_samples, gesture.fs, b)}
 
 
-def mean_target_gap(n_samples, n_targets, fs):
+def mean_target_gap(n_samples: npt.ArrayLike, n_targets: npt.ArrayLike, fs: float) -> np.ndarray:
     """Mean time between consecutive targets, s: ``(n_samples - 1) / (n_targets - 1) / fs``."""
     return (np.asarray(n_samples, float) - 1) / (np.asarray(n_targets, float) - 1) / float(fs)
 
@@ -65,7 +66,8 @@ def _series_break(s, threshold):
     return out
 
 
-def breakpoints(corr, gestures=None, *, measure="acceleration", reference="estimated", threshold=0.8):
+def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, measure: str = "acceleration",
+                reference: str = "estimated", threshold: float = 0.8) -> pd.DataFrame:
     """Breakpoints of a correlation vs compression rate, per gesture and method.
 
     Parameters

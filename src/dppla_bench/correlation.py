@@ -4,6 +4,7 @@ the speed-controlled (partial) curvature correlation (DESIGN.md 8)."""
 import zlib
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 from scipy.stats import rankdata
 
@@ -115,7 +116,8 @@ def _partial_rows(A, B, C):
         return np.where(den > 1e-12, (rab - rac * rbc) / np.sqrt(den), np.nan)
 
 
-def partial_correlation(x, y, z, *, log=True, n_resamples=200, block=10, level=0.95, seed=0):
+def partial_correlation(x: npt.ArrayLike, y: npt.ArrayLike, z: npt.ArrayLike, *, log: bool = True,
+                        n_resamples: int = 200, block: int = 10, level: float = 0.95, seed: int = 0) -> dict:
     """Correlation of ``x`` with ``y`` given ``z``, with a moving-block bootstrap interval.
 
     ``r_xy.z = (r_xy - r_xz r_yz) / sqrt((1 - r_xz^2)(1 - r_yz^2))`` on the values
@@ -158,8 +160,9 @@ def _usable(v, log):
     return np.isfinite(v) & (v > 0) if log else np.isfinite(v)
 
 
-def partial_curvature_rows(gesture_id, X, fs, results, references, *, target_curvature="mean",
-                           n_resamples=200, block=10, level=0.95, base_seed=0):
+def partial_curvature_rows(gesture_id: str, X: npt.ArrayLike, fs: float, results: dict, references: dict, *,
+                           target_curvature: str = "mean", n_resamples: int = 200, block: int = 10,
+                           level: float = 0.95, base_seed: int = 0) -> pd.DataFrame:
     """The partial correlation of ``log K_Tg`` with ``log kappa`` given ``log v``, per method.
 
     Parameters

@@ -7,6 +7,7 @@ the summary's headline, :func:`check_readme` says whether they disagree.
 """
 
 import numpy as np
+import pandas as pd
 
 from .claims import units
 from .errors import InputError
@@ -37,7 +38,8 @@ def _unit_list(verdicts, claim, verdict, reference="estimated"):
     return ", ".join(v["unit"]) if len(v) else "none"
 
 
-def headline(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
+def headline(verdicts: pd.DataFrame, corr: pd.DataFrame, seg: pd.DataFrame | None = None,
+             breaks: pd.DataFrame | None = None, *, method: str = "dppla") -> str:
     """The headline bullets (Markdown), every number from the tables."""
     t = units(corr)
     d = t[t["method"] == method]
@@ -92,7 +94,8 @@ def headline(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
     return "\n".join(lines)
 
 
-def summary_markdown(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
+def summary_markdown(verdicts: pd.DataFrame, corr: pd.DataFrame, seg: pd.DataFrame | None = None,
+                     breaks: pd.DataFrame | None = None, *, method: str = "dppla") -> str:
     """The content of ``results/summary.md``: the headline (between markers, for the
     README) and the count of verdicts per claim and reference."""
     rows = ["| claim | tolerance | reference | holds | fails | inconclusive |", "|---|---|---|---|---|---|"]
@@ -106,7 +109,7 @@ def summary_markdown(verdicts, corr, seg=None, breaks=None, *, method="dppla"):
     return "\n".join(intro + body + ["", "## Verdicts", "", *rows]) + "\n"
 
 
-def measured_section(summary):
+def measured_section(summary: str) -> str:
     """The README's "Measured" block: the summary's headline between :data:`BEGIN` and :data:`END`."""
     try:
         body = summary.split(_HEAD[0], 1)[1].split(_HEAD[1], 1)[0].strip("\n")
@@ -122,13 +125,13 @@ def _split(readme):
     return head, rest.split(END, 1)[1]
 
 
-def update_readme(readme, summary):
+def update_readme(readme: str, summary: str) -> str:
     """``readme`` with its measured block replaced by :func:`measured_section` of ``summary``."""
     head, tail = _split(readme)
     return head + measured_section(summary) + tail
 
 
-def check_readme(readme, summary):
+def check_readme(readme: str, summary: str) -> list[str]:
     """Differences between the README's measured block and the summary ([] when in sync)."""
     head, tail = _split(readme)
     current = readme[len(head): len(readme) - len(tail)]

@@ -16,8 +16,10 @@ __all__ = [
 ]
 
 
-def verdict_table(corr, seg=None, gestures=None, *, method="dppla", baseline="uniform",
-                  references=("estimated", "exact")):
+def verdict_table(corr: pd.DataFrame, seg: pd.DataFrame | None = None,
+                  gestures: pd.DataFrame | None = None, *, method: str = "dppla",
+                  baseline: str | None = "uniform",
+                  references: tuple = ("estimated", "exact")) -> pd.DataFrame:
     """Every claim's verdict per unit (gesture or synthetic family) and reference.
 
     Parameters

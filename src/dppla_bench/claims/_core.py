@@ -11,6 +11,7 @@ Pearson's on its point value (the table has no interval for it).
 """
 
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 
 VERDICT_COLUMNS = [
@@ -20,7 +21,7 @@ VERDICT_COLUMNS = [
 ]
 
 
-def units(table, sources=None):
+def units(table: pd.DataFrame, sources=None) -> pd.DataFrame:
     """``table`` with ``unit`` (its ``family``, else the gesture), ``seed`` (0 when
     absent) and ``source``: its ``source``, else ``sources[gesture]`` when given, else
     "synthetic" for gestures with rows against the exact ground truth; "recorded"
@@ -36,7 +37,7 @@ def units(table, sources=None):
     return t
 
 
-def interval_status(low, high, lo_tol, hi_tol):
+def interval_status(low: npt.ArrayLike, high: npt.ArrayLike, lo_tol: float, hi_tol: float) -> np.ndarray:
     """Per interval: "inside", "below" or "above" (wholly outside), or "straddles"
     (across an edge, or NaN)."""
     low, high = np.atleast_1d(np.asarray(low, float)), np.atleast_1d(np.asarray(high, float))
@@ -47,7 +48,7 @@ def interval_status(low, high, lo_tol, hi_tol):
     return out
 
 
-def combine(statuses):
+def combine(statuses) -> tuple[str, str]:
     """Verdict over several points, and the side of the first failure."""
     st = list(statuses)
     bad = [s for s in st if s in ("below", "above")]
@@ -56,7 +57,7 @@ def combine(statuses):
     return ("holds", "") if st and all(s == "inside" for s in st) else ("inconclusive", "")
 
 
-def judge(points, lo_tol, hi_tol):
+def judge(points: pd.DataFrame, lo_tol: float, hi_tol: float) -> dict:
     """Verdict of per-seed values at one or more points.
 
     ``points``: columns ``point, value, low, high`` and optionally ``spearman`` (one
@@ -86,7 +87,8 @@ def judge(points, lo_tol, hi_tol):
             "agg": agg, "statuses": st}
 
 
-def verdict_row(g, method, ref, claim_id, paper, tolerance, rates, result, detail, n_seeds=None):
+def verdict_row(g: pd.DataFrame, method: str, ref: str, claim_id: str, paper: str, tolerance: str, rates: str,
+                result: dict, detail: str, n_seeds: int | None = None) -> dict:
     """One row of the verdict table from a unit's rows ``g`` and a :func:`judge` result."""
     n_seeds = int(g["seed"].nunique()) if n_seeds is None else n_seeds
     out = {"unit": g["unit"].iloc[0], "source": g["source"].iloc[0], "n_seeds": n_seeds,
@@ -96,12 +98,14 @@ def verdict_row(g, method, ref, claim_id, paper, tolerance, rates, result, detai
     return out
 
 
-def listed(s):
+def listed(s) -> str:
+    """Distinct values as ``0.70, 0.75`` ("none" when there are none)."""
     v = pd.Series(s, dtype=float).dropna()
     return "none" if v.empty else ", ".join(f"{x:.2f}" for x in sorted(set(v)))
 
 
-def spread(s):
+def spread(s) -> str:
+    """One value, or ``mean (min to max)`` of several ("n/a" when there are none)."""
     v = pd.Series(s, dtype=float).dropna()
     if v.empty:
         return "n/a"

@@ -38,7 +38,7 @@ MIN_DROP = 0.10
 DROP_FROM = (0.70, 0.80)
 
 
-def rate_claim(claim, g, method, ref):
+def rate_claim(claim: Claim, g: pd.DataFrame, method: str, ref: str) -> dict:
     """Verdict of one :class:`Claim` on the correlation rows ``g`` of one unit (one or
     several seeds: columns ``unit, seed, source`` from :func:`units`), for one method
     and reference. Returns a row of :data:`VERDICT_COLUMNS` as a dict."""
@@ -55,7 +55,7 @@ def rate_claim(claim, g, method, ref):
                 f"{claim.rates[0]:.2f}-{claim.rates[1]:.2f}", res, detail)
 
 
-def drop_claim(g, method, ref, gestures=None):
+def drop_claim(g: pd.DataFrame, method: str, ref: str, gestures: pd.DataFrame | None = None) -> dict:
     """"Beyond 0.70 the acceleration r falls abruptly", judged on breakpoints.
 
     Per seed, the largest one-step drop starting at a rate in :data:`DROP_FROM`,

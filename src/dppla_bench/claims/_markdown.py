@@ -1,6 +1,7 @@
 """The verdict table as Markdown: one table per claim, synthetic units first."""
 
 import numpy as np
+import pandas as pd
 
 ORDER = ["velocity", "acceleration", "acceleration_drop", "curvature", "segmentation_agreement",
          "segmentation_boundaries", "beats_uniform_curvature", "beats_uniform_curvature_given_speed"]
@@ -20,7 +21,7 @@ def _cell(r):
     return text
 
 
-def verdicts_markdown(verdicts, title="Paper claims: verdicts"):
+def verdicts_markdown(verdicts: pd.DataFrame, title: str = "Paper claims: verdicts") -> str:
     """Markdown of a :func:`dppla_bench.claims.verdict_table`.
 
     Each claim gets its tolerance and a table: unit, source, seeds, reference,

@@ -31,7 +31,7 @@ def _at(g, rate, value):
     return pd.DataFrame({"point": rate, "value": value(r), "low": value(r), "high": value(r)})
 
 
-def segmentation_claims(seg, *, method="dppla", sources=None):
+def segmentation_claims(seg: pd.DataFrame, *, method: str = "dppla", sources=None) -> pd.DataFrame:
     """Verdicts of the agreement and boundary claims per unit (gesture or family).
 
     Parameters

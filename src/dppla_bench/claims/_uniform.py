@@ -19,8 +19,9 @@ VERSUS_COLUMNS = [
 RATES = (0.50, 0.80)
 
 
-def versus_uniform(corr, *, measures=("curvature", "curvature_given_speed"),
-                   references=("estimated", "exact"), method="dppla", baseline="uniform"):
+def versus_uniform(corr: pd.DataFrame, *, measures: tuple = ("curvature", "curvature_given_speed"),
+                   references: tuple = ("estimated", "exact"), method: str = "dppla",
+                   baseline: str = "uniform") -> pd.DataFrame:
     """Per-rate comparison of ``method`` and ``baseline`` (:data:`VERSUS_COLUMNS`).
 
     ``*_low, *_high`` are the seed range of r for a family and the bootstrap
@@ -50,7 +51,8 @@ def versus_uniform(corr, *, measures=("curvature", "curvature_given_speed"),
     return pd.DataFrame(rows, columns=VERSUS_COLUMNS)
 
 
-def beats_uniform_claims(versus, *, method="dppla", baseline="uniform"):
+def beats_uniform_claims(versus: pd.DataFrame, *, method: str = "dppla",
+                         baseline: str = "uniform") -> pd.DataFrame:
     """Verdict rows (:data:`VERDICT_COLUMNS`) from a :func:`versus_uniform` table."""
     v = versus[(versus["rate"] >= RATES[0] - 1e-9) & (versus["rate"] <= RATES[1] + 1e-9)]
     rows = []

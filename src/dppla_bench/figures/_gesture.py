@@ -1,6 +1,7 @@
 """Figures of one gesture (the paper's 1, 2, 4, 5 and 6)."""
 
 import numpy as np
+import numpy.typing as npt
 
 from ._style import COLUMN_IN, plt_sns
 
@@ -13,7 +14,7 @@ def _window(t, window_s):
     return (t >= window_s[0]) & (t <= window_s[1])
 
 
-def fig1_targets(X, targets, title=""):
+def fig1_targets(X: npt.ArrayLike, targets: npt.ArrayLike, title: str = ""):
     """Targets on the trajectory: 3-D view and x-y plane."""
     plt, _ = plt_sns()
     fig = plt.figure(figsize=(COLUMN_IN * 2, 3.0))
@@ -38,7 +39,7 @@ def fig1_targets(X, targets, title=""):
     return fig, (ax3, ax2)
 
 
-def zscore_log(x):
+def zscore_log(x: npt.ArrayLike) -> np.ndarray:
     """``(log x - mean) / std`` over the finite positive values (NaN elsewhere)."""
     x = np.asarray(x, float)
     ok = np.isfinite(x) & (x > 0)
@@ -49,7 +50,8 @@ def zscore_log(x):
     return out
 
 
-def fig2_zscored(t_all, inst, t_tg, tgt, title="", *, window_s=None):
+def fig2_zscored(t_all: npt.ArrayLike, inst, t_tg: npt.ArrayLike, tgt, title: str = "", *,
+                 window_s: tuple | None = None):
     """z-scored logs of target-based (black) vs instantaneous (red) velocity and
     curvature over time (the paper's figure 2); ``inst`` and ``tgt`` are DataFrames
     with ``speed`` and ``curvature``; ``window_s`` limits the time shown (the z-scores
@@ -72,8 +74,9 @@ def fig2_zscored(t_all, inst, t_tg, tgt, title="", *, window_s=None):
     return fig, axes
 
 
-def fig4_segmentation(X, P, targets, P_tg, title="", *, fs=120.0, boundaries=None, window_s=(0.0, 20.0),
-                      n_levels=7):
+def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike, P_tg: npt.ArrayLike,
+                      title: str = "", *, fs: float = 120.0, boundaries: npt.ArrayLike | None = None,
+                      window_s: tuple | None = (0.0, 20.0), n_levels: int = 7):
     """The 7-level coding as time series (the paper's figure 4, without overlapping paths).
 
     Top: the coordinates of ``X`` with the targets; middle: the level of
@@ -116,7 +119,7 @@ def fig4_segmentation(X, P, targets, P_tg, title="", *, fs=120.0, boundaries=Non
     return fig, axes
 
 
-def fig5_targets_error(n, targets, error, fs, title=""):
+def fig5_targets_error(n: int, targets: npt.ArrayLike, error: npt.ArrayLike, fs: float, title: str = ""):
     """Targets as vertical bars along the frame axis (top); end-point error of the
     target-driven IK against the original (bottom)."""
     plt, _ = plt_sns()
@@ -133,7 +136,7 @@ def fig5_targets_error(n, targets, error, fs, title=""):
     return fig, axes
 
 
-def fig6_wrist(X, targets, E, title=""):
+def fig6_wrist(X: npt.ArrayLike, targets: npt.ArrayLike, E: npt.ArrayLike, title: str = ""):
     """Wrist trajectory in 3-D: original, targets interpolated, IK output."""
     plt, _ = plt_sns()
     fig = plt.figure(figsize=(COLUMN_IN, 3.2))

@@ -41,7 +41,7 @@ def plt_sns():
     return plt, sns
 
 
-def save(fig, stem, dpi=300):
+def save(fig, stem: str, dpi: int = 300) -> None:
     """Save ``stem.png`` and ``stem.svg``, each written to a temporary name and renamed
     (atomic); fixed metadata keeps the files byte-stable."""
     import matplotlib.pyplot as plt

@@ -1,6 +1,7 @@
 """Figures from the tables: correlation vs rate (figure 3), methods, geometry, differentiation."""
 
 import numpy as np
+import pandas as pd
 
 from ..claims import units
 from ._style import (
@@ -9,7 +10,7 @@ from ._style import (
 )
 
 
-def unit_series(d):
+def unit_series(d: pd.DataFrame) -> pd.DataFrame:
     """Per unit and rate: the line (mean over seeds) and its band (the seed range for a
     family, the bootstrap interval for one gesture)."""
     agg = d.groupby(["unit", "rate"], sort=False).agg(
@@ -28,7 +29,7 @@ def _lines(ax, agg, palette, style):
         ax.fill_between(s["rate"], s["band_lo"], s["band_hi"], color=palette[unit], alpha=0.15, lw=0)
 
 
-def fig3_summary(df, method="dppla", reference="estimated"):
+def fig3_summary(df: pd.DataFrame, method: str = "dppla", reference: str = "estimated"):
     """Correlation vs compression rate of one method, every gesture: one row per measure,
     synthetic families (mean over seeds, band: seed range) left, recordings (band:
     bootstrap 95%) right, the paper's levels dotted. One column wide.
@@ -71,7 +72,7 @@ def fig3_summary(df, method="dppla", reference="estimated"):
     return fig, axes
 
 
-def fig3_correlation(df, title=""):
+def fig3_correlation(df: pd.DataFrame, title: str = ""):
     """Correlation vs compression rate of one gesture: one panel per measure, one line
     per method with its bootstrap band; exact DPPLA black and on top. ``df``: the
     gesture's rows of one reference."""
@@ -102,7 +103,7 @@ def fig3_correlation(df, title=""):
     return fig, axes
 
 
-def fig_methods(errors, corr):
+def fig_methods(errors: pd.DataFrame, corr: pd.DataFrame):
     """Methods compared (page wide): error ratio to the exact optimum, and each
     correlation's median over gestures, synthetic (top row) and recorded (bottom).
     Exact DPPLA is drawn black and last, so its variants never hide it; the error
@@ -143,7 +144,7 @@ def fig_methods(errors, corr):
     return fig, axes
 
 
-def fig_geometry(corr, method="dppla", baseline="uniform"):
+def fig_geometry(corr: pd.DataFrame, method: str = "dppla", baseline: str = "uniform"):
     """Geometry beyond speed, synthetic families: the plain (left) and the partial
     (right, given log v) curvature correlation of ``method`` (solid) and ``baseline``
     (dashed), against the estimated (top) and exact (bottom) curvature; bands: the
@@ -176,7 +177,7 @@ def fig_geometry(corr, method="dppla", baseline="uniform"):
     return fig, axes
 
 
-def fig_differentiation(df):
+def fig_differentiation(df: pd.DataFrame):
     """Error of each differentiation candidate against the exact ground truth."""
     plt, sns = plt_sns()
     d = df.copy()

@@ -7,11 +7,12 @@ it to rounding error; the inverse is found by Newton steps kept inside a bracket
 """
 
 import numpy as np
+import numpy.typing as npt
 
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(16)
 
 
-def panel_edges(breaks, max_width):
+def panel_edges(breaks: npt.ArrayLike, max_width: float) -> np.ndarray:
     """Sorted panel edges: every break (where ``f`` may lose smoothness), with the
     gaps between them split into panels no wider than ``max_width``."""
     b = np.unique(np.asarray(breaks, float))
@@ -22,7 +23,7 @@ def panel_edges(breaks, max_width):
     return np.concatenate(parts)
 
 
-def integrate(f, lo, hi):
+def integrate(f, lo: npt.ArrayLike, hi: npt.ArrayLike) -> np.ndarray:
     """``int_lo^hi f`` for arrays of bounds (Gauss-Legendre, 16 nodes each)."""
     lo = np.asarray(lo, float)
     hi = np.asarray(hi, float)
@@ -31,7 +32,8 @@ def integrate(f, lo, hi):
     return half * (f(x.ravel()).reshape(x.shape) @ _WEIGHTS)
 
 
-def invert_cumulative(f, edges, y, max_iter=100):
+def invert_cumulative(f, edges: npt.ArrayLike, y: npt.ArrayLike,
+                      max_iter: int = 100) -> tuple[np.ndarray, np.ndarray]:
     """``x`` with ``F(x) = y``, where ``F(x) = int_{edges[0]}^x f`` and ``f >= 0``.
 
     Parameters
@@ -74,7 +76,7 @@ def invert_cumulative(f, edges, y, max_iter=100):
     return x, cum
 
 
-def smooth_step(u):
+def smooth_step(u: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``S(u) = 35 u^4 - 84 u^5 + 70 u^6 - 20 u^7`` on [0, 1] (0 before, 1 after) and its
     first three derivatives: a step whose first three derivatives vanish at both ends."""
     t = np.clip(u, 0.0, 1.0)

@@ -12,7 +12,7 @@ WORKSPACE_HALF = np.array([0.15, 0.20, 0.20])
 TIMINGS = ("natural", "constant_speed")
 
 
-def check_timing(timing):
+def check_timing(timing: str) -> str:
     """The timing option, or an InputError naming the known ones."""
     if timing not in TIMINGS:
         raise InputError(f"timing must be one of {TIMINGS}; got {timing!r}")

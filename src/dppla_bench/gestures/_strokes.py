@@ -157,8 +157,9 @@ def _place(rng, name, size, aspect, end, size_range):
     return W, phases[best]
 
 
-def plan_drawing(duration, rng, *, shapes=SHAPES, beta=1.0 / 3.0, period_s=(0.8, 1.6), size=(0.05, 0.12),
-                 aspect=(0.35, 0.9), cycles=(0.75, 1.25), blend=0.15, kappa_floor=None):
+def plan_drawing(duration: float, rng: np.random.Generator, *, shapes=SHAPES, beta: float = 1.0 / 3.0,
+                 period_s=(0.8, 1.6), size=(0.05, 0.12), aspect=(0.35, 0.9), cycles=(0.75, 1.25),
+                 blend: float = 0.15, kappa_floor: float | None = None) -> tuple[_Plan, np.ndarray]:
     """Draw the strokes of a varied drawing lasting at least ``duration`` seconds.
 
     Parameters
@@ -234,7 +235,8 @@ def plan_drawing(duration, rng, *, shapes=SHAPES, beta=1.0 / 3.0, period_s=(0.8,
     return plan, tilt
 
 
-def draw_varied(n, fs, rng, *, timing="natural", beta=1.0 / 3.0, **params):
+def draw_varied(n: int, fs: float, rng: np.random.Generator, *, timing: str = "natural",
+                beta: float = 1.0 / 3.0, **params):
     """A drawing whose strokes vary shape, size and tempo, under ``v = K kappa^(-beta)``.
 
     Parameters (besides ``n, fs, rng``) are those of :func:`plan_drawing`, and
