@@ -2,10 +2,12 @@
 
 Stroke ``k`` traverses about one cycle of a closed plane curve (ellipse, limacon,
 figure-eight or a free smooth curve, each a short Fourier series, so every
-derivative is analytic) with its own size, aspect and tempo. Consecutive strokes
-meet with a common point and tangent; over a short window of phase the two curves
-are blended by a step whose first three derivatives vanish at its ends, so the path
-and its curvature stay smooth. The global phase ``Phi`` runs at
+derivative is analytic) with its own aspect and tempo. Consecutive strokes meet
+with a common point and tangent, and the next stroke's start phase and size are
+chosen so that its curvature and parametric speed match the previous stroke's end
+as well as they can (see :func:`_place`); over a short window of phase the two
+curves are blended by a step whose first three derivatives vanish at its ends, so
+the path and its curvature stay smooth. The global phase ``Phi`` runs at
 ``Phi' = K(Phi) q^(-beta) / |C'(Phi)|``, ``q = sqrt(kappa^2 + floor^2)``: the speed
 is ``K q^(-beta)`` exactly, with a gain ``K`` constant within each stroke (set by its
 tempo) and blended between strokes. Time as a function of phase is an integral,
