@@ -88,9 +88,8 @@ def test_fig_methods_and_geometry(rng, tmp_path):
     errors = corr[["gesture", "method", "rate", "n_targets"]].drop_duplicates()
     errors = errors.assign(error=1.0, error_ratio=np.where(errors["method"] == "dppla", 1.0,
                                                            1.0 + rng.uniform(0, 2, len(errors))))
-    fig, axes = figures.fig_methods(errors, corr[corr["reference"] == "estimated"].drop(columns="family")
-                                    .assign(source=lambda d: np.where(d["gesture"].str.startswith("reach"),
-                                                                      "synthetic", "recorded")))
+    fig, axes = figures.fig_methods(errors, corr.drop(columns="family"))
+    assert "synthetic" in axes[0, 1].get_title() and "recorded" in axes[1, 1].get_title()
     assert axes.shape == (2, 4) and "error" in axes[0, 0].get_ylabel()
     for ax in axes[:, 1:].ravel():
         assert _within(ax)

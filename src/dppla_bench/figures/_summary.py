@@ -103,14 +103,16 @@ def fig3_correlation(df: pd.DataFrame, title: str = ""):
     return fig, axes
 
 
-def fig_methods(errors: pd.DataFrame, corr: pd.DataFrame):
+def fig_methods(errors: pd.DataFrame, corr: pd.DataFrame, reference: str = "estimated"):
     """Methods compared (page wide): error ratio to the exact optimum, and each
     correlation's median over gestures, synthetic (top row) and recorded (bottom).
     Exact DPPLA is drawn black and last, so its variants never hide it; the error
-    panel shows how far each variant is from it."""
+    panel shows how far each variant is from it. ``corr``: the whole correlation
+    table (its exact rows, or a ``source`` column, tell synthetic from recorded)."""
     plt, sns = plt_sns()
     t = units(corr)
     sources = t.groupby("gesture")["source"].first()
+    t = t[t["reference"] == reference]
     e = errors.assign(source=errors["gesture"].map(sources).fillna("recorded"))
     methods = list(dict.fromkeys(corr["method"]))
     palette = method_palette(methods, sns)
