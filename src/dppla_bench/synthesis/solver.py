@@ -28,7 +28,7 @@ RESTARTS = np.radians([
 
 
 class IKSolver:
-    """Damped-least-squares IK of :class:`~dppla_bench.arm.Arm`, warm-started frame to frame.
+    """Damped-least-squares IK of :class:`~dppla_bench.synthesis.arm.Arm`, warm-started frame to frame.
 
     Parameters
     ----------
