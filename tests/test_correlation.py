@@ -117,13 +117,12 @@ def test_partial_curvature_rows_per_method_and_reference():
     from dppla_bench.study import instantaneous, run_method
 
     g = make_gesture("reach", n_samples=900, seed=2, noise_mm=0.2)
-    config = {"differentiation": {"method": "savgol", "params": {"window_s": 0.2, "polyorder": 3}}}
-    refs = instantaneous(g, config)
+    refs = instantaneous(g, {"method": "savgol", "params": {"window_s": 0.2, "polyorder": 3}})
     results = {m: run_method(g, m, [0.5, 0.8], {}) for m in ("dppla", "uniform")}
     rows = partial_curvature_rows("r", g.X, g.fs, results, refs, n_resamples=50, block=5, base_seed=1)
     assert len(rows) == 2 * 2 * 2 and set(rows["measure"]) == {PARTIAL_MEASURE}
     row = rows[(rows["method"] == "uniform") & (rows["rate"] == 0.8) & (rows["reference"] == "exact")].iloc[0]
-    tg = results["uniform"]["targets"][results["uniform"]["offsets"][1]: results["uniform"]["offsets"][2]]
+    tg = results["uniform"].at(1)
     K = target_kinematics(g.X, tg, g.fs)["curvature"].to_numpy()
     ex = refs["exact"]
     direct = partial_correlation(K, ex["curvature"].to_numpy()[tg], ex["speed"].to_numpy()[tg], log=True,

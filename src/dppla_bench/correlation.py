@@ -172,8 +172,8 @@ def partial_curvature_rows(gesture_id: str, X: npt.ArrayLike, fs: float, results
         The (filtered) trajectory the targets were chosen on.
     fs : float
     results : dict
-        ``{method: result}`` of ``study.run_method`` (``rates``, ``n_targets``,
-        ``targets``, ``offsets``).
+        ``{method: TargetSweep}`` (:class:`dppla_bench.study.TargetSweep`: ``rates``,
+        ``n_targets`` and ``at(k)``, the targets of rate number ``k``).
     references : dict
         ``{reference: DataFrame or None}`` of instantaneous ``speed`` and
         ``curvature`` per sample (``study.instantaneous``: estimated, exact).
@@ -193,8 +193,8 @@ def partial_curvature_rows(gesture_id: str, X: npt.ArrayLike, fs: float, results
 
     rows = []
     for method, res in results.items():
-        for k, rate in enumerate(res["rates"]):
-            tg = res["targets"][res["offsets"][k]: res["offsets"][k + 1]]
+        for k, rate in enumerate(res.rates):
+            tg = res.at(k)
             K = target_kinematics(X, tg, fs, curvature=target_curvature)["curvature"].to_numpy()
             for ref, df in references.items():
                 if df is None:
@@ -205,6 +205,6 @@ def partial_curvature_rows(gesture_id: str, X: npt.ArrayLike, fs: float, results
                     seed=seed_for(base_seed, gesture_id, method, f"{rate:.2f}", PARTIAL_MEASURE, ref),
                 )
                 rows.append({"gesture": gesture_id, "method": method, "rate": round(float(rate), 2),
-                             "n_targets": int(res["n_targets"][k]), "measure": PARTIAL_MEASURE,
+                             "n_targets": int(res.n_targets[k]), "measure": PARTIAL_MEASURE,
                              "reference": ref, **c})
     return pd.DataFrame(rows, columns=CORRELATION_COLUMNS)

@@ -1,7 +1,6 @@
 """What every figure shares: the theme, labels with symbols and units, the paper's
 levels, method styles, data-driven axis limits and atomic saving."""
 
-
 import numpy as np
 
 #: width of one column and of the whole page, inches

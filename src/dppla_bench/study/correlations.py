@@ -9,16 +9,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ..correlation import MEASURES, correlate, seed_for
+from ..correlation import CORRELATION_COLUMNS, MEASURES, correlate, seed_for
 from ..gestures import Gesture
 from ..kinematics import derivatives, kinematic_measures, kinematics, target_kinematics
 from .targets import TargetSweep, differentiation_options
-
-CORRELATION_COLUMNS = [
-    "gesture", "method", "rate", "n_targets", "measure", "reference",
-    "pearson", "spearman", "ci_low", "ci_high", "n_used", "n_excluded",
-]
-
 
 def instantaneous(gesture: Gesture, differentiation: Mapping[str, Any]) -> dict[str, pd.DataFrame | None]:
     """Instantaneous kinematics: ``{"estimated": df, "exact": df or None}``.
