@@ -25,12 +25,19 @@ bootstrap:
   n_resamples: 200
   block: 10
   level: 0.95
+# Synthetic families, 5 seeds each (ids name_s<seed>-<noise>mm, family name-<noise>mm): natural
+# reaches and their constant-speed control (the same paths at constant speed within each
+# stroke, so speed carries no geometry; seed k is the same path in both), drawings that
+# vary shape (ellipse, limacon, figure-eight, free curves), size and tempo between strokes
+# under the 2/3 power law and their constant-speed control, 6-D poses and 9-D joints.
+# 3000 samples (25 s) per gesture keeps the whole study within 10 minutes on 2 cores.
 synthetic:
-  - {name: reach, kind: reach, n_samples: 10000, seed: 1, noise_mm: [0.5, 2.0], params: {}}
-  - {name: draw, kind: draw, n_samples: 10000, seed: 2, noise_mm: [0.5], params: {shape: ellipse}}
-  - {name: draw8, kind: draw, n_samples: 6000, seed: 3, noise_mm: [0.5], params: {shape: figure8}}
-  - {name: pose6d, kind: pose6d, n_samples: 6000, seed: 4, noise_mm: [0.5], params: {}}
-  - {name: joints, kind: joints, n_samples: 6000, seed: 5, noise_mm: [0.5], params: {}}
+  - {name: reach, kind: reach, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {}}
+  - {name: reach_cs, kind: reach, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {timing: constant_speed}}
+  - {name: draw_varied, kind: draw_varied, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {}}
+  - {name: draw_varied_cs, kind: draw_varied, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {timing: constant_speed}}
+  - {name: pose6d, kind: pose6d, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {}}
+  - {name: joints, kind: joints, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {}}
 recordings:
   - name: tennis_serve
     file: kinematics_tennis_serve.c3d

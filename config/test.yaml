@@ -1,4 +1,4 @@
-# A tiny study for the tests: a short gesture, three rates.
+# A tiny study for the tests: a short two-seed family, one recording, three rates.
 data_dir: resources/mocap
 fs: 120.0
 seed: 7
@@ -21,7 +21,7 @@ bootstrap:
   block: 5
   level: 0.95
 synthetic:
-  - {name: reach, kind: reach, n_samples: 600, seed: 1, noise_mm: [0.5], params: {}}
+  - {name: reach, kind: reach, n_samples: 600, seeds: [1, 2], noise_mm: [0.5], params: {}}
 recordings:
   - name: shoulder_abduction
     file: ABD_NL001_FP03.trc

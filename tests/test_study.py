@@ -7,7 +7,7 @@ import pytest
 from dppla_bench.errors import RecordingError
 from dppla_bench.study import (
     TargetSweep, analyse_gesture, build_gesture, error_table, figure_targets, gesture_entries, load_sweeps,
-    method_options, paper_comparison, paper_comparison_markdown, run_method, timing_table, write_csv,
+    method_options, run_method, timing_table, write_csv,
 )
 
 DIFF = {"method": "savgol", "params": {"window_s": 0.2, "polyorder": 3}}
@@ -76,7 +76,7 @@ def test_analysis_tables(gesture_and_sweeps):
     g, sweeps = gesture_and_sweeps
     corr = analyse_gesture("reach-0.5mm", g, sweeps, differentiation=DIFF, target_curvature="mean",
                            bootstrap={"n_resamples": 20, "block": 5, "level": 0.95}, seed=3)
-    assert len(corr) == 3 * 2 * 3 * 2  # methods x rates x measures x (estimated, exact)
+    assert len(corr) == 3 * 2 * (3 + 1) * 2  # methods x rates x (measures + partial) x (estimated, exact)
     assert not corr.duplicated(["method", "rate", "measure", "reference"]).any()
     v = corr[(corr.method == "dppla") & (corr.measure == "velocity") & (corr.rate == 0.5)]
     assert (v["pearson"] > 0.9).all() and (v["ci_low"] <= v["ci_high"]).all()
@@ -96,18 +96,3 @@ def test_figure_targets_prefer_exact_dppla_at_the_nearest_rate(gesture_and_sweep
     assert rate == 0.9 and np.array_equal(tg, sweeps["dppla"].at(1))
     tg, rate = figure_targets({"uniform": sweeps["uniform"]}, 0.5)
     assert np.array_equal(tg, sweeps["uniform"].at(0))
-
-
-def test_paper_comparison_verdicts_on_a_made_up_table():
-    rows = []
-    for rate in np.round(np.arange(0.5, 0.96, 0.05), 2):
-        for measure, r in (("velocity", 0.99), ("acceleration", 0.9 if rate <= 0.7 else 0.5), ("curvature", 0.7)):
-            rows.append({"gesture": "g", "method": "dppla", "reference": "estimated", "rate": rate,
-                         "measure": measure, "pearson": r})
-    corr = pd.DataFrame(rows)
-    table = paper_comparison(corr)
-    holds = dict(zip(table["claim"], table["holds"]))
-    assert holds["r close to 1 (>= 0.95) at every rate 0.50-0.95"]
-    assert holds["r falls beyond 0.70 (mean drop >= 0.1)"]
-    assert not holds["r about 0.85 (>= 0.80) up to 0.80"]
-    assert "3 of 4 claims hold" in paper_comparison_markdown(table, corr)

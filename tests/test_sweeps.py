@@ -101,12 +101,12 @@ def test_runs_share_what_a_sweep_does_not_change(tmp_path, base, monkeypatch):
     runs = Runs(dict(base, sweep="b"), SCHEMA)
     first, second = runs.configs
     assert first.endswith("bootstrap.block~5") and second.endswith("bootstrap.block~10")
-    w = W(study=second, gesture="reach-0.5mm")
-    assert runs.target_files(w)[0] == f"{first}/targets/reach-0.5mm/dppla.npz"  # shared
+    w = W(study=second, gesture="reach_s1-0.5mm")
+    assert runs.target_files(w)[0] == f"{first}/targets/reach_s1-0.5mm/dppla.npz"  # shared
     assert runs.gesture_tables("correlations.csv")(w)[0].startswith(second)  # per value
     assert runs.param("bootstrap.block")(w) == 10
     outs = runs.outputs()
     assert "results/sweeps/b/summary.csv" in outs and not any("fig1_targets" in o for o in outs)
     main = Runs(base, SCHEMA)
-    assert list(main.configs) == ["results"] and "results/figures/fig1_targets/reach-0.5mm.png" in main.outputs()
+    assert list(main.configs) == ["results"] and "results/figures/fig1_targets/reach_s1-0.5mm.png" in main.outputs()
     assert main.constraints()["study"] == "results"

@@ -21,12 +21,13 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
         assert col in corr.columns
     assert set(corr["method"]) == {"dppla", "dppla_window", "dppla_reduced", "dppla_nested",
                                    "curvature_extrema", "douglas_peucker", "uniform"}
-    assert set(corr["measure"]) == {"velocity", "acceleration", "curvature"}
+    assert set(corr["measure"]) == {"velocity", "acceleration", "curvature", "curvature_given_speed"}
     assert sorted(corr["rate"].unique()) == [0.5, 0.8, 0.95]
-    assert set(corr["gesture"]) == {"reach-0.5mm", "shoulder_abduction"}
+    assert set(corr["gesture"]) == {"reach_s1-0.5mm", "reach_s2-0.5mm", "shoulder_abduction"}
+    assert set(corr["family"]) == {"reach-0.5mm", "shoulder_abduction"} and set(corr["seed"]) == {0, 1, 2}
     # one row per gesture x method x rate x measure x reference
     assert not corr.duplicated(["gesture", "method", "rate", "measure", "reference"]).any()
-    assert len(corr) == 7 * 3 * 3 * (2 + 1)
+    assert len(corr) == 7 * 3 * (3 + 1) * (2 + 2 + 1)  # reach seeds: estimated + exact; the recording: estimated
     v = corr[(corr.method == "dppla") & (corr.measure == "velocity") & (corr.rate == 0.8)]
     assert (v["pearson"] > 0.9).all()
     err = pd.read_csv(res / "tables" / "errors.csv")
@@ -34,11 +35,15 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
     assert (exact["error_ratio"] == 1.0).all()
     assert (err["error_ratio"] >= 1 - 1e-9).all()
     for fig in ["fig3_correlation_vs_rate.png", "methods_comparison.png", "differentiation.png",
-                "fig1_targets/reach-0.5mm.png", "fig2_zscored/shoulder_abduction.svg",
-                "fig3_correlation_vs_rate/reach-0.5mm.png"]:
+                "fig1_targets/reach_s1-0.5mm.png", "fig2_zscored/shoulder_abduction.svg",
+                "fig3_correlation_vs_rate/reach_s1-0.5mm.png", "fig4_segmentation/shoulder_abduction.png", "geometry.png"]:
         assert (res / "figures" / fig).stat().st_size > 1000
-    assert "reach-0.5mm" in (res / "paper_comparison.md").read_text()
-    log = (res / "logs" / "select_targets" / "reach-0.5mm.log").read_text()
+    assert "reach-0.5mm" in (res / "verdicts.md").read_text()  # the family
+    assert not (res / "figures" / "fig1_targets" / "reach_s2-0.5mm.png").exists()  # figures: first seed only
+    verdicts = pd.read_csv(res / "tables" / "verdicts.csv")
+    assert set(verdicts["verdict"]) <= {"holds", "fails", "inconclusive"}
+    assert verdicts[verdicts["unit"] == "reach-0.5mm"]["n_seeds"].eq(2).all()
+    log = (res / "logs" / "select_targets" / "reach_s1-0.5mm.log").read_text()
     assert log.count("dppla rate") == 3 and log.count("uniform rate") == 3
 
 
@@ -103,20 +108,20 @@ def test_cluster_generic_executor_runs_each_job_as_its_own_process(tiny_run, tmp
         ).read_bytes()
 
 
-FIGURE_RULES = {"plot_gesture", "plot_segmentation", "plot_synthesis"}
+FIGURE_RULES = {"plot_gesture", "plot_synthesis"}
 
 
 @pytest.mark.parametrize("change,expected", [
     ((), set()),
     (("filter={cutoff_hz: 6.0}",), None),
-    (('bootstrap={"n_resamples": 20}',), {"analyse_gesture", "aggregate_tables", "compare_paper", "plot_summary",
-                                          "plot_gesture"}),
+    (('bootstrap={"n_resamples": 20}',), {"analyse_gesture", "aggregate_tables", "aggregate_applications",
+                                          "judge_claims", "plot_summary", "plot_gesture"}),
     (("figures={rate: 0.5}",), FIGURE_RULES),
 ])
 def test_a_changed_config_key_reruns_exactly_what_depends_on_it(tiny_run, change, expected):
     jobs = planned_jobs(tiny_run, *change)
     if expected is None:  # the filter: every gesture and everything after it
-        assert jobs["make_gesture"] == 2 and jobs["select_targets"] == 2 and jobs["analyse_gesture"] == 2
+        assert jobs["make_gesture"] == 3 and jobs["select_targets"] == 3 and jobs["analyse_gesture"] == 3
     else:
         assert set(jobs) == expected, jobs
 

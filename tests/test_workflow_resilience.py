@@ -19,7 +19,7 @@ def test_killed_run_resumes_to_the_same_tables(tiny_run, tmp_path):
     cmd = [SNAKEMAKE, "--cores", "all", "--configfile", "config/test.yaml", "--config", f"data_dir={DATA_DIR}"]
     proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
-    log = work / "results" / "logs" / "select_targets" / "reach-0.5mm.log"
+    log = work / "results" / "logs" / "select_targets" / "reach_s1-0.5mm.log"
     deadline = time.time() + 300
     while time.time() < deadline and not (log.exists() and "dppla rate" in log.read_text()):
         time.sleep(0.05)
@@ -42,7 +42,7 @@ def test_a_failing_recording_fails_its_jobs_only(tmp_path):
     assert proc.returncode != 0
     log = (work / "results" / "logs" / "make_gesture" / "shoulder_abduction.log").read_text()
     assert "no marker or joint named 'centusr'" in log and "centusrs" in log
-    per = work / "results" / "tables" / "gestures" / "reach-0.5mm"
+    per = work / "results" / "tables" / "gestures" / "reach_s1-0.5mm"
     for name in ("correlations.csv", "segmentation.csv", "synthesis.csv"):
         assert (per / name).exists()
     assert not (work / "results" / "gestures" / "shoulder_abduction.npz").exists()

@@ -30,8 +30,8 @@ def test_a_correlation_only_sweep_shares_the_targets_and_keeps_every_result(tmp_
     write_sweep(work, "boot", {"bootstrap.n_resamples": [10, 30]})
     jobs = planned_jobs(work, "sweep=boot")
     # gestures, targets and synthesis once (first value); correlations per value
-    assert jobs["make_gesture"] == 2 and jobs["select_targets"] == 2 and jobs["synthesise_gesture"] == 2
-    assert jobs["analyse_gesture"] == 4 and jobs["aggregate_tables"] == 2
+    assert jobs["make_gesture"] == 3 and jobs["select_targets"] == 3 and jobs["synthesise_gesture"] == 2
+    assert jobs["analyse_gesture"] == 6 and jobs["aggregate_tables"] == 2
     run_snakemake(work, config=["sweep=boot"])
     assert not (work / "results" / "tables").exists()  # the main study is not touched
     table = pd.read_csv(work / "results" / "sweeps" / "boot" / "summary.csv")
@@ -39,7 +39,7 @@ def test_a_correlation_only_sweep_shares_the_targets_and_keeps_every_result(tmp_
     assert set(table["bootstrap.n_resamples"]) == {10, 30}
     key = ["gesture", "method", "rate", "measure", "reference"]
     a, b = (table[table["bootstrap.n_resamples"] == v].set_index(key).sort_index() for v in (10, 30))
-    assert len(a) == len(b) == 7 * 3 * 3 * (2 + 1)  # reach: estimated + exact; the recording: estimated
+    assert len(a) == len(b) == 7 * 3 * (3 + 1) * (2 + 2 + 1)  # reach seeds: estimated + exact; recording
     assert (a["pearson"] == b["pearson"]).all()  # same targets, same estimate
     assert (a["ci_low"] != b["ci_low"]).any()  # the interval is what changed
     assert (work / "results" / "sweeps" / "boot" / "summary.png").stat().st_size > 5000

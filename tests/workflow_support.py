@@ -11,8 +11,8 @@ import pytest
 from conftest import DATA_DIR, ROOT
 
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
-STUDY_TABLES = ["correlations.csv", "errors.csv", "paper_comparison.csv", "differentiation.csv",
-                "segmentation.csv", "synthesis.csv"]
+STUDY_TABLES = ["correlations.csv", "errors.csv", "verdicts.csv", "breakpoints.csv", "versus_uniform.csv",
+                "gestures.csv", "differentiation.csv", "segmentation.csv", "synthesis.csv", "rate_distortion.csv"]
 
 
 def copy_workflow(dest):

@@ -166,7 +166,7 @@ def time_figure(df, path):
     """Time against n (log-log), one line per method, one panel per rate."""
     from . import figures
 
-    plt, sns = figures._plt()
+    plt, sns = figures._style.plt_sns()
     d = df[(df["d"] == df["d"].min()) & (df["method"] != "ruptures.Dynp")]
     g = sns.relplot(data=d, x="n", y="seconds", hue="method", col="rate", kind="line", marker="o",
                     height=3.4, aspect=1.0)

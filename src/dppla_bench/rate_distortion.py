@@ -134,9 +134,9 @@ def plot_rate_distortion(df):
 
     Points above 100% of the raw numbers (no compression) are drawn grey.
     """
-    from .figures import _plt
+    from .figures._style import plt_sns
 
-    plt, sns = _plt()
+    plt, sns = plt_sns()
     ok = df[np.isfinite(df["rmse"]) & (df["share"] > 0) & (df["rmse"] > 0)]  # log axes
     gestures = list(dict.fromkeys(df["gesture"]))
     fig, axes = plt.subplots(1, max(1, len(gestures)), figsize=(4.2 * max(1, len(gestures)), 3.6),

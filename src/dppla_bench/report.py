@@ -13,11 +13,10 @@ def _table(df, floatfmt="{:.4g}"):
     return "\n".join(lines)
 
 
-def benchmark_markdown(engine, correlations, comparison):
+def benchmark_markdown(engine, correlations, comparison, rate_distortion=None):
     """Markdown text from the engine benchmark and the study tables."""
     out = ["# dppla-bench: benchmark report", ""]
     e = engine[engine["method"] != "ruptures.Dynp"]
-    big = e[e["n"] == e["n"].max()]
     out += ["## Engine", "",
             "Median seconds (JIT excluded) and error ratio to the exact optimum (or to the certified "
             "lower bound where exact DPPLA was not run), at the largest sizes:", ""]
@@ -42,19 +41,28 @@ def benchmark_markdown(engine, correlations, comparison):
     c = correlations[(correlations["reference"] == "estimated") & (correlations["method"] == "dppla")]
     piv = c.pivot_table(index="gesture", columns="measure", values="pearson", aggfunc="mean")
     out += ["## Correlations (exact DPPLA, mean Pearson r over rates)", "", _table(piv.reset_index()), ""]
-    out += ["## Paper claims", ""]
-    for gid, g in comparison.groupby("gesture", sort=False):
-        marks = ", ".join(f"{row.measure}: {'holds' if row.holds else 'FAILS'}" for row in g.itertuples())
-        out.append(f"- {gid}: {int(g['holds'].sum())}/{len(g)} ({marks})")
+    out += ["## Paper claims (two-sided verdicts, exact DPPLA)", ""]
+    v = comparison[comparison["method"] == "dppla"] if "method" in comparison else comparison
+    piv = v.pivot_table(index=["claim", "reference"], columns="verdict", values="unit", aggfunc="count",
+                        fill_value=0)
+    out += [_table(piv.reset_index()), ""]
+    if rate_distortion is not None:
+        rd = rate_distortion[rate_distortion["status"] == "ok"]
+        for share in (0.05, 0.2):
+            within = rd[(rd["share"] > 0) & (rd["share"] <= share + 1e-9)]
+            if within.empty:
+                continue
+            best = within.groupby(["gesture", "scheme"])["rmse"].min().unstack("scheme")
+            out += [f"## Compression: RMSE (mm) within {share:.0%} of the raw floats", "",
+                    _table((best * 1000).reset_index()), ""]
     return "\n".join(out) + "\n"
 
 
-def write_benchmark_report(engine_csv, correlations_csv, comparison_csv, path):
-    text = benchmark_markdown(pd.read_csv(engine_csv), pd.read_csv(correlations_csv), pd.read_csv(comparison_csv))
-    tmp = f"{path}.tmp"
-    with open(tmp, "w") as fh:
-        fh.write(text)
-    import os
+def write_benchmark_report(engine_csv, correlations_csv, verdicts_csv, path, rate_distortion_csv=None):
+    """Write the report from the tables' paths; returns its text."""
+    from .utils import write_text
 
-    os.replace(tmp, path)
+    rd = pd.read_csv(rate_distortion_csv) if rate_distortion_csv else None
+    text = benchmark_markdown(pd.read_csv(engine_csv), pd.read_csv(correlations_csv), pd.read_csv(verdicts_csv), rd)
+    write_text(path, text)
     return text

@@ -1,22 +1,6 @@
 # The paper's applications: segmentation and IK synthesis (figures in figures.smk).
 
 
-rule segment_gesture:
-    input:
-        gesture=gesture_file,
-        targets=target_files,
-    output:
-        table="{study}/tables/gestures/{gesture}/segmentation.csv",
-    log:
-        "{study}/logs/segment_gesture/{gesture}.log",
-    params:
-        segmentation=param("segmentation"),
-        differentiation=param("differentiation"),
-        target_curvature=param("target_curvature"),
-    script:
-        "../scripts/segment_gesture.py"
-
-
 rule synthesise_gesture:
     input:
         gesture=gesture_file,

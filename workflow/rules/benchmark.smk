@@ -22,7 +22,8 @@ rule benchmark_report:
     input:
         engine="results/benchmarks/engine.csv",
         correlations="results/tables/correlations.csv",
-        comparison="results/tables/paper_comparison.csv",
+        verdicts="results/tables/verdicts.csv",
+        rate_distortion="results/tables/rate_distortion.csv",
     output:
         "results/benchmark_report.md",
     log:

@@ -9,13 +9,17 @@ rule analyse_gesture:
         correlations="{study}/tables/gestures/{gesture}/correlations.csv",
         errors="{study}/tables/gestures/{gesture}/errors.csv",
         timings="{study}/tables/gestures/{gesture}/timings.csv",
+        segmentation="{study}/tables/gestures/{gesture}/segmentation.csv",
+        info="{study}/tables/gestures/{gesture}/gesture.csv",
     log:
         "{study}/logs/analyse_gesture/{gesture}.log",
     params:
+        entry=gesture_entry,
         differentiation=param("differentiation"),
         target_curvature=param("target_curvature"),
         bootstrap=param("bootstrap"),
         seed=param("seed"),
+        segmentation=param("segmentation"),
     script:
         "../scripts/analyse_gesture.py"
 
@@ -38,6 +42,7 @@ rule aggregate_tables:
         correlations=gesture_tables("correlations.csv"),
         errors=gesture_tables("errors.csv"),
         timings=gesture_tables("timings.csv"),
+        gestures=gesture_tables("gesture.csv"),
     output:
         correlations=report(
             "{study}/tables/correlations.csv",
@@ -50,6 +55,7 @@ rule aggregate_tables:
             category="Engine",
         ),
         timings="{study}/benchmarks/study_timings.csv",
+        gestures="{study}/tables/gestures.csv",
     log:
         "{study}/logs/aggregate_tables.log",
     script:
@@ -76,21 +82,30 @@ rule aggregate_differentiation:
         "../scripts/aggregate_differentiation.py"
 
 
-rule compare_paper:
+rule judge_claims:
     input:
         correlations="{study}/tables/correlations.csv",
+        segmentation="{study}/tables/segmentation.csv",
+        gestures="{study}/tables/gestures.csv",
     output:
-        table=report(
-            "{study}/tables/paper_comparison.csv",
-            caption="../report/paper_comparison.rst",
+        verdicts=report(
+            "{study}/tables/verdicts.csv",
+            caption="../report/verdicts.rst",
             category="Paper comparison",
         ),
+        markdown=report(
+            "{study}/verdicts.md",
+            caption="../report/verdicts.rst",
+            category="Paper comparison",
+        ),
+        versus="{study}/tables/versus_uniform.csv",
+        breakpoints="{study}/tables/breakpoints.csv",
         summary=report(
-            "{study}/paper_comparison.md",
-            caption="../report/paper_comparison.rst",
+            "{study}/summary.md",
+            caption="../report/summary.rst",
             category="Paper comparison",
         ),
     log:
-        "{study}/logs/compare_paper.log",
+        "{study}/logs/judge_claims.log",
     script:
-        "../scripts/compare_paper.py"
+        "../scripts/judge_claims.py"

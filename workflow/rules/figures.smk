@@ -1,4 +1,4 @@
-# The paper's figures 1-6 and the method comparison. Figure jobs only read tables,
+# The paper's figures 1-6, the method comparison and geometry beyond speed. Figure jobs only read tables,
 # targets and the synthesis output: changing `figures` reruns them and nothing else.
 
 
@@ -31,7 +31,14 @@ rule plot_gesture:
         ),
         svg1="{study}/figures/fig1_targets/{gesture}.svg",
         svg2="{study}/figures/fig2_zscored/{gesture}.svg",
+        fig4=report(
+            "{study}/figures/fig4_segmentation/{gesture}.png",
+            caption="../report/fig4.rst",
+            category="Segmentation",
+            labels={"gesture": "{gesture}", "figure": "fig4"},
+        ),
         svg3="{study}/figures/fig3_correlation_vs_rate/{gesture}.svg",
+        svg4="{study}/figures/fig4_segmentation/{gesture}.svg",
     log:
         "{study}/logs/plot_gesture/{gesture}.log",
     params:
@@ -40,28 +47,6 @@ rule plot_gesture:
         target_curvature=param("target_curvature"),
     script:
         "../scripts/plot_gesture.py"
-
-
-rule plot_segmentation:
-    input:
-        gesture=gesture_file,
-        targets=target_files,
-    output:
-        fig4=report(
-            "{study}/figures/fig4_segmentation/{gesture}.png",
-            caption="../report/fig4.rst",
-            category="Segmentation",
-            labels={"gesture": "{gesture}", "figure": "fig4"},
-        ),
-        svg4="{study}/figures/fig4_segmentation/{gesture}.svg",
-    log:
-        "{study}/logs/plot_segmentation/{gesture}.log",
-    params:
-        rate=param("figures.rate"),
-        differentiation=param("differentiation"),
-        target_curvature=param("target_curvature"),
-    script:
-        "../scripts/plot_segmentation.py"
 
 
 rule plot_synthesis:
@@ -108,8 +93,15 @@ rule plot_summary:
             caption="../report/methods.rst",
             category="Engine",
         ),
+        geometry=report(
+            "{study}/figures/geometry.png",
+            caption="../report/geometry.rst",
+            category="Correlations",
+            subcategory="Summary",
+        ),
         svg3="{study}/figures/fig3_correlation_vs_rate.svg",
         svg_methods="{study}/figures/methods_comparison.svg",
+        svg_geometry="{study}/figures/geometry.svg",
     log:
         "{study}/logs/plot_summary.log",
     script:

@@ -134,7 +134,7 @@ properties:
           default: reach
         kind:
           type: string
-          enum: [reach, draw, pose6d, joints]
+          enum: [reach, draw, draw_varied, pose6d, joints]
           description: Generator.
           default: reach
         n_samples:
@@ -147,6 +147,13 @@ properties:
           minimum: 0
           description: Seed of the generator and its noise.
           default: 0
+        seeds:
+          type: [array, "null"]
+          description: "Seeds of a family: one gesture per seed (ids name_s<seed>-<noise>mm); replaces seed; null: the one seed."
+          default: null
+          minItems: 1
+          uniqueItems: true
+          items: {type: integer, minimum: 0}
         noise_mm:
           type: array
           description: Noise levels (standard deviation, mm).

@@ -1,4 +1,4 @@
-"""Figures 1-3 of one gesture."""
+"""Figures 1-4 of one gesture at the figure rate."""
 
 import sys
 
@@ -27,3 +27,8 @@ figures.save(fig, sm.output.fig2[: -len(".png")])
 corr = pd.read_csv(sm.input.correlations)
 fig, _ = figures.fig3_correlation(corr[corr["reference"] == "estimated"], f"{gid}: correlation vs compression rate")
 figures.save(fig, sm.output.fig3[: -len(".png")])
+P = (inst["speed"] * inst["curvature"]).to_numpy()
+P_tg = (tk["speed"] * tk["curvature"]).to_numpy()
+fig, _ = figures.fig4_segmentation(g.X, P, tg, P_tg, f"{gid}: 7-level coding, rate {rate:.2f}", fs=g.fs,
+                                   boundaries=g.boundaries)
+figures.save(fig, sm.output.fig4[: -len(".png")])

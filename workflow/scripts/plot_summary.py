@@ -1,4 +1,4 @@
-"""Figure 3 across gestures, and the comparison of methods."""
+"""Figure 3 across gestures, the comparison of methods and geometry beyond speed."""
 
 import sys
 
@@ -10,8 +10,9 @@ from dppla_bench import figures  # noqa: E402
 
 sm = snakemake  # noqa: F821
 corr = pd.read_csv(sm.input.correlations)
-est = corr[corr["reference"] == "estimated"]
-fig, _ = figures.fig3_summary(est)
+fig, _ = figures.fig3_summary(corr)
 figures.save(fig, sm.output.fig3[: -len(".png")])
-fig, _ = figures.fig_methods(pd.read_csv(sm.input.errors), est)
+fig, _ = figures.fig_methods(pd.read_csv(sm.input.errors), corr)
 figures.save(fig, sm.output.methods[: -len(".png")])
+fig, _ = figures.fig_geometry(corr)
+figures.save(fig, sm.output.geometry[: -len(".png")])

@@ -29,15 +29,6 @@ SYNTHESIS_COLUMNS = [
 _SCORES = ("precision", "recall", "f1")
 
 
-def products(gesture: Gesture, targets: np.ndarray, *, differentiation: Mapping[str, Any],
-             target_curvature: str) -> tuple[np.ndarray, np.ndarray]:
-    """The instantaneous product ``P = v kappa`` at every sample and the
-    target-based ``P_Tg = V_Tg K_Tg`` at the targets (docs/design.md 4)."""
-    inst = instantaneous(gesture, differentiation)["estimated"]
-    tk = target_kinematics(gesture.X, targets, gesture.fs, curvature=target_curvature)
-    return (inst["speed"] * inst["curvature"]).to_numpy(), (tk["speed"] * tk["curvature"]).to_numpy()
-
-
 def segment_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep], *,
                     segmentation: Mapping[str, Any], differentiation: Mapping[str, Any],
                     target_curvature: str) -> pd.DataFrame:
@@ -154,3 +145,21 @@ def synthesise_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSw
                 shown[f"E_{i}"] = r["E_targets"]
     shown["rates"] = np.asarray(shown["rates"])
     return pd.DataFrame(rows, columns=SYNTHESIS_COLUMNS), shown
+
+
+def gesture_row(gid: str, gesture: Gesture, *, segmentation: Mapping[str, Any],
+                differentiation: Mapping[str, Any]) -> dict[str, Any]:
+    """The gesture's row of ``tables/gestures.csv`` (``gesture, n_samples, fs,
+    stroke_s``): strokes from its true boundaries, or for a recording from the
+    velocity baseline's boundaries (the time scale of the breakpoints)."""
+    from ..breakpoints import gesture_info
+
+    bounds = gesture.boundaries
+    if bounds is None:
+        inst = instantaneous(gesture, differentiation)["estimated"]
+        dX, _ = estimated_derivatives(gesture, differentiation)
+        bounds = velocity_boundaries(inst["speed"].to_numpy(), dX, gesture.fs,
+                                     threshold=float(segmentation["velocity_threshold"]),
+                                     angle_deg=float(segmentation["angle_deg"]),
+                                     min_duration_s=float(segmentation["min_duration_s"]))
+    return gesture_info(gid, gesture, bounds)

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ..correlation import CORRELATION_COLUMNS, MEASURES, correlate, seed_for
+from ..correlation import CORRELATION_COLUMNS, MEASURES, correlate, partial_curvature_rows, seed_for
 from ..gestures import Gesture
 from ..kinematics import derivatives, kinematic_measures, kinematics, target_kinematics
 from .targets import TargetSweep, differentiation_options
@@ -36,7 +36,7 @@ def estimated_derivatives(gesture: Gesture, differentiation: Mapping[str, Any]) 
 
 def analyse_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep], *,
                     differentiation: Mapping[str, Any], target_curvature: str, bootstrap: Mapping[str, Any],
-                    seed: int) -> pd.DataFrame:
+                    seed: int, partial: bool = True) -> pd.DataFrame:
     """Correlation rows for every method x rate x measure x reference of a gesture.
 
     Parameters
@@ -49,6 +49,9 @@ def analyse_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep
     target_curvature : ``"mean"`` or ``"next"`` (see :func:`target_kinematics`).
     bootstrap : ``{"n_resamples", "block", "level"}``.
     seed : base seed of the bootstrap.
+    partial : bool
+        Also the partial correlation of log K_Tg with log curvature given log
+        speed (measure ``curvature_given_speed``, docs/design.md 8).
     """
     inst = instantaneous(gesture, differentiation)
     rows = []
@@ -69,7 +72,21 @@ def analyse_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep
                     rows.append({"gesture": gid, "method": method, "rate": round(float(rate), 2),
                                  "n_targets": int(res.n_targets[k]), "measure": measure,
                                  "reference": ref, **c})
-    return pd.DataFrame(rows, columns=CORRELATION_COLUMNS)
+    plain = pd.DataFrame(rows, columns=CORRELATION_COLUMNS)
+    if not partial:
+        return plain
+    given = partial_curvature_rows(gid, gesture.X, gesture.fs, sweeps, inst, target_curvature=target_curvature,
+                                   n_resamples=int(bootstrap["n_resamples"]), block=int(bootstrap["block"]),
+                                   level=float(bootstrap["level"]), base_seed=seed)
+    return pd.concat([plain, given], ignore_index=True)
+
+
+def tag(table: pd.DataFrame, entry: Mapping[str, Any]) -> pd.DataFrame:
+    """``table`` with the gesture's ``family``, ``seed`` and ``source`` after ``gesture``."""
+    t = table.copy()
+    for i, col in enumerate(("family", "seed", "source"), start=1):
+        t.insert(i, col, entry[col])
+    return t
 
 
 def error_table(gid: str, sweeps: Mapping[str, TargetSweep]) -> pd.DataFrame:

@@ -23,7 +23,8 @@ def gesture_entries(*, synthetic: Sequence[Mapping[str, Any]] = (), recordings: 
     Parameters
     ----------
     synthetic, recordings : sequences of mappings
-        The config's ``synthetic`` and ``recordings`` entries.
+        The config's ``synthetic`` and ``recordings`` entries. A synthetic entry
+        with ``seeds: [...]`` is a family: one gesture per seed and noise level.
     noise_mm : float, optional
         When given, every synthetic gesture is made at this one noise level
         instead of its own ``noise_mm`` list (the noise sweep).
@@ -31,23 +32,28 @@ def gesture_entries(*, synthetic: Sequence[Mapping[str, Any]] = (), recordings: 
     Returns
     -------
     dict
-        Synthetic gestures get one id per noise level (``reach-0.5mm``),
-        recordings keep their name; each entry is ``{"type", "spec"[, "noise_mm"]}``.
+        Ids ``name-<noise>mm`` (one seed) or ``name_s<seed>-<noise>mm`` (a family);
+        recordings keep their name. Each entry: ``type``, ``spec``, ``family``
+        (``name-<noise>mm``, or the recording's name), ``seed``, ``source``
+        (synthetic / recorded), ``primary`` (the first seed of a family and every
+        recording: the gestures shown in per-gesture figures and synthesised), and
+        ``noise_mm`` for synthetic gestures.
     """
     out: dict[str, dict[str, Any]] = {}
     for spec in synthetic:
         levels = [noise_mm] if noise_mm is not None else spec.get("noise_mm", [0.0])
+        seeds = spec.get("seeds") or [spec.get("seed", 0)]
         for noise in levels:
-            out[f"{spec['name']}-{noise_label(noise)}"] = {"type": "synthetic", "spec": dict(spec),
-                                                          "noise_mm": float(noise)}
+            fam = f"{spec['name']}-{noise_label(noise)}"
+            for k, seed in enumerate(seeds):
+                gid = fam if not spec.get("seeds") else f"{spec['name']}_s{seed}-{noise_label(noise)}"
+                one = {k: v for k, v in spec.items() if k != "seeds"} | {"seed": int(seed)}
+                out[gid] = {"type": "synthetic", "spec": one, "noise_mm": float(noise),
+                            "family": fam, "seed": int(seed), "source": "synthetic", "primary": k == 0}
     for spec in recordings:
-        out[spec["name"]] = {"type": "recording", "spec": dict(spec)}
+        out[spec["name"]] = {"type": "recording", "spec": dict(spec), "family": spec["name"], "seed": 0,
+                             "source": "recorded", "primary": True}
     return out
-
-
-def family(entry: Mapping[str, Any]) -> str:
-    """The gesture's family: the synthetic entry's name, or the recording's."""
-    return str(entry["spec"]["name"])
 
 
 def build_gesture(entry: Mapping[str, Any], *, fs: float, cutoff_hz: float, order: int, max_gap_s: float,

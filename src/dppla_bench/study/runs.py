@@ -20,9 +20,10 @@ from .gestures import gesture_entries
 from .sweeps import load_sweep, owner
 from .targets import method_options
 
-_PER_RUN = ("tables/correlations.csv", "tables/errors.csv", "tables/paper_comparison.csv", "paper_comparison.md",
+_PER_RUN = ("tables/correlations.csv", "tables/errors.csv", "tables/gestures.csv", "tables/verdicts.csv",
+            "tables/versus_uniform.csv", "tables/breakpoints.csv", "verdicts.md", "summary.md",
             "benchmarks/study_timings.csv", "tables/segmentation.csv", "tables/synthesis.csv",
-            "figures/fig3_correlation_vs_rate.png", "figures/methods_comparison.png")
+            "figures/fig3_correlation_vs_rate.png", "figures/methods_comparison.png", "figures/geometry.png")
 
 
 def entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
@@ -32,8 +33,9 @@ def entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
 
 
 def arm_follows(entry: Mapping[str, Any]) -> bool:
-    """The arm chain follows 3-D end-points and 6-D poses, not 9-D joint gestures."""
-    return not (entry["type"] == "synthetic" and entry["spec"]["kind"] == "joints")
+    """Synthesised: a family's first seed or a recording, but no 9-D joint gesture
+    (the arm chain follows 3-D end-points and 6-D poses)."""
+    return entry["primary"] and not (entry["type"] == "synthetic" and entry["spec"]["kind"] == "joints")
 
 
 class Runs:
@@ -123,8 +125,8 @@ class Runs:
     def gesture_tables(self, name: str, which: str = "all", stage: str | None = None) -> Callable[[Any], list[str]]:
         """An input function: one run's per-gesture tables of one kind (read from
         the producing run where the table's stage is shared)."""
-        keep = {"all": lambda e: True, "synthetic": lambda e: e["type"] == "synthetic",
-                "synthesis": arm_follows}[which]
+        keep = {"all": lambda e: True, "primary": lambda e: e["primary"],
+                "synthetic": lambda e: e["type"] == "synthetic" and e["primary"], "synthesis": arm_follows}[which]
 
         def tables(wildcards):
             out = []
@@ -156,7 +158,8 @@ class Runs:
     # -- targets of the default rule ------------------------------------------
     def run_outputs(self, study: str, full: bool = True) -> list[str]:
         """What one run builds: tables and summary figures; with ``full``, also the
-        compression benchmark and the per-gesture figures (not per sweep value)."""
+        compression benchmark and the per-gesture figures (not per sweep value),
+        both for the primary gestures (a family's first seed, every recording)."""
         gs = self.gestures[study]
         out = [f"{study}/{p}" for p in _PER_RUN]
         if any(e["type"] == "synthetic" for e in gs.values()) and self.configs[study]["differentiation_candidates"]:
@@ -164,7 +167,7 @@ class Runs:
         if full:
             out += [f"{study}/tables/rate_distortion.csv", f"{study}/figures/rate_distortion.png"]
             for fig in ("fig1_targets", "fig2_zscored", "fig3_correlation_vs_rate", "fig4_segmentation"):
-                out += [f"{study}/figures/{fig}/{g}.png" for g in gs]
+                out += [f"{study}/figures/{fig}/{g}.png" for g, e in gs.items() if e["primary"]]
             for fig in ("fig5_targets_error", "fig6_wrist"):
                 out += [f"{study}/figures/{fig}/{g}.png" for g, e in gs.items() if arm_follows(e)]
         return out

@@ -179,9 +179,9 @@ def sweep_figure(table: pd.DataFrame, key: str, *, rates: Sequence[float], metho
     -------
     (fig, axes)
     """
-    from ..figures import _plt
+    from ..figures._style import plt_sns
 
-    plt, sns = _plt()
+    plt, sns = plt_sns()
     d = table[(table["method"] == method) & (table["reference"] == reference)]
     d = d[np.isin(d["rate"].round(2), np.round(rates, 2))]
     measures = ["velocity", "acceleration", "curvature"]
