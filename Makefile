@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: reproduce test bench report ci-report sweep clean
+.PHONY: reproduce test bench report ci-report sweep readme clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "needs $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
@@ -30,11 +30,19 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/snakemake --cores all results/benchmarks/engine.csv
 
+# the README's measured numbers, regenerated from results/ (see src/dppla_bench/readme.py)
+readme: $(STAMP)
+	$(BIN)/python -m dppla_bench.readme
+
 report: $(STAMP)
 	$(BIN)/snakemake --cores all --report results/report.html
 
 # the CI benchmark report: the tiny study and a small engine benchmark, in Markdown
-ci-report: $(STAMP)
+ci-# the README's measured numbers, regenerated from results/ (see src/dppla_bench/readme.py)
+readme: $(STAMP)
+	$(BIN)/python -m dppla_bench.readme
+
+report: $(STAMP)
 	$(BIN)/snakemake --cores all results/benchmark_report.md --configfile config/test.yaml
 	@cat results/benchmark_report.md
 

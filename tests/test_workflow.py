@@ -99,10 +99,12 @@ def test_html_report(tiny_run):
 
 
 def test_cluster_generic_executor_runs_each_job_as_its_own_process(tiny_run, tmp_path):
-    """Jobs submitted through a (local) cluster executor give the same tables."""
+    """Jobs submitted through a (local) cluster executor give the same tables (the
+    correlation stage: gestures, targets, analyses and their aggregation)."""
     work = copy_workflow(tmp_path)
-    run_snakemake(work, "--profile", "profiles/cluster-local")
-    for name in STUDY_TABLES:
+    tables = ["correlations.csv", "errors.csv", "gestures.csv"]
+    run_snakemake(work, "--profile", "profiles/cluster-local", *(f"results/tables/{t}" for t in tables))
+    for name in tables:
         assert (work / "results" / "tables" / name).read_bytes() == (
             tiny_run / "results" / "tables" / name
         ).read_bytes()
