@@ -109,6 +109,11 @@ synthesis:
   tol: 1.0e-5
   unreachable_tol: 0.01
   length_scale: 0.1
+rate_distortion:
+  gestures: [reach-0.5mm, draw_varied-0.5mm, tennis_serve, box_handling, shoulder_abduction, wave_bye, salsa_09, salsa_01]
+  shares: [0.02, 0.05, 0.1, 0.2, 0.3]
+  blender_ratios: [0.9, 0.95, 0.98, 0.99]
+  blender_errors_m: [3.0e-4, 1.0e-3]
 figures:
   rate: 0.80
 benchmark:

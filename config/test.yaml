@@ -54,6 +54,10 @@ synthesis:
   tol: 1.0e-5
   unreachable_tol: 0.01
   length_scale: 0.1
+rate_distortion:
+  shares: [0.05, 0.2]
+  blender_ratios: [0.95]
+  blender_errors_m: [1.0e-3]
 figures:
   rate: 0.80
 benchmark:

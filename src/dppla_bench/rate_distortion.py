@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from .errors import InputError
-from .peers import blender_decimate, uniform_spline
+from .peers import blender_decimate, blender_decimate_many, uniform_spline
 from .reconstruct import derivative, reconstruct, stored_floats
 from .selection import select_targets
 from .smooth_keys import select_smooth
@@ -67,9 +67,7 @@ def _row(gesture, scheme, setting, n_keys, floats, X, Y, status="ok"):
 def _blender_rows(X, gesture, ratios, errors, python):
     rows = []
     settings = [("ratio", r) for r in ratios] + [("error", e) for e in errors]
-    for mode, value in settings:
-        kw = {"ratio": value} if mode == "ratio" else {"max_error": value}
-        res = blender_decimate(X, mode=mode, python=python, **kw)
+    for (mode, value), res in zip(settings, blender_decimate_many(X, settings, python=python)):
         name = f"blender_{mode}"
         if not res.available:
             rows.append([gesture, name, f"{mode}={value:g}", 0, 0, np.nan, np.nan, np.nan, res.message])

@@ -23,7 +23,7 @@ rule rate_distortion_gesture:
 
 rule rate_distortion:
     input:
-        tables=gesture_tables("rate_distortion.csv", "primary"),
+        tables=gesture_tables("rate_distortion.csv", "compression"),
     output:
         table=report(
             "{study}/tables/rate_distortion.csv",

@@ -308,6 +308,11 @@ properties:
     default: {}
     additionalProperties: false
     properties:
+      gestures:
+        type: [array, "null"]
+        description: "Families (synthetic, name-<noise>mm) and recordings compressed, their first seed; null: every one."
+        default: null
+        items: {type: string}
       shares:
         type: array
         description: Float budgets as shares of the raw n*d numbers (Blender's own shares are added).

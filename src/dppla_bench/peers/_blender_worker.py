@@ -1,4 +1,4 @@
-"""Blender F-curve Decimate on one trajectory; run as ``python -m ... IN.npz OUT.npz``.
+"""Blender F-curve Decimate of one trajectory at several settings; ``python -m ... IN.npz OUT.npz``.
 
 Kept apart from the caller: ``bpy`` is optional and a native crash must not take the
 caller down. Exit status 3: ``bpy`` cannot be imported (the message on stderr).
@@ -49,17 +49,20 @@ def decimate(X, mode, factor, margin):
 
 
 def main(argv):
+    """Decimate ``X`` once per setting of the input file (one Blender start for all)."""
     try:
         import bpy  # noqa: F401
     except Exception as exc:  # ImportError, or a broken native module
         print(f"{type(exc).__name__}: {exc}", file=sys.stderr)
         return 3
     with np.load(argv[0]) as z:
-        X, mode = z["X"], str(z["mode"])
-        factor, margin = float(z["factor"]), float(z["margin"])
-    keys, Y, version = decimate(X, mode, factor, margin)
-    out = {f"keys{j}": k for j, k in enumerate(keys)}
-    np.savez(argv[1], Y=Y, version=np.array(version), **out)
+        X, modes = z["X"], [str(m) for m in z["modes"]]
+        factors, margins = z["factors"], z["margins"]
+    out = {}
+    for i, mode in enumerate(modes):
+        keys, Y, version = decimate(X, mode, float(factors[i]), float(margins[i]))
+        out.update({f"s{i}_keys{j}": k for j, k in enumerate(keys)}, **{f"s{i}_Y": Y})
+    np.savez(argv[1], version=np.array(version), **out)
     return 0
 
 

@@ -78,30 +78,45 @@ def blender_decimate(X: npt.ArrayLike, *, mode: str = "ratio", ratio: float = 0.
     python : str, optional
         Interpreter with ``bpy`` installed; default this one.
     """
+    setting = (mode, ratio if mode == "ratio" else max_error)
+    return blender_decimate_many(X, [setting], scale=scale, timeout=timeout, python=python)[0]
+
+
+def blender_decimate_many(X: npt.ArrayLike, settings: list[tuple[str, float]], *, scale: float = 1000.0,
+                          timeout: float = 1800.0, python: str | None = None) -> list[BlenderResult]:
+    """:func:`blender_decimate` at several ``(mode, value)`` settings in one Blender
+    process (``value``: the ratio, or the error margin in the units of X)."""
     X = check_trajectory(X)
-    if mode not in ("ratio", "error"):
-        raise InputError(f"mode must be 'ratio' or 'error'; got {mode!r}")
-    if mode == "ratio" and not 0.0 < float(ratio) < 1.0:
-        raise InputError(f"ratio must be in (0, 1); got {ratio!r}")
-    if mode == "error" and not float(max_error) > 0.0:
-        raise InputError(f"max_error must be > 0; got {max_error!r}")
+    for mode, value in settings:
+        if mode not in ("ratio", "error"):
+            raise InputError(f"mode must be 'ratio' or 'error'; got {mode!r}")
+        if mode == "ratio" and not 0.0 < float(value) < 1.0:
+            raise InputError(f"ratio must be in (0, 1); got {value!r}")
+        if mode == "error" and not float(value) > 0.0:
+            raise InputError(f"max_error must be > 0; got {value!r}")
+    factors = [float(v) if m == "ratio" else 0.5 for m, v in settings]
+    margins = [float(v) * scale if m == "error" else 1.0 for m, v in settings]
     with tempfile.TemporaryDirectory() as tmp:
         src, dst = os.path.join(tmp, "in.npz"), os.path.join(tmp, "out.npz")
-        np.savez(src, X=X * scale, mode=np.array(mode), factor=float(ratio), margin=float(max_error) * scale)
+        np.savez(src, X=X * scale, modes=np.array([m for m, _ in settings]), factors=np.array(factors),
+                 margins=np.array(margins))
         cmd = [python or sys.executable, "-m", "dppla_bench.peers._blender_worker", src, dst]
         try:
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
         except (OSError, subprocess.TimeoutExpired) as exc:
-            return BlenderResult(False, f"Blender not run: {exc}")
+            return [BlenderResult(False, f"Blender not run: {exc}") for _ in settings]
         if proc.returncode == 3:
-            return BlenderResult(False, f"Blender not available (install the 'peers' extra): {proc.stderr.strip()}")
+            why = f"Blender not available (install the 'peers' extra): {proc.stderr.strip()}"
+            return [BlenderResult(False, why) for _ in settings]
         if proc.returncode != 0 or not os.path.exists(dst):
             tail = (proc.stderr.strip().splitlines() or ["no message"])[-1]
-            return BlenderResult(False, f"Blender failed (exit {proc.returncode}): {tail}")
+            return [BlenderResult(False, f"Blender failed (exit {proc.returncode}): {tail}") for _ in settings]
+        out = []
         with np.load(dst) as z:
-            keys = [z[f"keys{j}"] / scale for j in range(X.shape[1])]
-            for k in keys:
-                k[:, [0, 2, 4]] *= scale  # frames are not scaled
-            Y = z["Y"] / scale
             version = str(z["version"])
-    return BlenderResult(True, f"Blender {version}", keys, Y)
+            for i in range(len(settings)):
+                keys = [z[f"s{i}_keys{j}"] / scale for j in range(X.shape[1])]
+                for k in keys:
+                    k[:, [0, 2, 4]] *= scale  # frames are not scaled
+                out.append(BlenderResult(True, f"Blender {version}", keys, z[f"s{i}_Y"] / scale))
+    return out

@@ -125,13 +125,19 @@ class Runs:
     def gesture_tables(self, name: str, which: str = "all", stage: str | None = None) -> Callable[[Any], list[str]]:
         """An input function: one run's per-gesture tables of one kind (read from
         the producing run where the table's stage is shared)."""
-        keep = {"all": lambda e: True, "primary": lambda e: e["primary"],
-                "synthetic": lambda e: e["type"] == "synthetic" and e["primary"], "synthesis": arm_follows}[which]
+        def compressed(e, conf):
+            chosen = conf["rate_distortion"]["gestures"]
+            return e["primary"] and (chosen is None or e["family"] in chosen)
+
+        keep = {"all": lambda e, c: True, "compression": compressed,
+                "synthetic": lambda e, c: e["type"] == "synthetic" and e["primary"],
+                "synthesis": lambda e, c: arm_follows(e)}[which]
 
         def tables(wildcards):
             out = []
+            conf = self.configs[wildcards.study]
             for g, e in self.gestures[wildcards.study].items():
-                if keep(e):
+                if keep(e, conf):
                     run = self.producer(wildcards.study, g, stage) if stage else wildcards.study
                     out.append(f"{run}/tables/gestures/{g}/{name}")
             return out
