@@ -40,7 +40,7 @@ def run_times(runs: pd.DataFrame) -> list[str]:
 
 def compression(rd: pd.DataFrame, share: float = 0.3) -> list[str]:
     """Bezier DPPLA against Blender's Decimate at equal stored floats (``rate_distortion.csv``)."""
-    ok = rd[(rd["status"] == "ok") & (rd["share"] <= share + 1e-9)]
+    ok = rd[rd["rmse"].notna() & (rd["share"] <= share + 1e-9)]
     blender = ok[ok["scheme"].str.startswith("blender")]
     if blender.empty:
         return ["- Compression: Blender's Decimate was not run (install the `peers` extra)."]
@@ -63,6 +63,7 @@ def slurm(table: pd.DataFrame) -> list[str]:
     v = dict(zip(table["metric"], table["value"]))
     if "slurm_wall_s" not in v:
         return []
+    v = {k: float(v[k]) for k in ("slurm_wall_s", "local_wall_s", "slurm_over_local")}
     return [f"- SLURM (one 2-core node, tests/test_slurm.py): the tiny study in {v['slurm_wall_s']:.0f} s "
             f"against {v['local_wall_s']:.0f} s locally ({v['slurm_over_local']:.1f}x)."]
 

@@ -47,7 +47,7 @@ def benchmark_markdown(engine, correlations, comparison, rate_distortion=None):
                         fill_value=0)
     out += [_table(piv.reset_index()), ""]
     if rate_distortion is not None:
-        rd = rate_distortion[rate_distortion["status"] == "ok"]
+        rd = rate_distortion[rate_distortion["rmse"].notna()]
         for share in (0.05, 0.2):
             within = rd[(rd["share"] > 0) & (rd["share"] <= share + 1e-9)]
             if within.empty:
