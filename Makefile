@@ -38,11 +38,7 @@ report: $(STAMP)
 	$(BIN)/snakemake --cores all --report results/report.html
 
 # the CI benchmark report: the tiny study and a small engine benchmark, in Markdown
-ci-# the README's measured numbers, regenerated from results/ (see src/dppla_bench/readme.py)
-readme: $(STAMP)
-	$(BIN)/python -m dppla_bench.readme
-
-report: $(STAMP)
+ci-report: $(STAMP)
 	$(BIN)/snakemake --cores all results/benchmark_report.md --configfile config/test.yaml
 	@cat results/benchmark_report.md
 
