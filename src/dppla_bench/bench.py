@@ -124,7 +124,7 @@ def ruptures_comparison(sizes, repeats=1, log=sys.stderr):
     import ruptures as rpt
     from ruptures.base import BaseCost
 
-    from ._kernels.segment import prefix_sums, seg_cost
+    from ._kernels.costs import LINEAR, empty_derivatives, prefix, seg_cost
 
     class DpplaCost(BaseCost):
         """The DPPLA segment cost: ruptures' segment ``[s, e)`` is our chord ``s -> e``."""
@@ -134,14 +134,15 @@ def ruptures_comparison(sizes, repeats=1, log=sys.stderr):
 
         def __init__(self, X):
             self.Xc = np.ascontiguousarray(X - X.mean(axis=0))
-            self.S = prefix_sums(self.Xc)
+            self.S = prefix(LINEAR, self.Xc)
+            self.V = empty_derivatives(self.Xc.shape[1])
 
         def fit(self, signal):
             self.signal = signal
             return self
 
         def error(self, start, end):
-            return seg_cost(self.Xc, *self.S, start, end)
+            return seg_cost(LINEAR, self.Xc, self.S, self.V, start, end)
 
     rows = []
     for n in sizes:

@@ -12,7 +12,7 @@ The layers of a row are split in chunks run on the available threads.
 import numpy as np
 from numba import njit, prange
 
-from .segment import line_fit_cost, prefix_sums, seg_cost
+from .costs import fit_bound, prefix, seg_cost
 
 INF = np.inf
 
@@ -35,13 +35,13 @@ def _band(n, M):
 
 
 @njit(cache=True, inline="always")
-def _relax(D, Xc, S1, ST, S2, lo, hi, off, j, i, m0, m1):
+def _relax(D, kind, Xc, S, V, lo, hi, off, j, i, m0, m1):
     """Min-plus update of row ``i`` (layers ``m0..m1``) from row ``j``."""
     a = max(m0, lo[i], lo[j] + 1)
     b = min(m1, hi[i], hi[j] + 1)
     if a > b:
         return
-    e = seg_cost(Xc, S1, ST, S2, j, i)
+    e = seg_cost(kind, Xc, S, V, j, i)
     src = off[j] + (a - 1 - lo[j])
     dst = off[i] + (a - lo[i])
     _minplus(D[dst : dst + b - a + 1], D[src : src + b - a + 1], e)
@@ -54,7 +54,7 @@ def _minplus(dst, src, e):
 
 
 @njit(cache=True)
-def first_predecessors(Xc, S1, ST, S2, max_len, bound):
+def first_predecessors(kind, Xc, S, V, max_len, bound):
     """For each sample ``i``, the earliest ``j`` a segment ``(j, i)`` may start at.
 
     A segment longer than ``max_len``, or whose best affine fit already costs more
@@ -68,14 +68,14 @@ def first_predecessors(Xc, S1, ST, S2, max_len, bound):
     j = 0
     for i in range(1, n):
         j = max(j, i - max_len)
-        while j < i - 1 and line_fit_cost(Xc, S1, ST, S2, j, i) > bound:
+        while j < i - 1 and fit_bound(kind, Xc, S, V, j, i) > bound:
             j += 1
         jlow[i] = j
     return jlow
 
 
 @njit(cache=True, parallel=True, nogil=True)
-def layered_dp(Xc, M, max_len, n_chunks, block, bound=np.inf):
+def layered_dp(kind, Xc, S, V, M, max_len, n_chunks, block, bound=np.inf):
     """Exact DP for ``M`` targets with segments of at most ``max_len`` samples.
 
     ``bound`` is an upper bound on the optimum (the error of any solution with
@@ -85,8 +85,7 @@ def layered_dp(Xc, M, max_len, n_chunks, block, bound=np.inf):
     Returns the target indices (int64, length ``M``) and the optimal error.
     """
     n = Xc.shape[0]
-    S1, ST, S2 = prefix_sums(Xc)
-    jlow = first_predecessors(Xc, S1, ST, S2, max_len, bound)
+    jlow = first_predecessors(kind, Xc, S, V, max_len, bound)
     lo, hi, off = _band(n, M)
     D = np.full(off[n], INF)
     D[0] = 0.0
@@ -107,11 +106,11 @@ def layered_dp(Xc, M, max_len, n_chunks, block, bound=np.inf):
             for j in range(I - 1, jmin - 1, -1):
                 for i in range(I, Iend):
                     if j >= jlow[i]:
-                        _relax(D, Xc, S1, ST, S2, lo, hi, off, j, i, m0, m1)
+                        _relax(D, kind, Xc, S, V, lo, hi, off, j, i, m0, m1)
         # rows inside the block, in order
         for i in range(I + 1, Iend):
             for j in range(i - 1, max(I, jlow[i]) - 1, -1):
-                _relax(D, Xc, S1, ST, S2, lo, hi, off, j, i, mlo, mhi)
+                _relax(D, kind, Xc, S, V, lo, hi, off, j, i, mlo, mhi)
     targets = np.empty(M, np.int64)
     targets[M - 1] = n - 1
     i = n - 1
@@ -122,7 +121,7 @@ def layered_dp(Xc, M, max_len, n_chunks, block, bound=np.inf):
         for j in range(i - 1, jlow[i] - 1, -1):
             if m - 1 < lo[j] or m - 1 > hi[j]:
                 continue
-            v = D[off[j] + (m - 1 - lo[j])] + seg_cost(Xc, S1, ST, S2, j, i)
+            v = D[off[j] + (m - 1 - lo[j])] + seg_cost(kind, Xc, S, V, j, i)
             if v < best:
                 best = v
                 bj = j

@@ -4,16 +4,18 @@ All costs are measured on the original samples ``Xc`` (mean-centred); ``cand``
 holds the sorted sample indices a DP may place targets on.
 """
 
+import heapq
+
 import numpy as np
 from numba import njit
 
-from .segment import line_fit_cost, seg_cost
+from .costs import fit_bound, seg_cost
 
 INF = np.inf
 
 
 @njit(cache=True, nogil=True)
-def penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, seg_bound=np.inf):
+def penalized_dp(kind, Xc, S, V, cand, lam, max_span, seg_bound=np.inf):
     """Single-layer DP ``min E + lam * (number of segments)`` over ``cand``.
 
     A segment may skip at most ``max_span`` candidates. Segments whose best affine
@@ -34,10 +36,10 @@ def penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, seg_bound=np.inf):
         bj = 0
         ci = cand[i]
         jj = max(jj, i - max_span)
-        while jj < i - 1 and line_fit_cost(Xc, S1, ST, S2, cand[jj], ci) > seg_bound:
+        while jj < i - 1 and fit_bound(kind, Xc, S, V, cand[jj], ci) > seg_bound:
             jj += 1
         for j in range(i - 1, jj - 1, -1):
-            v = F[j] + seg_cost(Xc, S1, ST, S2, cand[j], ci) + lam
+            v = F[j] + seg_cost(kind, Xc, S, V, cand[j], ci) + lam
             if v < best or (v == best and cnt[j] + 1 < bc):
                 best = v
                 bc = cnt[j] + 1
@@ -55,51 +57,99 @@ def penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, seg_bound=np.inf):
     return out, err, F[N - 1]
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _removal_cost(kind, Xc, S, V, a, k, b):
+    return seg_cost(kind, Xc, S, V, a, b) - seg_cost(kind, Xc, S, V, a, k) - seg_cost(kind, Xc, S, V, k, b)
+
+
 @njit(cache=True, nogil=True)
-def adjust_count(Xc, S1, ST, S2, targets, M):
+def _best_split(kind, Xc, S, V, a, b):
+    """The sample of ``(a, b)`` whose insertion lowers the error most, and that gain."""
+    base = seg_cost(kind, Xc, S, V, a, b)
+    best = -INF
+    bp = -1
+    for p in range(a + 1, b):
+        gain = base - seg_cost(kind, Xc, S, V, a, p) - seg_cost(kind, Xc, S, V, p, b)
+        if gain > best:
+            best = gain
+            bp = p
+    return best, bp
+
+
+@njit(cache=True, nogil=True)
+def adjust_count(kind, Xc, S, V, targets, M):
     """Greedily remove or insert targets until there are exactly ``M``.
 
     Removal drops the interior target whose removal costs least; insertion
     splits a segment at the sample that lowers the error most, taking the
-    segment with the largest such gain.
+    segment with the largest such gain (ties: the earliest). Candidate moves sit
+    in a heap and only the neighbours of a move are re-evaluated, so the cost is
+    O(n + K log n) for ``K`` moves.
     """
-    t = list(targets)
-    while len(t) > M:
-        best = INF
-        bk = 1
-        for k in range(1, len(t) - 1):
-            dlt = (seg_cost(Xc, S1, ST, S2, t[k - 1], t[k + 1])
-                   - seg_cost(Xc, S1, ST, S2, t[k - 1], t[k])
-                   - seg_cost(Xc, S1, ST, S2, t[k], t[k + 1]))
-            if dlt < best:
-                best = dlt
-                bk = k
-        t.pop(bk)
-    while len(t) < M:
-        best = -1.0
-        bk = -1
-        bp = -1
-        for k in range(len(t) - 1):
-            a = t[k]
-            b = t[k + 1]
-            if b - a < 2:
+    n = Xc.shape[0]
+    nxt = np.full(n, -1, np.int64)
+    prv = np.full(n, -1, np.int64)
+    for k in range(targets.shape[0] - 1):
+        nxt[targets[k]] = targets[k + 1]
+        prv[targets[k + 1]] = targets[k]
+    first = targets[0]
+    last = targets[-1]
+    cnt = targets.shape[0]
+    if cnt > M:
+        stamp = np.zeros(n, np.int64)
+        h = [(0.0, first, 0)]
+        h.pop()
+        for k in range(1, cnt - 1):
+            t = targets[k]
+            h.append((_removal_cost(kind, Xc, S, V, prv[t], t, nxt[t]), t, 0))
+        heapq.heapify(h)
+        while cnt > M:
+            _, t, s = heapq.heappop(h)
+            if s != stamp[t] or (prv[t] < 0 and t != first):
                 continue
-            base = seg_cost(Xc, S1, ST, S2, a, b)
-            for p in range(a + 1, b):
-                gain = base - seg_cost(Xc, S1, ST, S2, a, p) - seg_cost(Xc, S1, ST, S2, p, b)
-                if gain > best:
-                    best = gain
-                    bk = k
-                    bp = p
-        t.insert(bk + 1, bp)
-    out = np.empty(len(t), np.int64)
-    for k in range(len(t)):
-        out[k] = t[k]
+            a = prv[t]
+            b = nxt[t]
+            nxt[a] = b
+            prv[b] = a
+            prv[t] = -1
+            cnt -= 1
+            for u in (a, b):
+                if u != first and u != last:
+                    stamp[u] += 1
+                    heapq.heappush(h, (_removal_cost(kind, Xc, S, V, prv[u], u, nxt[u]), u, stamp[u]))
+    elif cnt < M:
+        g = [(0.0, first, first, first)]
+        g.pop()
+        for k in range(cnt - 1):
+            a = targets[k]
+            b = targets[k + 1]
+            if b - a >= 2:
+                gain, p = _best_split(kind, Xc, S, V, a, b)
+                g.append((-gain, a, b, p))
+        heapq.heapify(g)
+        while cnt < M:
+            _, a, b, p = heapq.heappop(g)
+            if nxt[a] != b:
+                continue
+            nxt[a] = p
+            prv[p] = a
+            nxt[p] = b
+            prv[b] = p
+            cnt += 1
+            for u, w in ((a, p), (p, b)):
+                if w - u >= 2:
+                    gain, q = _best_split(kind, Xc, S, V, u, w)
+                    heapq.heappush(g, (-gain, u, w, q))
+    out = np.empty(cnt, np.int64)
+    t = first
+    for k in range(cnt):
+        out[k] = t
+        t = nxt[t]
     return out
 
 
 @njit(cache=True, nogil=True)
-def corridor_dp(Xc, S1, ST, S2, lo, hi):
+def corridor_dp(kind, Xc, S, V, lo, hi):
     """Exact DP for ``M = len(lo)`` targets, target ``k`` restricted to samples
     ``lo[k]..hi[k]`` (``lo``/``hi`` non-decreasing, first and last fixed).
 
@@ -118,7 +168,7 @@ def corridor_dp(Xc, S1, ST, S2, lo, hi):
             best = INF
             bq = -1
             for q in range(lo[k - 1], min(hi[k - 1], p - 1) + 1):
-                v = C[off[k - 1] + q - lo[k - 1]] + seg_cost(Xc, S1, ST, S2, q, p)
+                v = C[off[k - 1] + q - lo[k - 1]] + seg_cost(kind, Xc, S, V, q, p)
                 if v < best:
                     best = v
                     bq = q

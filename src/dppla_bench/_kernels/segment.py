@@ -1,8 +1,11 @@
-"""Segment cost of the piecewise-linear interpolation, O(d) from prefix sums.
+"""The LINEAR segment cost: time-linear interpolation between keys, O(d) from prefix sums.
 
-Private numba kernels: they take arrays and scalars only and do no checking.
-``e(a, b)`` is the sum over the samples strictly inside ``[a, b]`` of the squared
-distance between ``X[t]`` and the chord ``X[a] -> X[b]`` interpolated linearly in time.
+Private numba kernels: they take arrays and scalars only and do no checking; the
+kernels reach them through :mod:`.costs`. ``e(a, b)`` is the sum over the samples
+strictly inside ``[a, b]`` of the squared distance between ``X[t]`` and the chord
+``X[a] -> X[b]`` interpolated linearly in time. The prefix array ``S`` has
+``n + 1`` rows and the columns ``[S1 (d) | ST (d) | S2 (1)]``: prefix sums of
+``X``, ``t * X`` and ``|X|^2`` (row ``k`` sums the samples ``< k``).
 """
 
 import numpy as np
@@ -14,25 +17,23 @@ DIRECT_MAX = 4
 
 
 @njit(cache=True)
-def prefix_sums(Xc):
-    """Prefix sums of ``X``, ``t * X`` and ``|X|^2`` (row ``k`` sums samples ``< k``)."""
+def linear_prefix(Xc):
+    """Prefix sums of ``X``, ``t * X`` and ``|X|^2``, side by side in one array."""
     n, d = Xc.shape
-    S1 = np.zeros((n + 1, d))
-    ST = np.zeros((n + 1, d))
-    S2 = np.zeros(n + 1)
+    S = np.zeros((n + 1, 2 * d + 1))
     for t in range(n):
         q = 0.0
         for k in range(d):
             x = Xc[t, k]
-            S1[t + 1, k] = S1[t, k] + x
-            ST[t + 1, k] = ST[t, k] + t * x
+            S[t + 1, k] = S[t, k] + x
+            S[t + 1, d + k] = S[t, d + k] + t * x
             q += x * x
-        S2[t + 1] = S2[t] + q
-    return S1, ST, S2
+        S[t + 1, 2 * d] = S[t, 2 * d] + q
+    return S
 
 
 @njit(cache=True, inline="always")
-def seg_cost(Xc, S1, ST, S2, a, b):
+def linear_cost(Xc, S, a, b):
     """Interpolation error of the segment ``[a, b]`` (``a < b``)."""
     L = b - a
     if L <= 1:
@@ -50,7 +51,7 @@ def seg_cost(Xc, S1, ST, S2, a, b):
     cnt = L - 1.0
     su = 0.5 * (L - 1.0) * L
     su2 = (L - 1.0) * L * (2.0 * L - 1.0) / 6.0
-    s2 = S2[b] - S2[a + 1]
+    s2 = S[b, 2 * d] - S[a + 1, 2 * d]
     xa_s1 = 0.0
     xa2 = 0.0
     dlt_m = 0.0
@@ -58,8 +59,8 @@ def seg_cost(Xc, S1, ST, S2, a, b):
     dlt2 = 0.0
     for k in range(d):
         xa = Xc[a, k]
-        s1 = S1[b, k] - S1[a + 1, k]
-        st = ST[b, k] - ST[a + 1, k] - a * s1
+        s1 = S[b, k] - S[a + 1, k]
+        st = S[b, d + k] - S[a + 1, d + k] - a * s1
         dl = Xc[b, k] - xa
         xa_s1 += xa * s1
         xa2 += xa * xa
@@ -72,21 +73,11 @@ def seg_cost(Xc, S1, ST, S2, a, b):
     return e
 
 
-@njit(cache=True)
-def total_error(Xc, targets):
-    """Sum of the segment costs of consecutive targets."""
-    S1, ST, S2 = prefix_sums(Xc)
-    e = 0.0
-    for k in range(targets.shape[0] - 1):
-        e += seg_cost(Xc, S1, ST, S2, targets[k], targets[k + 1])
-    return e
-
-
 @njit(cache=True, inline="always")
-def line_fit_cost(Xc, S1, ST, S2, a, b):
+def linear_fit(Xc, S, a, b):
     """Least squared error of the best affine-in-time fit to ``X[a..b]`` (inclusive).
 
-    A lower bound on ``seg_cost(a, b)`` (the chord is one affine function), and
+    A lower bound on ``linear_cost(a, b)`` (the chord is one affine function), and
     non-decreasing as the interval grows: it is what makes pruning exact.
     """
     c = b - a + 1.0
@@ -95,13 +86,23 @@ def line_fit_cost(Xc, S1, ST, S2, a, b):
     d = Xc.shape[1]
     ubar = 0.5 * (b - a)
     suu = c * (c * c - 1.0) / 12.0
-    s2 = S2[b + 1] - S2[a]
+    s2 = S[b + 1, 2 * d] - S[a, 2 * d]
     m2 = 0.0
     q2 = 0.0
     for k in range(d):
-        s1 = S1[b + 1, k] - S1[a, k]
-        su = ST[b + 1, k] - ST[a, k] - a * s1 - ubar * s1
+        s1 = S[b + 1, k] - S[a, k]
+        su = S[b + 1, d + k] - S[a, d + k] - a * s1 - ubar * s1
         m2 += s1 * s1
         q2 += su * su
     e = s2 - m2 / c - q2 / suu
     return e if e > 0.0 else 0.0
+
+
+@njit(cache=True)
+def total_error(Xc, targets):
+    """Sum of the LINEAR segment costs of consecutive targets."""
+    S = linear_prefix(Xc)
+    e = 0.0
+    for k in range(targets.shape[0] - 1):
+        e += linear_cost(Xc, S, targets[k], targets[k + 1])
+    return e

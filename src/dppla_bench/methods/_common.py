@@ -2,14 +2,31 @@
 
 import numpy as np
 
+from .._kernels.costs import KINDS, LINEAR, empty_derivatives, prefix, seg_cost
 from .._kernels.relaxed import adjust_count, penalized_dp
-from .._kernels.segment import prefix_sums, seg_cost
 from ..errors import InputError
 
 
-def sums(Xc):
-    """Prefix sums used by every segment cost."""
-    return prefix_sums(Xc)
+def cost_args(Xc, kind=LINEAR, V=None):
+    """The ``(kind, Xc, S, V)`` arguments of every cost kernel (see ``_kernels.costs``).
+
+    ``V`` (per-sample derivatives, ``(n, d)``) is used by the kinds that need it only.
+    """
+    if isinstance(kind, bool) or not isinstance(kind, (int, np.integer)) or int(kind) not in KINDS:
+        raise InputError(f"kind must be one of the segment-cost kinds {KINDS}; got {kind!r}")
+    n, d = Xc.shape
+    if V is None:
+        V = empty_derivatives(d)
+    else:
+        V = np.ascontiguousarray(V, dtype=np.float64)
+        if V.shape != (n, d) or not np.all(np.isfinite(V)):
+            raise InputError(f"V must be a finite ({n}, {d}) array of derivatives; got shape {V.shape}")
+    return int(kind), Xc, prefix(int(kind), Xc), V
+
+
+def sums(Xc, kind=LINEAR):
+    """Prefix array used by every segment cost."""
+    return prefix(kind, Xc)
 
 
 def check_int_option(value, name, minimum):
@@ -45,19 +62,20 @@ def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100, known=None
     Returns ``(bound, solution, n_evaluations)``: the best ``g`` found and the
     solution whose segment count is closest to ``n_segments``.
     """
-    S1, ST, S2 = S
-    slack = 1e-10 * float(S2[-1]) + 1e-300  # the rounding level of the prefix sums
+    kind = LINEAR
+    V = empty_derivatives(Xc.shape[1])
+    slack = 1e-10 * float((Xc * Xc).sum()) + 1e-300  # the rounding level of the prefix sums
 
     def dp(lam):
         if known is None:
-            return penalized_dp(Xc, S1, ST, S2, cand, lam, max_span)
+            return penalized_dp(kind, Xc, S, V, cand, lam, max_span)
         ub = known[0] + lam * known[1]
-        return penalized_dp(Xc, S1, ST, S2, cand, lam, max_span, ub * (1 + 1e-6) - lam + slack)
+        return penalized_dp(kind, Xc, S, V, cand, lam, max_span, ub * (1 + 1e-6) - lam + slack)
 
     bound0 = 0.0  # g(0) = 0 is always a bound
     if known is None:
         sol_a, err_a, _ = dp(0.0)
-        big = 2.0 * seg_cost(Xc, S1, ST, S2, int(cand[0]), int(cand[-1])) + 1.0
+        big = 2.0 * seg_cost(kind, Xc, S, V, int(cand[0]), int(cand[-1])) + 1.0
         sol_b, err_b, _ = dp(big)
         evals = 2
     else:
@@ -115,5 +133,4 @@ def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100, known=None
 
 def to_exact_count(Xc, S, targets, n_targets):
     """Remove or insert targets greedily to reach exactly ``n_targets``."""
-    S1, ST, S2 = S
-    return adjust_count(Xc, S1, ST, S2, np.ascontiguousarray(targets, np.int64), n_targets)
+    return adjust_count(LINEAR, Xc, S, empty_derivatives(Xc.shape[1]), np.ascontiguousarray(targets, np.int64), n_targets)

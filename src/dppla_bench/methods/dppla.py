@@ -1,38 +1,48 @@
 """Exact DPPLA: the least interpolation error for exactly ``M`` targets."""
 
 import numba
-import numpy as np
 
+from .._kernels.costs import LINEAR
 from .._kernels.exact import layered_dp
-from .._kernels.segment import total_error
+from . import _engine
+from ._common import cost_args
 
-#: rows per cache block of the layered DP (measured best on this machine)
+#: rows per cache block of the plain layered DP (measured best on this machine)
 BLOCK = 16
-#: relative slack on the pruning bound, far above the rounding of the costs
-SLACK = 1e-6
 
 
-def select(Xc, n_targets, *, prune=True):
-    """Globally optimal targets (O(M n^2) time at worst, O(M n) memory in a band).
+def plain(args, n_targets, max_len):
+    """The plain banded layered DP: every segment cost once, min-plus over the layers."""
+    targets, _ = layered_dp(*args, n_targets, max_len, numba.get_num_threads(), BLOCK)
+    return targets
+
+
+def solve(args, n_targets, max_len):
+    """Optimal targets with segments of at most ``max_len`` samples: the plain DP
+    where it is the faster (small problems), else the pruned engine."""
+    n = args[1].shape[0]
+    if _engine.plain_is_faster(n, n_targets, max_len):
+        return plain(args, n_targets, max_len)
+    targets, _ = _engine.solve(*args, n_targets, max_len)
+    if targets is None:  # rounding beat the slack (never seen): no pruning at all
+        return plain(args, n_targets, max_len)
+    return targets
+
+
+def select(Xc, n_targets, *, prune=True, kind=LINEAR, V=None):
+    """Globally optimal targets.
 
     Parameters
     ----------
     prune : bool
-        First find a near-optimal solution (``dppla_nested``, O(n)); its error
-        ``E`` bounds the optimum, so a segment whose best affine fit already costs
-        more than ``E`` cannot be in an optimal solution and is skipped. The answer
-        is the same; on smooth gestures it is tens to hundreds of times faster.
+        Prune, exactly, the segments and layer counts that cannot be in the optimum
+        (Lagrangian reduced costs against a near-optimal solution, see
+        ``methods._engine``): the same targets, seconds instead of hours at
+        ``n = 100000``. ``False`` runs the plain banded DP (O(M n^2) time,
+        O(M n) memory), the reference of the benchmark.
+    kind : int
+        Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
+    args = cost_args(Xc, kind, V)
     n = Xc.shape[0]
-    bound = float("inf")
-    if prune:
-        from .dppla_nested import select as nested
-
-        ref = nested(Xc, n_targets)
-        e = total_error(Xc, ref)
-        # slack: relative, and absolute at the rounding level of the prefix sums
-        bound = e * (1.0 + SLACK) + 1e-10 * float((Xc * Xc).sum()) + 1e-300
-    targets, err = layered_dp(Xc, n_targets, n, numba.get_num_threads(), BLOCK, bound)
-    if not np.isfinite(err):  # cannot happen unless rounding beat the slack: no pruning
-        targets, err = layered_dp(Xc, n_targets, n, numba.get_num_threads(), BLOCK, np.inf)
-    return targets
+    return solve(args, n_targets, n) if prune else plain(args, n_targets, n)

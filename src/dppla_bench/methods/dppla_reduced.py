@@ -5,7 +5,7 @@ import math
 import numpy as np
 
 from .._kernels.relaxed import corridor_dp
-from .._kernels.segment import total_error
+from .._kernels.costs import LINEAR, empty_derivatives, total_error
 from ._common import check_float_option, check_int_option, penalized_search, sums, to_exact_count
 
 
@@ -20,7 +20,8 @@ def corridor_refine(Xc, S, targets, width, max_iter, tol=1e-4):
     n = Xc.shape[0]
     M = len(targets)
     k = np.arange(M)
-    err = total_error(Xc, targets)
+    V = empty_derivatives(Xc.shape[1])
+    err = total_error(LINEAR, Xc, S, V, targets)
     for _ in range(max_iter):
         lo = np.maximum(targets[np.maximum(k - width, 0)] + 1, k)
         hi = np.minimum(targets[np.minimum(k + width, M - 1)] - 1, n - M + k)
@@ -28,7 +29,7 @@ def corridor_refine(Xc, S, targets, width, max_iter, tol=1e-4):
         hi = np.maximum(hi, targets)
         lo[0] = hi[0] = 0
         lo[-1] = hi[-1] = n - 1
-        new, new_err = corridor_dp(Xc, *S, lo, hi)
+        new, new_err = corridor_dp(LINEAR, Xc, S, V, lo, hi)
         if new_err < err:
             targets, gain, err = new, err - new_err, new_err
             if gain > tol * err:
