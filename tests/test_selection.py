@@ -1,39 +1,13 @@
 """The selection engine: optimality, validity, invariances, degenerate and bad input."""
 
-import itertools
-
 import numpy as np
 import pytest
 
 import dppla_bench as db
 from dppla_bench.errors import DpplaError
-from conftest import direct_error
+from naive import brute_force, direct_error, slow_dp
 
 RELAXED = ["dppla_window", "dppla_reduced", "dppla_nested"]
-
-
-def brute_force(X, M):
-    n = len(X)
-    best = np.inf
-    for inner in itertools.combinations(range(1, n - 1), M - 2):
-        t = np.array((0, *inner, n - 1))
-        best = min(best, direct_error(X, t))
-    return best
-
-
-def slow_dp(X, M):
-    """Obvious O(M n^2) reference DP with directly evaluated segment costs."""
-    n = len(X)
-    cost = np.zeros((n, n))
-    for a in range(n):
-        for b in range(a + 2, n):
-            cost[a, b] = direct_error(X, [a, b])
-    D = np.full((M + 1, n), np.inf)
-    D[1, 0] = 0.0
-    for m in range(2, M + 1):
-        for i in range(1, n):
-            D[m, i] = np.min(D[m - 1, :i] + cost[:i, i])
-    return D[M, n - 1]
 
 
 @pytest.mark.parametrize("seed", range(12))
@@ -44,7 +18,7 @@ def test_exact_equals_brute_force(seed):
     X = rng.normal(size=(n, d))
     for M in range(3, n):
         t = db.select_targets(X, M)
-        assert np.isclose(direct_error(X, t), brute_force(X, M), rtol=1e-10, atol=1e-12)
+        assert np.isclose(direct_error(X, t), brute_force(X, M)[0], rtol=1e-10, atol=1e-12)
 
 
 @pytest.mark.parametrize("n,d,M", [(150, 3, 40), (220, 6, 25), (180, 2, 90)])

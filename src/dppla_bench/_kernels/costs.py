@@ -2,7 +2,26 @@
 
 Contract
 --------
-A *kind* is an integer constant of this module: ``LINEAR = 0`` (time-linear
+A *kind* is an integer constant of this module: ``
+def _clear_stale_caches():
+    here = Path(__file__).parent
+    digest = hashlib.sha256(b"".join(p.read_bytes() for p in sorted(here.glob("*.py")))).hexdigest()
+    cache = here / "__pycache__"
+    stamp = cache / "kernels.sha256"
+    try:
+        if stamp.exists() and stamp.read_text() == digest:
+            return
+        for f in [*cache.glob("*.nbi"), *cache.glob("*.nbc")]:
+            f.unlink(missing_ok=True)
+        cache.mkdir(exist_ok=True)
+        stamp.write_text(digest)
+    except OSError:  # a read-only install: numba keeps its caches elsewhere
+        pass
+
+
+_clear_stale_caches()
+
+LINEAR = 0`` (time-linear
 interpolation between the keys, the paper's cost). ``BEZIER = 1`` and
 ``HERMITE = 2`` are reserved for the smooth reconstructions. Each kind defines
 three numba functions, and each dispatcher below has one branch per kind:
@@ -25,12 +44,39 @@ array of per-sample derivatives (HERMITE only; pass ``empty_derivatives(d)``
 otherwise). The kernels take ``(kind, Xc, S, V)`` and never look inside ``S``;
 the Python helpers take ``kind`` (default LINEAR) and pass it through, so adding a
 kind means adding its three functions here and nothing else.
+
+Numba caches each compiled kernel by the time stamp of its own file only, so an
+edit of this file (or of a cost module) would leave the callers' caches stale:
+importing this module clears the package's kernel caches whenever the source of
+``_kernels`` changed since they were written.
 """
+
+import hashlib
+from pathlib import Path
 
 import numpy as np
 from numba import njit
 
 from .segment import linear_cost, linear_fit, linear_prefix
+
+
+def _clear_stale_caches():
+    here = Path(__file__).parent
+    digest = hashlib.sha256(b"".join(p.read_bytes() for p in sorted(here.glob("*.py")))).hexdigest()
+    cache = here / "__pycache__"
+    stamp = cache / "kernels.sha256"
+    try:
+        if stamp.exists() and stamp.read_text() == digest:
+            return
+        for f in [*cache.glob("*.nbi"), *cache.glob("*.nbc")]:
+            f.unlink(missing_ok=True)
+        cache.mkdir(exist_ok=True)
+        stamp.write_text(digest)
+    except OSError:  # a read-only install: numba keeps its caches elsewhere
+        pass
+
+
+_clear_stale_caches()
 
 LINEAR = 0
 #: the kinds implemented so far (the Python helpers check against this)

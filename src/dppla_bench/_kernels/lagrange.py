@@ -1,9 +1,10 @@
 """Penalised single-layer DPs over a stored segment set (the Lagrangian machinery).
 
-A *segment set* is stored by end sample, like a sparse matrix in CSR form: the
-segments ending at candidate ``i`` start at the candidates ``pred[ptr[i]:ptr[i+1]]``
-(decreasing) and cost ``cost[ptr[i]:ptr[i+1]]``. Candidates are positions in a
-sorted array ``cand`` of sample indices (all samples for the exact engine).
+A *segment set* is stored by end, like a sparse matrix in CSR form: the segments
+ending at candidate ``i`` cost ``cost[ptr[i]:ptr[i+1]]`` and start at the candidates
+``pred[ptr[i]:ptr[i+1]]`` (decreasing), or, when ``pred`` is empty (a *dense* set),
+at ``i - 1, i - 2, ...``. Candidates are positions in a sorted array ``cand`` of
+sample indices (all samples for the exact engine).
 
 ``F_lam(i)`` (forward) is the least ``E + lam * k`` of a chain of ``k`` segments from
 the first candidate to ``i``; ``G_lam(j)`` (backward) from ``j`` to the last. Any
@@ -14,7 +15,7 @@ better one. Ties in ``F`` and ``G`` go to fewer segments.
 """
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .costs import fit_bound, seg_cost
 
@@ -40,23 +41,37 @@ def fit_starts(kind, Xc, S, V, cand, max_span, bound):
     return jlow
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, parallel=True)
 def build_set(kind, Xc, S, V, cand, jlow):
-    """The segment set ``{(j, i) : jlow[i] <= j < i}`` with its costs (CSR by end)."""
+    """The dense segment set ``{(j, i) : jlow[i] <= j < i}`` with its costs."""
     N = cand.shape[0]
     ptr = np.zeros(N + 1, np.int64)
+    width = 1
     for i in range(1, N):
         ptr[i + 1] = ptr[i] + (i - jlow[i])
-    pred = np.empty(ptr[N], np.int64)
+        width = max(width, i - jlow[i])
     cost = np.empty(ptr[N])
-    for i in range(1, N):
-        p = ptr[i]
-        ci = cand[i]
-        for j in range(i - 1, jlow[i] - 1, -1):
-            pred[p] = j
-            cost[p] = seg_cost(kind, Xc, S, V, cand[j], ci)
-            p += 1
-    return ptr, pred, cost
+    n_chunks = 64
+    step = (N + n_chunks - 1) // n_chunks
+    for c in prange(n_chunks):
+        # costs go to a private buffer first: a store into ``cost`` could alias the
+        # inputs as far as the compiler knows, which stops it hoisting their loads
+        buf = np.empty(width)
+        for i in range(max(1, c * step), min(N, (c + 1) * step)):
+            ci = cand[i]
+            L = i - jlow[i]
+            for q in range(L):
+                buf[q] = seg_cost(kind, Xc, S, V, cand[i - 1 - q], ci)
+            cost[ptr[i] : ptr[i] + L] = buf[:L]
+    return ptr, np.empty(0, np.int64), cost
+
+
+@njit(cache=True)
+def _start(ptr, pred, i, p):
+    """The start of the segment stored at ``p`` (ending at ``i``)."""
+    if pred.shape[0] > 0:
+        return pred[p]
+    return i - 1 - (p - ptr[i])
 
 
 @njit(cache=True, nogil=True)
@@ -72,7 +87,7 @@ def forward(ptr, pred, cost, lam):
         bc = 0
         bj = -1
         for p in range(ptr[i], ptr[i + 1]):
-            j = pred[p]
+            j = _start(ptr, pred, i, p)
             v = F[j] + cost[p] + lam
             if v < best or (v == best and cnt[j] + 1 < bc):
                 best = v
@@ -97,7 +112,7 @@ def backward(ptr, pred, cost, lam):
             continue
         ci = cnt[i] + 1
         for p in range(ptr[i], ptr[i + 1]):
-            j = pred[p]
+            j = _start(ptr, pred, i, p)
             v = gi + cost[p]
             if v < G[j] or (v == G[j] and ci < cnt[j]):
                 G[j] = v
@@ -124,30 +139,30 @@ def chain(arg):
 
 @njit(cache=True, nogil=True)
 def reduced_filter(ptr, pred, cost, F, G, lam, thr):
-    """Keep the segments with ``F[j] + e + lam + G[i] <= thr`` (a new CSR set).
+    """Keep the segments with ``F[j] + e + lam + G[i] <= thr`` (a new explicit set).
 
     With ``thr = ub + lam (M - 1)`` these are the segments whose reduced cost does
     not exceed the error ``ub`` of a known solution with ``M - 1`` segments.
     """
     N = ptr.shape[0] - 1
-    keep = np.zeros(ptr[N], np.bool_)
     nptr = np.zeros(N + 1, np.int64)
     for i in range(1, N):
         c = 0
         r = thr - lam - G[i]
         for p in range(ptr[i], ptr[i + 1]):
-            if F[pred[p]] + cost[p] <= r:
-                keep[p] = True
-                c += 1
+            c += F[_start(ptr, pred, i, p)] + cost[p] <= r
         nptr[i + 1] = nptr[i] + c
     npred = np.empty(nptr[N], np.int64)
     ncost = np.empty(nptr[N])
-    q = 0
-    for p in range(ptr[N]):
-        if keep[p]:
-            npred[q] = pred[p]
-            ncost[q] = cost[p]
-            q += 1
+    for i in range(1, N):
+        q = nptr[i]
+        r = thr - lam - G[i]
+        for p in range(ptr[i], ptr[i + 1]):
+            j = _start(ptr, pred, i, p)
+            if F[j] + cost[p] <= r:
+                npred[q] = j
+                ncost[q] = cost[p]
+                q += 1
     return nptr, npred, ncost
 
 
@@ -165,7 +180,7 @@ def count_ranges(ptr, pred):
     fmax[0] = 0
     for i in range(1, N):
         for p in range(ptr[i], ptr[i + 1]):
-            j = pred[p]
+            j = _start(ptr, pred, i, p)
             if fmax[j] >= 0:
                 fmin[i] = min(fmin[i], fmin[j] + 1)
                 fmax[i] = max(fmax[i], fmax[j] + 1)
@@ -175,7 +190,7 @@ def count_ranges(ptr, pred):
         if gmax[i] < 0:
             continue
         for p in range(ptr[i], ptr[i + 1]):
-            j = pred[p]
+            j = _start(ptr, pred, i, p)
             gmin[j] = min(gmin[j], gmin[i] + 1)
             gmax[j] = max(gmax[j], gmax[i] + 1)
     return fmin, fmax, gmin, gmax

@@ -5,7 +5,10 @@ kernels reach them through :mod:`.costs`. ``e(a, b)`` is the sum over the sample
 strictly inside ``[a, b]`` of the squared distance between ``X[t]`` and the chord
 ``X[a] -> X[b]`` interpolated linearly in time. The prefix array ``S`` has
 ``n + 1`` rows and the columns ``[S1 (d) | ST (d) | S2 (1)]``: prefix sums of
-``X``, ``t * X`` and ``|X|^2`` (row ``k`` sums the samples ``< k``).
+``X``, ``t * X`` and ``|X|^2`` (row ``k`` sums the samples ``< k``), then the costs
+of the short segments ``[k, k + L]``, ``L = 2 .. DIRECT_MAX``, summed directly: the
+prefix formula loses digits on them, and a table keeps the cost free of loops
+(a loop in it stops the compiler from optimising the DP loops: 3x slower).
 """
 
 import numpy as np
@@ -17,10 +20,22 @@ DIRECT_MAX = 4
 
 
 @njit(cache=True)
+def _direct(Xc, a, b):
+    e = 0.0
+    inv = 1.0 / (b - a)
+    for t in range(a + 1, b):
+        s = (t - a) * inv
+        for k in range(Xc.shape[1]):
+            r = Xc[t, k] - Xc[a, k] - s * (Xc[b, k] - Xc[a, k])
+            e += r * r
+    return e
+
+
+@njit(cache=True)
 def linear_prefix(Xc):
-    """Prefix sums of ``X``, ``t * X`` and ``|X|^2``, side by side in one array."""
+    """Columns ``[S1 (d) | ST (d) | S2 | E_2 .. E_DIRECT_MAX]`` (module docstring)."""
     n, d = Xc.shape
-    S = np.zeros((n + 1, 2 * d + 1))
+    S = np.zeros((n + 1, 2 * d + DIRECT_MAX))
     for t in range(n):
         q = 0.0
         for k in range(d):
@@ -29,6 +44,9 @@ def linear_prefix(Xc):
             S[t + 1, d + k] = S[t, d + k] + t * x
             q += x * x
         S[t + 1, 2 * d] = S[t, 2 * d] + q
+        for L in range(2, DIRECT_MAX + 1):
+            if t + L < n:
+                S[t, 2 * d + L - 1] = _direct(Xc, t, t + L)
     return S
 
 
@@ -40,14 +58,7 @@ def linear_cost(Xc, S, a, b):
         return 0.0
     d = Xc.shape[1]
     if L <= DIRECT_MAX:
-        e = 0.0
-        inv = 1.0 / L
-        for t in range(a + 1, b):
-            s = (t - a) * inv
-            for k in range(d):
-                r = Xc[t, k] - Xc[a, k] - s * (Xc[b, k] - Xc[a, k])
-                e += r * r
-        return e
+        return S[a, 2 * d + L - 1]
     cnt = L - 1.0
     su = 0.5 * (L - 1.0) * L
     su2 = (L - 1.0) * L * (2.0 * L - 1.0) / 6.0

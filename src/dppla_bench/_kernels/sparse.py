@@ -12,6 +12,8 @@ banded DP, so both return the same targets).
 import numpy as np
 from numba import njit
 
+from .lagrange import _start
+
 INF = np.inf
 
 
@@ -104,7 +106,7 @@ def sparse_layered(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
             continue
         dst = base[i]
         for p in range(ptr[i], ptr[i + 1]):
-            j = pred[p]
+            j = _start(ptr, pred, i, p)
             a = max(lo[i], lo[j] + 1)
             b = min(hi[i], hi[j] + 1)
             if a > b:
@@ -137,7 +139,7 @@ def sparse_layered(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
         best = INF
         bj = -1
         for p in range(ptr[i], ptr[i + 1]):
-            j = pred[p]
+            j = _start(ptr, pred, i, p)
             if m - 1 < lo[j] or m - 1 > hi[j]:
                 continue
             v = D[base[j] + m - 1] + cost[p]
