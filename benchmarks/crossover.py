@@ -35,10 +35,10 @@ def main(sizes=(30, 60, 120, 240, 480, 1000, 2000), rates=(0.5, 0.8, 0.9, 0.95))
                 if M >= n:
                     continue
                 dppla.plain(args, M, n)
-                _engine.solve(*args, M, n)
+                _engine.solve(args, M, n)
                 reps = max(3, int(2000 / n))
                 tp = best_time(lambda: dppla.plain(args, M, n), reps)
-                te = best_time(lambda: _engine.solve(*args, M, n), reps)
+                te = best_time(lambda: _engine.solve(args, M, n), reps)
                 pick = _engine.plain_is_faster(n, M, n)
                 print(f"{name} {n} {rate} {M} {tp * 1e3:.3f} {te * 1e3:.3f} {te / tp:.2f} {pick}", flush=True)
 

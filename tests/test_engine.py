@@ -44,7 +44,7 @@ def signal(kind, n, d, seed):
 def engine(X, M, max_len=None):
     Xc = np.ascontiguousarray(X - X.mean(axis=0))
     args = cost_args(Xc)
-    t, err = _engine.solve(*args, M, max_len or len(X))
+    t, err = _engine.solve(args, M, max_len or len(X))
     assert t is not None and len(t) == M and t[0] == 0 and t[-1] == len(X) - 1 and np.all(np.diff(t) > 0)
     assert np.isclose(err, total_error(*args, t), rtol=1e-12, atol=0)
     return t
@@ -129,7 +129,7 @@ def test_pruning_keeps_every_segment_and_layer_of_every_good_solution(seed):
     X = signal(kind, n, 2, seed)
     Xc = np.ascontiguousarray(X - X.mean(axis=0))
     args = cost_args(Xc)
-    p = _engine.prune(*args, M, n)
+    p = _engine.prune(args, M, n)
     ptr, pred, _ = p.C
     kept = {(int(pred[q]), i) for i in range(n) for q in range(ptr[i], ptr[i + 1])}
     cost = segment_costs(X)
@@ -176,7 +176,7 @@ def test_count_adjustment_equals_the_greedy_reference(seed):
     k = int(rng.integers(2, n + 1))
     t = np.unique(np.r_[0, rng.choice(np.arange(1, n - 1), k - 2, replace=False), n - 1]).astype(np.int64)
     M = int(rng.integers(2, n + 1))
-    got = adjust_count(*cost_args(Xc), t, M)
+    got = adjust_count(*cost_args(Xc), t, M, np.zeros(0, bool))
     want = greedy_count(X, t, M)
     assert len(got) == M
     assert np.isclose(direct_error(X, got), direct_error(X, want), rtol=1e-9, atol=1e-12)

@@ -14,7 +14,8 @@ from .methods import (
     dppla_window,
     uniform,
 )
-from .methods._common import penalized_search, sums
+from .methods import _engine
+from .methods._common import cost_args
 
 #: registry: method name -> ``select(Xc, n_targets, **options)``
 METHODS = {
@@ -110,21 +111,17 @@ def interpolation_error(X, targets):
 def lower_bound(X, n_targets):
     """Certified lower bound on the least error with exactly ``n_targets`` targets.
 
-    The Lagrangian bound ``max_lam [min over all target sets (E + lam * k) - lam * (M - 1)]``
-    (``k`` segments), from the full single-layer DP (O(n^2) per evaluation at worst,
-    a few evaluations; segments that provably cannot be in the penalised optimum are
-    skipped). Any method's error ``E`` is then within ``E / bound - 1`` of the optimum.
+    The Lagrangian bound ``max_lam [min over target sets (E + lam * k) - lam * (M - 1)]``
+    (``k`` segments), with the minimum taken over the segments that can be part of a
+    solution better than a near-optimal one (every better solution, the optimum
+    among them, is still there, so the value stays a bound, and only rises). It
+    equals the optimum whenever a penalised optimum has exactly ``M`` targets, which
+    is the common case. Any method's error ``E`` is within ``E / bound - 1`` of the
+    optimum. O(n) segment costs and a few single-layer DPs (see ``methods._engine``).
     """
     Xc = _centred(X)
     n = Xc.shape[0]
     M = check_n_targets(n_targets, n)
     if M == n:
         return 0.0
-    cand = np.arange(n, dtype=np.int64)
-    S = sums(Xc)
-    # a near-optimal solution lets every DP skip, exactly, the segments that cannot
-    # be in its optimum: the bound is that of the full DP, found much faster
-    ref = dppla_nested.select(Xc, M)
-    known = (float(total_error(Xc, ref)), M - 1)
-    bound, _, _ = penalized_search(Xc, S, cand, M - 1, n, known=known)
-    return float(bound)
+    return float(_engine.dual_bound(cost_args(Xc), M, n))

@@ -1,7 +1,6 @@
-"""Kernels of the relaxed DPPLA variants and of the Lagrangian certificate.
+"""Kernels of the relaxed DPPLA variants: count adjustment and the corridor DP.
 
-All costs are measured on the original samples ``Xc`` (mean-centred); ``cand``
-holds the sorted sample indices a DP may place targets on.
+All costs are measured on the original samples ``Xc`` (mean-centred).
 """
 
 import heapq
@@ -9,52 +8,9 @@ import heapq
 import numpy as np
 from numba import njit
 
-from .costs import fit_bound, seg_cost
+from .costs import seg_cost
 
 INF = np.inf
-
-
-@njit(cache=True, nogil=True)
-def penalized_dp(kind, Xc, S, V, cand, lam, max_span, seg_bound=np.inf):
-    """Single-layer DP ``min E + lam * (number of segments)`` over ``cand``.
-
-    A segment may skip at most ``max_span`` candidates. Segments whose best affine
-    fit alone exceeds ``seg_bound`` are skipped: with ``seg_bound`` = (penalised
-    value of a known solution) - ``lam`` they cannot be in the optimum, so the
-    result is exact. Returns the chosen candidate positions (sample indices), the
-    error ``E`` of that solution and its penalised value. Ties go to fewer segments.
-    """
-    N = cand.shape[0]
-    F = np.full(N, INF)
-    cnt = np.zeros(N, np.int64)
-    arg = np.zeros(N, np.int64)
-    F[0] = 0.0
-    jj = 0
-    for i in range(1, N):
-        best = INF
-        bc = 0
-        bj = 0
-        ci = cand[i]
-        jj = max(jj, i - max_span)
-        while jj < i - 1 and fit_bound(kind, Xc, S, V, cand[jj], ci) > seg_bound:
-            jj += 1
-        for j in range(i - 1, jj - 1, -1):
-            v = F[j] + seg_cost(kind, Xc, S, V, cand[j], ci) + lam
-            if v < best or (v == best and cnt[j] + 1 < bc):
-                best = v
-                bc = cnt[j] + 1
-                bj = j
-        F[i] = best
-        cnt[i] = bc
-        arg[i] = bj
-    k = cnt[N - 1]
-    out = np.empty(k + 1, np.int64)
-    i = N - 1
-    for p in range(k, -1, -1):
-        out[p] = cand[i]
-        i = arg[i]
-    err = F[N - 1] - lam * k
-    return out, err, F[N - 1]
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -63,12 +19,15 @@ def _removal_cost(kind, Xc, S, V, a, k, b):
 
 
 @njit(cache=True, nogil=True)
-def _best_split(kind, Xc, S, V, a, b):
-    """The sample of ``(a, b)`` whose insertion lowers the error most, and that gain."""
+def _best_split(kind, Xc, S, V, a, b, allowed):
+    """The sample of ``(a, b)`` whose insertion lowers the error most, and that gain
+    (only samples with ``allowed[p]``, or any if ``allowed`` is empty; -1 if none)."""
     base = seg_cost(kind, Xc, S, V, a, b)
     best = -INF
     bp = -1
     for p in range(a + 1, b):
+        if allowed.shape[0] and not allowed[p]:
+            continue
         gain = base - seg_cost(kind, Xc, S, V, a, p) - seg_cost(kind, Xc, S, V, p, b)
         if gain > best:
             best = gain
@@ -77,12 +36,14 @@ def _best_split(kind, Xc, S, V, a, b):
 
 
 @njit(cache=True, nogil=True)
-def adjust_count(kind, Xc, S, V, targets, M):
+def adjust_count(kind, Xc, S, V, targets, M, allowed):
     """Greedily remove or insert targets until there are exactly ``M``.
 
     Removal drops the interior target whose removal costs least; insertion
     splits a segment at the sample that lowers the error most, taking the
-    segment with the largest such gain (ties: the earliest). Candidate moves sit
+    segment with the largest such gain (ties: the earliest). Only the samples with
+    ``allowed[p]`` may be inserted (any, if ``allowed`` is empty; there must be
+    enough of them). Candidate moves sit
     in a heap and only the neighbours of a move are re-evaluated, so the cost is
     O(n + K log n) for ``K`` moves.
     """
@@ -124,8 +85,9 @@ def adjust_count(kind, Xc, S, V, targets, M):
             a = targets[k]
             b = targets[k + 1]
             if b - a >= 2:
-                gain, p = _best_split(kind, Xc, S, V, a, b)
-                g.append((-gain, a, b, p))
+                gain, p = _best_split(kind, Xc, S, V, a, b, allowed)
+                if p >= 0:
+                    g.append((-gain, a, b, p))
         heapq.heapify(g)
         while cnt < M:
             _, a, b, p = heapq.heappop(g)
@@ -138,8 +100,9 @@ def adjust_count(kind, Xc, S, V, targets, M):
             cnt += 1
             for u, w in ((a, p), (p, b)):
                 if w - u >= 2:
-                    gain, q = _best_split(kind, Xc, S, V, u, w)
-                    heapq.heappush(g, (-gain, u, w, q))
+                    gain, q = _best_split(kind, Xc, S, V, u, w, allowed)
+                    if q >= 0:
+                        heapq.heappush(g, (-gain, u, w, q))
     out = np.empty(cnt, np.int64)
     t = first
     for k in range(cnt):

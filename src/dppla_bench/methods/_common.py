@@ -1,32 +1,14 @@
-"""Helpers shared by the DP-based methods."""
+"""Helpers shared by the DP-based methods: option checks, cost arguments, the
+Lagrangian (penalised) search and the count adjustment."""
+
+import math
 
 import numpy as np
 
-from .._kernels.costs import KINDS, LINEAR, empty_derivatives, prefix, seg_cost
-from .._kernels.relaxed import adjust_count, penalized_dp
+from .._kernels import lagrange as lg
+from .._kernels.costs import KINDS, LINEAR, empty_derivatives, prefix, total_error
+from .._kernels.relaxed import adjust_count
 from ..errors import InputError
-
-
-def cost_args(Xc, kind=LINEAR, V=None):
-    """The ``(kind, Xc, S, V)`` arguments of every cost kernel (see ``_kernels.costs``).
-
-    ``V`` (per-sample derivatives, ``(n, d)``) is used by the kinds that need it only.
-    """
-    if isinstance(kind, bool) or not isinstance(kind, (int, np.integer)) or int(kind) not in KINDS:
-        raise InputError(f"kind must be one of the segment-cost kinds {KINDS}; got {kind!r}")
-    n, d = Xc.shape
-    if V is None:
-        V = empty_derivatives(d)
-    else:
-        V = np.ascontiguousarray(V, dtype=np.float64)
-        if V.shape != (n, d) or not np.all(np.isfinite(V)):
-            raise InputError(f"V must be a finite ({n}, {d}) array of derivatives; got shape {V.shape}")
-    return int(kind), Xc, prefix(int(kind), Xc), V
-
-
-def sums(Xc, kind=LINEAR):
-    """Prefix array used by every segment cost."""
-    return prefix(kind, Xc)
 
 
 def check_int_option(value, name, minimum):
@@ -46,91 +28,106 @@ def check_float_option(value, name, minimum, inclusive=False):
     return v
 
 
-def penalized_search(Xc, S, cand, n_segments, max_span, max_iter=100, known=None):
-    """Tune the penalty of the single-layer DP so that it uses ``n_segments``.
+def cost_args(Xc, kind=LINEAR, V=None):
+    """The ``(kind, Xc, S, V)`` arguments of every cost kernel (see ``_kernels.costs``).
 
-    The Lagrangian dual ``g(lam) = min_k (E_k + lam * k) - lam * n_segments`` is
-    concave and piecewise linear in ``lam``; it is maximised by intersecting the
-    lines of the best solutions found on either side of ``n_segments`` (one DP per
-    evaluation), which ends in a few evaluations. With ``max_span`` covering every
-    candidate and ``cand`` all samples, ``g`` is a lower bound on the error of the
-    best approximation with exactly ``n_segments`` segments.
-
-    ``known`` is an optional ``(error, n_segments)`` of a known solution: each DP
-    then skips the segments that cannot beat it (exactly, see ``penalized_dp``).
-
-    Returns ``(bound, solution, n_evaluations)``: the best ``g`` found and the
-    solution whose segment count is closest to ``n_segments``.
+    ``V`` (per-sample derivatives, ``(n, d)``) is used by the kinds that need it only.
     """
-    kind = LINEAR
-    V = empty_derivatives(Xc.shape[1])
-    slack = 1e-10 * float((Xc * Xc).sum()) + 1e-300  # the rounding level of the prefix sums
-
-    def dp(lam):
-        if known is None:
-            return penalized_dp(kind, Xc, S, V, cand, lam, max_span)
-        ub = known[0] + lam * known[1]
-        return penalized_dp(kind, Xc, S, V, cand, lam, max_span, ub * (1 + 1e-6) - lam + slack)
-
-    bound0 = 0.0  # g(0) = 0 is always a bound
-    if known is None:
-        sol_a, err_a, _ = dp(0.0)
-        big = 2.0 * seg_cost(kind, Xc, S, V, int(cand[0]), int(cand[-1])) + 1.0
-        sol_b, err_b, _ = dp(big)
-        evals = 2
+    if isinstance(kind, bool) or not isinstance(kind, (int, np.integer)) or int(kind) not in KINDS:
+        raise InputError(f"kind must be one of the segment-cost kinds {KINDS}; got {kind!r}")
+    n, d = Xc.shape
+    if V is None:
+        V = empty_derivatives(d)
     else:
-        # bracket the optimal penalty geometrically from the known solution's mean
-        # segment cost, where the pruning is strong (a huge penalty prunes nothing)
-        lam = max(known[0], 1e-300) / max(n_segments, 1)
-        sol, err, val = dp(lam)
-        evals = 1
-        sol_a = sol_b = None
-        for _ in range(200):
-            bound0 = max(bound0, val - lam * n_segments)
-            if len(sol) - 1 == n_segments:
-                return err, sol, evals
-            if len(sol) - 1 > n_segments:
-                sol_a, err_a = sol, err
-                if sol_b is not None:
-                    break
-                lam *= 4.0
-            else:
-                sol_b, err_b = sol, err
-                if sol_a is not None:
-                    break
-                lam /= 4.0
-            sol, err, val = dp(lam)
-            evals += 1
-        else:  # no bracket (e.g. every segment costs 0): the dual is flat
-            best = sol_a if sol_a is not None else sol_b
-            return bound0, best, evals
-    k_a, k_b = len(sol_a) - 1, len(sol_b) - 1  # many, few segments
-    if k_a <= n_segments:
-        return err_a, sol_a, evals
-    if k_b >= n_segments:
-        return err_b, sol_b, evals
-    best = sol_a if k_a - n_segments <= n_segments - k_b else sol_b
-    bound = bound0
-    for _ in range(max_iter):
-        lam = (err_b - err_a) / (k_a - k_b)
-        sol, err, val = dp(lam)
-        evals += 1
-        k = len(sol) - 1
-        bound = max(bound, val - lam * n_segments)
-        if abs(k - n_segments) < abs(len(best) - 1 - n_segments):
-            best = sol
-        if k == n_segments:
-            return err, sol, evals
-        line = err_a + lam * k_a
-        if val >= line - 1e-12 * abs(line):
-            break  # no solution below both lines: lam maximises the dual
-        if k > n_segments:
-            sol_a, err_a, k_a = sol, err, k
+        V = np.ascontiguousarray(V, dtype=np.float64)
+        if V.shape != (n, d) or not np.all(np.isfinite(V)):
+            raise InputError(f"V must be a finite ({n}, {d}) array of derivatives; got shape {V.shape}")
+    return int(kind), Xc, prefix(int(kind), Xc), V
+
+
+def to_exact_count(args, targets, n_targets, allowed=None):
+    """Remove or insert targets greedily to reach exactly ``n_targets`` (inserting
+    only samples where the boolean mask ``allowed`` is set, if given)."""
+    mask = np.zeros(0, np.bool_) if allowed is None else allowed
+    return adjust_count(*args, np.ascontiguousarray(targets, np.int64), n_targets, mask)
+
+
+def window_set(args, cand, span):
+    """The segments skipping at most ``span`` candidates, with their costs."""
+    pos = np.arange(len(cand), dtype=np.int64)
+    return lg.build_set(*args, cand, np.maximum(pos - span, 0))
+
+
+def search(R, n_segments, lam, visit=None, close=0, max_evals=60):
+    """Maximise the Lagrangian dual ``F_lam(last) - lam * n_segments`` over the segment
+    set ``R`` (see ``_kernels.lagrange``), from the penalty ``lam``.
+
+    The penalty is bracketed geometrically, the bracket narrowed by interpolating
+    the segment count as a power of the penalty while it is wide, and by
+    intersecting the two bracketing dual lines at the end (the dual is concave and
+    piecewise linear: this ends at its maximum). The search stops early once a
+    bracketing count is within ``close`` of ``n_segments``. ``visit(chain, k)`` is
+    called with each penalised optimum (candidate positions, ``k`` segments).
+    Returns ``(lam, value, hit)``: the best penalty, its dual value (a lower bound on
+    the error of any ``n_segments``-segment chain in ``R``) and whether a penalised
+    optimum had exactly ``n_segments`` segments (then ``value`` is its error).
+    """
+    K = n_segments
+    best_val, best_lam = -math.inf, lam
+    a = b = None  # (k, E, lam) with more, fewer segments than K
+    intersection = False
+    for _ in range(max_evals):
+        F, cnt, arg = lg.forward(*R, lam)
+        k = int(cnt[-1])
+        E = float(F[-1]) - lam * k
+        val = float(F[-1]) - lam * K
+        if visit is not None:
+            visit(arg, k)
+        if val > best_val:
+            best_val, best_lam = val, lam
+        if k == K:
+            return lam, val, True
+        if intersection:  # lam is where the lines of a and b cross
+            line = a[1] + lam * a[0]
+            if E + lam * k >= line - 1e-12 * abs(line):
+                break  # no solution below both lines: lam maximises the dual
+        if k > K:
+            a = (k, E, lam)
         else:
-            sol_b, err_b, k_b = sol, err, k
-    return bound, best, evals
+            b = (k, E, lam)
+        intersection = False
+        if a is not None and b is not None:
+            if min(a[0] - K, K - b[0]) <= close:
+                break
+            if a[0] - b[0] > 8:
+                lam = a[2] * (b[2] / a[2]) ** (math.log(a[0] / K) / math.log(a[0] / b[0]))
+            else:
+                lam = (b[1] - a[1]) / (a[0] - b[0])
+                intersection = True
+        elif a is not None:  # too many segments: raise the penalty
+            lam *= max(1.5, (k / K) ** 3)
+        elif lam <= 1e-300:
+            break  # fewer segments even for free: every solution costs 0
+        else:
+            lam /= max(1.5, (K / max(k, 1)) ** 3)
+    return best_lam, best_val, False
 
 
-def to_exact_count(Xc, S, targets, n_targets):
-    """Remove or insert targets greedily to reach exactly ``n_targets``."""
-    return adjust_count(LINEAR, Xc, S, empty_derivatives(Xc.shape[1]), np.ascontiguousarray(targets, np.int64), n_targets)
+class Closest:
+    """A ``search`` visitor keeping the chain whose count is closest to ``goal``."""
+
+    def __init__(self, goal):
+        self.goal = goal
+        self.chain = None
+        self.k = None
+
+    def __call__(self, arg, k):
+        if self.k is None or abs(k - self.goal) < abs(self.k - self.goal):
+            self.chain, self.k = lg.chain(arg), k
+
+
+def start_penalty(args, n_targets):
+    """A starting penalty for ``search``: the mean segment error of uniform targets."""
+    n = args[1].shape[0]
+    t = np.round(np.linspace(0, n - 1, n_targets)).astype(np.int64)
+    return max(float(total_error(*args, t)), 1e-300) / (n_targets - 1)

@@ -13,19 +13,20 @@
    penalties bound the layers a row can hold; the layered DP runs on those states.
 
 Every step keeps every solution of error ``<= ub`` (plus a rounding slack), so the
-answer is the optimum, with the same targets as the plain banded DP.
+answer is the optimum, with the same targets as the plain banded DP. Everything
+works on candidate positions: the targets may be restricted to a sorted subset
+``cand`` of the samples (the last level of ``dppla_nested``), ``max_span`` counting
+candidates.
 """
 
 import math
-import os
-_DEBUG = os.environ.get('ENGDEBUG')
 
 import numpy as np
 
 from .._kernels import lagrange as lg
 from .._kernels.costs import total_error
-from .._kernels.relaxed import adjust_count
 from .._kernels.sparse import layer_ranges, sparse_layered
+from ._common import search, to_exact_count, window_set
 
 #: window factor of the first penalised DP (segments up to ``SPAN * n / M``)
 SPAN = 3.0
@@ -34,22 +35,29 @@ RANGE_FACTORS = (0.9, 0.97, 0.99, 1.0, 1.01, 1.03, 1.1)
 
 
 class Bound:
-    """The best known solution with ``M`` targets, no segment longer than
-    ``max_len`` (``targets``, error ``ub``)."""
+    """The best known solution with ``M`` targets on the candidates ``cand``, no
+    segment skipping more than ``max_span`` of them (``targets``, error ``ub``).
+    Called with a chain (candidate positions), it is a ``search`` visitor."""
 
-    def __init__(self, kind, Xc, S, V, M, max_len):
-        self.args = (kind, Xc, S, V)
-        self.M = M
-        self.max_len = max_len
+    def __init__(self, args, M, cand, max_span):
+        self.args, self.M, self.cand, self.max_span = args, M, cand, max_span
+        self.allowed = None
+        if len(cand) < args[1].shape[0]:
+            self.allowed = np.zeros(args[1].shape[0], np.bool_)
+            self.allowed[cand] = True
         self.ub = math.inf
         self.targets = None
         # the rounding of one segment cost (measured: below 4e-14 sum |Xc|^2 at n = 1e5)
-        self.cost_slack = 1e-12 * float((Xc * Xc).sum())
+        self.cost_slack = 1e-12 * float((args[1] * args[1]).sum())
 
-    def offer(self, cand_targets):
+    def __call__(self, arg, k):
+        if abs(k - (self.M - 1)) <= 0.02 * self.M + 2:
+            self.offer(lg.chain(arg))
+
+    def offer(self, pos):
         """Make a solution's count exact and keep it if it is the best so far."""
-        t = adjust_count(*self.args, np.ascontiguousarray(cand_targets, np.int64), self.M)
-        if np.diff(t).max() > self.max_len:
+        t = to_exact_count(self.args, self.cand[pos], self.M, self.allowed)
+        if np.diff(np.searchsorted(self.cand, t)).max() > self.max_span:
             return
         e = total_error(*self.args, t)
         if e < self.ub:
@@ -66,60 +74,6 @@ class Bound:
         return self.ub + 1e-9 * (self.ub + abs(lam) * self.M) + 1e-300
 
 
-def search(R, n_segments, lam, bound=None, close=0, max_evals=60):
-    """Maximise the Lagrangian dual over the segment set ``R`` from the penalty ``lam``.
-
-    The penalty is bracketed geometrically, then the bracket narrowed by
-    interpolating the segment count as a power of the penalty while it is wide,
-    and by intersecting the two bracketing dual lines at the end (where the dual
-    is piecewise linear, this ends at its maximum). The search stops early once a
-    bracketing count is within ``close`` of ``n_segments``. ``bound`` (a
-    :class:`Bound`) is offered the solutions met. Returns ``(lam, value, hit)``: the
-    best penalty, its dual value (a lower bound on the error of any
-    ``n_segments``-segment solution in ``R``) and whether a penalised optimum had
-    exactly ``n_segments`` segments (then ``value`` is that optimum).
-    """
-    K = n_segments
-    best_val, best_lam = -math.inf, lam
-    a = b = None  # (k, E, lam) with more, fewer segments than K
-    intersection = False
-    for _ in range(max_evals):
-        F, cnt, arg = lg.forward(*R, lam)
-        k = int(cnt[-1])
-        E = float(F[-1]) - lam * k
-        val = float(F[-1]) - lam * K
-        if bound is not None and abs(k - K) <= 0.02 * K + 2:
-            bound.offer(lg.chain(arg))
-        if val > best_val:
-            best_val, best_lam = val, lam
-        if k == K:
-            return lam, val, True
-        if intersection:  # lam was where the lines of a and b cross
-            line = a[1] + lam * a[0]
-            if E + lam * k >= line - 1e-12 * abs(line):
-                break  # no solution below both lines: lam maximises the dual
-        if k > K:
-            a = (k, E, lam)
-        else:
-            b = (k, E, lam)
-        intersection = False
-        if a is not None and b is not None:
-            if min(a[0] - K, K - b[0]) <= close:
-                break
-            if a[0] - b[0] > 8:
-                lam = a[2] * (b[2] / a[2]) ** (math.log(a[0] / K) / math.log(a[0] / b[0]))
-            else:
-                lam = (b[1] - a[1]) / (a[0] - b[0])
-                intersection = True
-        elif a is not None:  # too many segments: raise the penalty
-            lam *= max(1.5, (k / K) ** 3)
-        elif lam <= 1e-300:
-            break  # fewer segments even for free: every solution costs 0
-        else:
-            lam /= max(1.5, (K / max(k, 1)) ** 3)
-    return best_lam, best_val, False
-
-
 def reduce(R, n_segments, lam, bound):
     """The segments of ``R`` whose reduced cost at ``lam`` does not exceed ``ub``."""
     F, _, _ = lg.forward(*R, lam)
@@ -134,32 +88,54 @@ class Pruned:
         self.C, self.lo, self.hi, self.Gs, self.lams, self.thr, self.bound = C, lo, hi, Gs, lams, thr, bound
 
 
-def prune(kind, Xc, S, V, M, max_len):
-    """Steps 1-5 of the module docstring; ``None`` when a zero-error solution exists."""
-    n = Xc.shape[0]
-    cand = np.arange(n, dtype=np.int64)
+def reduced_set(args, M, max_span, cand):
+    """Steps 1-4 of the module docstring: ``(bound, C, lam, dual)``, where ``dual``
+    is the best dual value met (a lower bound on the optimum, equal to it when a
+    penalised optimum had ``M`` targets); ``None`` when a zero-error solution exists."""
+    N = len(cand)
     K = M - 1
-    bound = Bound(kind, Xc, S, V, M, max_len)
-    bound.offer(np.round(np.linspace(0, n - 1, M)).astype(np.int64))
+    bound = Bound(args, M, cand, max_span)
+    bound.offer(np.round(np.linspace(0, N - 1, M)).astype(np.int64))
     if bound.ub == 0.0:
         return None
     # 1. a near-optimal solution from the penalised DP over short segments
-    span = min(max_len, max(math.ceil((n - 1) / K), math.ceil(SPAN * n / M)))
-    W = lg.build_set(kind, Xc, S, V, cand, np.maximum(cand - span, 0))
-    lam, _, _ = search(W, K, bound.ub / K, bound, close=0.01 * K)
-    del W
+    span = min(max_span, max(math.ceil((N - 1) / K), math.ceil(SPAN * N / M)))
+    lam, _, _ = search(window_set(args, cand, span), K, bound.ub / K, bound, close=0.01 * K)
     # 2. every segment that fits under the bound, 3. the dual over them, 4. reduced costs
-    R = lg.build_set(kind, Xc, S, V, cand, lg.fit_starts(kind, Xc, S, V, cand, max_len, bound.fit_threshold()))
-    lam, _, hit = search(R, K, lam, bound, close=0.002 * K)
+    R = lg.build_set(*args, cand, lg.fit_starts(*args, cand, max_span, bound.fit_threshold()))
+    lam, dual, hit = search(R, K, lam, bound, close=0.002 * K)
     C = reduce(R, K, lam, bound)
     del R
-    if not hit:
-        lam, _, _ = search(C, K, lam, bound)
+    if not hit:  # C holds every solution of error <= ub: its dual is a bound too
+        lam, dual_c, _ = search(C, K, lam, bound)
+        dual = max(dual, dual_c)
         C = reduce(C, K, lam, bound)
+    return bound, C, lam, dual
+
+
+def _all(args, cand):
+    return np.arange(args[1].shape[0], dtype=np.int64) if cand is None else np.ascontiguousarray(cand, np.int64)
+
+
+def dual_bound(args, M, max_span, cand=None):
+    """A certified lower bound on the optimum: the Lagrangian dual over the segments
+    that can be in a solution better than a known one (restricting the dual to a
+    set that still holds the optimum keeps it a bound, and raises it)."""
+    r = reduced_set(args, M, max_span, _all(args, cand))
+    return 0.0 if r is None else max(0.0, min(r[3], r[0].ub))
+
+
+def prune(args, M, max_span, cand=None):
+    """Steps 1-5 of the module docstring; ``None`` when a zero-error solution exists."""
+    cand = _all(args, cand)
+    r = reduced_set(args, M, max_span, cand)
+    if r is None:
+        return None
+    bound, C, lam, _ = r
     # 5. layer ranges from the chain counts and a few penalties around the best
     lams = np.array([lam * f for f in RANGE_FACTORS])
-    Fs = np.empty((len(lams), n))
-    Gs = np.empty((len(lams), n))
+    Fs = np.empty((len(lams), len(cand)))
+    Gs = np.empty((len(lams), len(cand)))
     for k, x in enumerate(lams):
         Fs[k] = lg.forward(*C, x)[0]
         Gs[k] = lg.backward(*C, x)[0]
@@ -168,23 +144,21 @@ def prune(kind, Xc, S, V, M, max_len):
     return Pruned(C, lo, hi, Gs, lams, thr, bound)
 
 
-def solve(kind, Xc, S, V, M, max_len):
-    """Optimal targets for ``M`` targets, segments at most ``max_len`` samples long.
+def solve(args, M, max_span, cand=None):
+    """Optimal ``M`` targets (on ``cand``, default all samples), no segment skipping
+    more than ``max_span`` candidates.
 
     Returns ``(targets, error)``, or ``(None, inf)`` if rounding defeated the slack
     (the caller then runs the plain DP).
     """
-    p = prune(kind, Xc, S, V, M, max_len)
+    p = prune(args, M, max_span, cand)
     if p is None:  # a zero-error solution: optimal
-        t = np.round(np.linspace(0, Xc.shape[0] - 1, M)).astype(np.int64)
-        return t, 0.0
-    if _DEBUG:
-        w = np.maximum(p.hi - p.lo + 1, 0)
-        print('  |C|', len(p.C[2]), 'states', w.sum(), 'maxw', w.max(), 'ub', p.bound.ub, 'lam', p.lams[3])
+        c = _all(args, cand)
+        return c[np.round(np.linspace(0, len(c) - 1, M)).astype(np.int64)], 0.0
     targets, err = sparse_layered(*p.C, p.lo, p.hi, M, p.Gs, p.lams, p.thr)
     if not np.isfinite(err):
         return None, math.inf
-    return targets, err
+    return p.bound.cand[targets], err
 
 
 def plain_pairs(n, max_len):

@@ -23,7 +23,7 @@ def solve(args, n_targets, max_len):
     n = args[1].shape[0]
     if _engine.plain_is_faster(n, n_targets, max_len):
         return plain(args, n_targets, max_len)
-    targets, _ = _engine.solve(*args, n_targets, max_len)
+    targets, _ = _engine.solve(args, n_targets, max_len)
     if targets is None:  # rounding beat the slack (never seen): no pruning at all
         return plain(args, n_targets, max_len)
     return targets

@@ -1,51 +1,74 @@
 """Nested-approximation DPPLA (after Marteau & Menier, 2009).
 
-A chain of resolutions ``n = N_0 > N_1 > ... > M`` with a constant ratio; each
-level keeps about ``N_k / ratio`` of the points kept by the level above with a
-windowed Lagrangian DP whose segment costs are always measured on the original
-samples. The last level gives exactly ``M`` targets, and a corridor DP on the
-original samples polishes them. Each level costs O(N_k * ratio * w), so the whole
-is O(n) for a fixed ratio.
+A chain of resolutions ``n = N_0 > N_1 > ... > N_L = M`` with a constant ratio
+``r = (n / M) ** (1 / L) <= ratio`` (the fewest levels that do not exceed it); each
+level keeps the ``N_{k+1}`` points out of those kept by the level above that are
+optimal for a segment window of ``w * ratio`` kept points (the engine of exact
+DPPLA, restricted to those points), errors always measured on the original
+samples; the last level has no window. A corridor DP on the original samples
+then polishes the answer. The levels cost O(n) for a fixed ratio; the polish
+O(width^2 n^2 / M) per iteration.
+
+A nested level does not keep the points the next one needs (its optimal points
+for ``N_{k+1}`` targets interleave with those for fewer): on the benchmark gesture
+the levels alone are 10-17% above the optimum, and the polish brings them within
+0.05%.
 """
 
 import math
 
 import numpy as np
 
-from ._common import check_float_option, check_int_option, penalized_search, sums, to_exact_count
+from .._kernels.costs import LINEAR
+from . import _engine
+from ._common import check_float_option, check_int_option, cost_args
 from .dppla_reduced import corridor_refine
 
 
-def select(Xc, n_targets, *, ratio=4.0, w=4.0, width=2, max_iter=10, tol=1e-6):
-    """Near-optimal targets in O(n).
+def level_sizes(n, n_targets, ratio):
+    """``N_1 > ... > N_L = M``: a constant ratio, the fewest levels within ``ratio``."""
+    L = max(1, math.ceil(math.log(n / n_targets) / math.log(ratio) - 1e-9))
+    r = (n / n_targets) ** (1.0 / L)
+    return [int(round(n_targets * r ** (L - k))) for k in range(1, L)] + [n_targets]
+
+
+def select(Xc, n_targets, *, ratio=4.0, w=4.0, width=2, max_iter=10, tol=1e-4, kind=LINEAR, V=None):
+    """Near-optimal targets in O(n) (plus the polish).
+
+    Exact DPPLA is about as fast on the benchmark gestures (and optimal): this
+    variant is kept for the comparison with the paper's relaxed variants.
 
     Parameters
     ----------
     ratio : float
-        Reduction factor between two levels (> 1).
+        Largest reduction factor between two levels (> 1).
     w : float
-        Window factor: a segment may skip up to ``w * ratio`` kept points.
+        Window factor: a segment of an intermediate level may skip up to
+        ``w * ratio`` kept points (the last level has no window).
     width, max_iter : int
         Corridor half-width (in targets) and iterations of the final polish
         (``max_iter=0`` skips it).
     tol : float
         The polish stops when an iteration lowers the error by less than this fraction.
+    kind : int
+        Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
     ratio = check_float_option(ratio, "ratio", 1.0)
     w = check_float_option(w, "w", 1.0)
     width = check_int_option(width, "width", 1)
     max_iter = check_int_option(max_iter, "max_iter", 0)
     tol = check_float_option(tol, "tol", 0.0, inclusive=True)
+    args = cost_args(Xc, kind, V)
     n = Xc.shape[0]
-    S = sums(Xc)
     cand = np.arange(n, dtype=np.int64)
-    while len(cand) > ratio * n_targets:
-        goal = max(n_targets, int(round(len(cand) / ratio)))
-        span = max(2, math.ceil(w * ratio))
-        _, cand, _ = penalized_search(Xc, S, cand, goal - 1, span)
-    span = max(2, math.ceil(w * len(cand) / n_targets))
-    _, sol, _ = penalized_search(Xc, S, cand, n_targets - 1, span)
-    targets = to_exact_count(Xc, S, sol, n_targets)
+    sizes = level_sizes(n, n_targets, ratio)
+    for k, goal in enumerate(sizes):
+        last = k == len(sizes) - 1
+        span = len(cand) if last else max(math.ceil(w * ratio), math.ceil((len(cand) - 1) / (goal - 1)))
+        targets, _ = _engine.solve(args, goal, span, cand)
+        if targets is None:  # rounding beat the engine's slack (never seen): keep a subset
+            targets = cand[np.round(np.linspace(0, len(cand) - 1, goal)).astype(np.int64)]
+        cand = targets
     if max_iter:
-        targets = corridor_refine(Xc, S, targets, width, max_iter, tol)
-    return targets
+        cand = corridor_refine(args, cand, width, max_iter, tol)
+    return cand

@@ -4,12 +4,21 @@ import math
 
 import numpy as np
 
+from .._kernels.costs import LINEAR, total_error
 from .._kernels.relaxed import corridor_dp
-from .._kernels.costs import LINEAR, empty_derivatives, total_error
-from ._common import check_float_option, check_int_option, penalized_search, sums, to_exact_count
+from ._common import (
+    Closest,
+    check_float_option,
+    check_int_option,
+    cost_args,
+    search,
+    start_penalty,
+    to_exact_count,
+    window_set,
+)
 
 
-def corridor_refine(Xc, S, targets, width, max_iter, tol=1e-4):
+def corridor_refine(args, targets, width, max_iter, tol=1e-4):
     """Iterate the corridor DP around ``targets`` until the error falls by less
     than a fraction ``tol`` in one iteration (or ``max_iter`` iterations).
 
@@ -17,11 +26,10 @@ def corridor_refine(Xc, S, targets, width, max_iter, tol=1e-4):
     ``k + width``: the corridor follows the solution's own spacing, so targets can
     migrate from one part of the gesture to another over the iterations.
     """
-    n = Xc.shape[0]
+    n = args[1].shape[0]
     M = len(targets)
     k = np.arange(M)
-    V = empty_derivatives(Xc.shape[1])
-    err = total_error(LINEAR, Xc, S, V, targets)
+    err = total_error(*args, targets)
     for _ in range(max_iter):
         lo = np.maximum(targets[np.maximum(k - width, 0)] + 1, k)
         hi = np.minimum(targets[np.minimum(k + width, M - 1)] - 1, n - M + k)
@@ -29,7 +37,7 @@ def corridor_refine(Xc, S, targets, width, max_iter, tol=1e-4):
         hi = np.maximum(hi, targets)
         lo[0] = hi[0] = 0
         lo[-1] = hi[-1] = n - 1
-        new, new_err = corridor_dp(LINEAR, Xc, S, V, lo, hi)
+        new, new_err = corridor_dp(*args, lo, hi)
         if new_err < err:
             targets, gain, err = new, err - new_err, new_err
             if gain > tol * err:
@@ -38,17 +46,21 @@ def corridor_refine(Xc, S, targets, width, max_iter, tol=1e-4):
     return targets
 
 
-def reference(Xc, S, n_targets, w):
+def reference(args, n_targets, w):
     """A fast near-optimal reference: the windowed Lagrangian DP, count made exact."""
-    n = Xc.shape[0]
-    cand = np.arange(n, dtype=np.int64)
+    n = args[1].shape[0]
     span = max(2, math.ceil(w * n / n_targets))
-    _, sol, _ = penalized_search(Xc, S, cand, n_targets - 1, span)
-    return to_exact_count(Xc, S, sol, n_targets)
+    keep = Closest(n_targets - 1)
+    R = window_set(args, np.arange(n, dtype=np.int64), span)
+    search(R, n_targets - 1, start_penalty(args, n_targets), keep)
+    return to_exact_count(args, keep.chain, n_targets)
 
 
-def select(Xc, n_targets, *, width=2, max_iter=20, tol=1e-5, w=4.0):
+def select(Xc, n_targets, *, width=2, max_iter=20, tol=1e-5, w=4.0, kind=LINEAR, V=None):
     """Targets from reduced-search DP around a reference solution.
+
+    Exact DPPLA is faster than this variant on the benchmark gestures at every
+    size (and optimal): the variant is kept for the comparison.
 
     Parameters
     ----------
@@ -61,11 +73,12 @@ def select(Xc, n_targets, *, width=2, max_iter=20, tol=1e-5, w=4.0):
         The iterations stop when one lowers the error by less than this fraction.
     w : float
         Window factor of the Lagrangian DP that builds the reference.
+    kind : int
+        Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
     width = check_int_option(width, "width", 1)
     max_iter = check_int_option(max_iter, "max_iter", 1)
     w = check_float_option(w, "w", 1.0)
     tol = check_float_option(tol, "tol", 0.0, inclusive=True)
-    S = sums(Xc)
-    ref = reference(Xc, S, n_targets, w)
-    return corridor_refine(Xc, S, ref, width, max_iter, tol)
+    args = cost_args(Xc, kind, V)
+    return corridor_refine(args, reference(args, n_targets, w), width, max_iter, tol)
