@@ -110,4 +110,5 @@ benchmark:
   rates: [0.5, 0.8, 0.9, 0.95]
   dims: [3, 6]
   repeats: 3
-  ruptures_sizes: [100, 200]
+  ruptures_sizes: [240]
+  ruptures_rate: 0.9

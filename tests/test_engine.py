@@ -200,3 +200,40 @@ def test_offset_and_units_do_not_change_the_optimum():
     e0 = direct_error(X, engine(X, M))
     assert np.isclose(direct_error(X, engine(X + 1e4, M)), e0, rtol=1e-6)
     assert np.isclose(direct_error(X, engine(X * 1e-3, M)), e0, rtol=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_engine_on_a_candidate_subset_equals_brute_force_over_it(seed):
+    rng = np.random.default_rng(40 + seed)
+    n = 16
+    X = signal(("walk", "sine", "steps", "repeated")[seed], n, 2, seed)
+    cand = np.unique(np.r_[0, rng.choice(np.arange(1, n - 1), 9, replace=False), n - 1])
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    cost = segment_costs(X)
+    for M in (3, 5, 8):
+        t, err = _engine.solve(cost_args(Xc), M, len(cand), cand)
+        assert np.all(np.isin(t, cand)) and len(t) == M
+        best = min(sum(cost[a, b] for a, b in zip(s[:-1], s[1:]))
+                   for s in ((0, *c, n - 1) for c in itertools.combinations(cand[1:-1], M - 2)))
+        assert np.isclose(direct_error(X, t), best, rtol=1e-9, atol=1e-12)
+
+
+def test_a_segment_set_too_large_gives_way_to_the_plain_dp(monkeypatch):
+    X = signal("walk", 500, 3, 8)
+    M = 60
+    want = plain(X, M)
+    monkeypatch.setattr(_engine, "MAX_SEGMENTS", 1000)
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    assert _engine.solve(cost_args(Xc), M, 500)[0] is None
+    assert np.array_equal(db.select_targets(X, M), want)
+    assert db.lower_bound(X, M) == 0.0
+
+
+def test_nested_levels_have_a_constant_ratio_within_the_option():
+    from dppla_bench.methods.dppla_nested import level_sizes
+
+    for n, M, ratio in ((100000, 5000, 4.0), (100000, 20000, 4.0), (1000, 500, 4.0), (10**6, 3, 3.0)):
+        sizes = [n] + level_sizes(n, M, ratio)
+        steps = np.array(sizes[:-1]) / np.array(sizes[1:])
+        assert sizes[-1] == M and np.all(np.diff(sizes) < 0)
+        assert np.all(steps <= ratio * 1.01) and np.ptp(steps) <= 0.1 * steps.max()  # rounding at small N

@@ -4,9 +4,10 @@
 
 Times are medians of ``repeats`` runs after a warm-up (JIT compile excluded).
 Peak memory is the largest resident-set growth seen during a run (sampled every
-millisecond from another thread; the kernels release the GIL). The error ratio is
-to the exact optimum where exact DPPLA ran, else to the certified Lagrangian
-lower bound (an upper bound on the true ratio).
+millisecond from another thread; the kernels release the GIL). Exact DPPLA runs
+at every size; the plain banded DP (``dppla_unpruned``, the reference of the
+engine's speed) at the ``sizes`` only, in the first dimension; ``lower_bound`` at
+every size. The error ratio is to the exact optimum.
 """
 
 import argparse
@@ -20,10 +21,10 @@ import pandas as pd
 
 from .gestures import make_gesture
 from .preprocess import lowpass
+from .methods import _engine
+from .methods._common import cost_args
 from .selection import METHODS, budget, interpolation_error, lower_bound, select_targets
 
-#: relaxed methods also run at the large sizes (where exact DPPLA is not run)
-LARGE = ("dppla_nested", "dppla_reduced", "douglas_peucker", "uniform", "curvature_extrema")
 
 
 def _rss():
@@ -74,11 +75,17 @@ def timed(X, M, method, repeats, **options):
 
 
 def warm_up():
+    """Compile every kernel, and touch fresh memory once (a new virtual machine
+    backs its memory on first touch, about 20 ns per page-sized double: a cost no
+    long-running process pays twice)."""
     X = gesture(300, 3)
     for m in METHODS:
         select_targets(X, 40, m)
     select_targets(X, 40, "dppla", prune=False)
     lower_bound(X, 40)
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    _engine.solve(cost_args(Xc), 40, 300)
+    np.ones(2**27).sum()
 
 
 def run(cfg, log=sys.stderr):
@@ -89,37 +96,34 @@ def run(cfg, log=sys.stderr):
     for n, large in sizes:
         for d in cfg["dims"]:
             X = gesture(n, d)
+            repeats = 1 if large else cfg["repeats"]
             for rate in cfg["rates"]:
                 M = budget(n, rate)
-                ref, ref_kind = None, None
-                if not large:
-                    t, sec, mb = timed(X, M, "dppla", cfg["repeats"])
-                    ref, ref_kind = interpolation_error(X, t), "exact"
-                    rows.append(_row("dppla", n, d, rate, M, sec, mb, ref, ref, ref_kind))
-                    if d == cfg["dims"][0]:
-                        t, sec, mb = timed(X, M, "dppla", 1, prune=False)
-                        rows.append(_row("dppla_unpruned", n, d, rate, M, sec, mb, interpolation_error(X, t),
-                                         ref, ref_kind))
-                else:
+                t, sec, mb = timed(X, M, "dppla", repeats)
+                ref = interpolation_error(X, t)
+                rows.append(_row("dppla", n, d, rate, M, sec, mb, ref, ref))
+                if not large and d == cfg["dims"][0]:
+                    t, sec, mb = timed(X, M, "dppla", 1, prune=False)
+                    rows.append(_row("dppla_unpruned", n, d, rate, M, sec, mb, interpolation_error(X, t), ref))
+                with PeakMemory() as mem:
                     t0 = time.perf_counter()
-                    ref, ref_kind = lower_bound(X, M), "bound"
-                    rows.append(_row("lower_bound", n, d, rate, M, time.perf_counter() - t0, np.nan, ref, ref,
-                                     ref_kind))
+                    bound = lower_bound(X, M)
+                    sec = time.perf_counter() - t0
+                rows.append(_row("lower_bound", n, d, rate, M, sec, mem.megabytes, bound, ref))
                 for method in METHODS:
-                    if method == "dppla" or (large and method not in LARGE):
-                        continue
-                    t, sec, mb = timed(X, M, method, cfg["repeats"] if not large else 1)
-                    rows.append(_row(method, n, d, rate, M, sec, mb, interpolation_error(X, t), ref, ref_kind))
+                    if method != "dppla":
+                        t, sec, mb = timed(X, M, method, repeats)
+                        rows.append(_row(method, n, d, rate, M, sec, mb, interpolation_error(X, t), ref))
                 print(f"n={n} d={d} rate={rate}: done", file=log, flush=True)
     return pd.DataFrame(rows)
 
 
-def _row(method, n, d, rate, M, sec, mb, err, ref, ref_kind):
+def _row(method, n, d, rate, M, sec, mb, err, ref):
     return {"method": method, "n": n, "d": d, "rate": rate, "n_targets": M, "seconds": sec, "peak_mb": mb,
-            "error": err, "error_ratio": err / ref if ref and ref > 0 else 1.0, "reference": ref_kind}
+            "error": err, "error_ratio": err / ref if ref > 0 else 1.0, "reference": "exact"}
 
 
-def ruptures_comparison(sizes, repeats=1, log=sys.stderr):
+def ruptures_comparison(sizes, rate=0.9, repeats=5, log=sys.stderr):
     """``ruptures.Dynp`` with a cost class of the same objective, against ours."""
     import ruptures as rpt
     from ruptures.base import BaseCost
@@ -147,7 +151,7 @@ def ruptures_comparison(sizes, repeats=1, log=sys.stderr):
     rows = []
     for n in sizes:
         X = gesture(n, 3)
-        M = budget(n, 0.9)
+        M = budget(n, rate)
         t0 = time.perf_counter()
         algo = rpt.Dynp(custom_cost=DpplaCost(X), min_size=1, jump=1).fit(X[:-1])
         bkps = algo.predict(n_bkps=M - 2)
@@ -155,7 +159,7 @@ def ruptures_comparison(sizes, repeats=1, log=sys.stderr):
         theirs = interpolation_error(X, np.array([0] + list(bkps)))
         t, ours_sec, _ = timed(X, M, "dppla", repeats)
         ours = interpolation_error(X, t)
-        rows.append({"method": "ruptures.Dynp", "n": n, "d": 3, "rate": 0.9, "n_targets": M, "seconds": sec,
+        rows.append({"method": "ruptures.Dynp", "n": n, "d": 3, "rate": rate, "n_targets": M, "seconds": sec,
                      "peak_mb": np.nan, "error": theirs, "error_ratio": theirs / ours, "reference": "exact",
                      "speedup_of_dppla": sec / ours_sec})
         print(f"ruptures n={n}: {sec:.2f} s vs {ours_sec:.4f} s, same optimum: {np.isclose(theirs, ours)}",
@@ -168,7 +172,7 @@ def time_figure(df, path):
     from . import figures
 
     plt, sns = figures._plt()
-    d = df[(df["d"] == df["d"].min()) & (df["method"] != "ruptures.Dynp")]
+    d = df[(df["d"] == df["d"].min()) & ~df["method"].isin(["ruptures.Dynp", "lower_bound"])]
     g = sns.relplot(data=d, x="n", y="seconds", hue="method", col="rate", kind="line", marker="o",
                     height=3.4, aspect=1.0)
     g.set(xscale="log", yscale="log")
@@ -180,7 +184,8 @@ def benchmark(cfg, out, log=sys.stderr):
     """Run the benchmark of a ``benchmark`` config section; write the table and figure."""
     df = run(cfg, log)
     if cfg.get("ruptures_sizes"):
-        df = pd.concat([df, ruptures_comparison(cfg["ruptures_sizes"], log=log)], ignore_index=True)
+        rup = ruptures_comparison(cfg["ruptures_sizes"], cfg.get("ruptures_rate", 0.9), cfg["repeats"], log=log)
+        df = pd.concat([df, rup], ignore_index=True)
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     df.to_csv(out + ".tmp", index=False, float_format="%.6g")
     os.replace(out + ".tmp", out)

@@ -13,32 +13,55 @@ def _table(df, floatfmt="{:.4g}"):
     return "\n".join(lines)
 
 
-def benchmark_markdown(engine, correlations, comparison):
-    """Markdown text from the engine benchmark and the study tables."""
-    out = ["# dppla-bench: benchmark report", ""]
+def _pivot(d, values, index="n", columns="rate"):
+    piv = d.pivot_table(index=index, columns=columns, values=values, aggfunc="first")
+    piv.columns = [f"{values} @{c:.2f}" for c in piv.columns]
+    return piv.reset_index()
+
+
+def engine_markdown(engine):
+    """The engine part of the report: exact against the plain DP, every method at the
+    largest sizes, peak memory, the lower bound and ruptures."""
+    out = ["## Engine", ""]
     e = engine[engine["method"] != "ruptures.Dynp"]
-    big = e[e["n"] == e["n"].max()]
-    out += ["## Engine", "",
-            "Median seconds (JIT excluded) and error ratio to the exact optimum (or to the certified "
-            "lower bound where exact DPPLA was not run), at the largest sizes:", ""]
+    d0 = e[e["d"] == e["d"].min()]
+    exact = d0[d0["method"] == "dppla"].set_index(["n", "rate"])["seconds"]
+    plain = d0[d0["method"] == "dppla_unpruned"].set_index(["n", "rate"])["seconds"]
+    if not plain.empty:
+        r = pd.DataFrame({"exact_s": exact, "plain_dp_s": plain}).dropna().reset_index()
+        r["exact/plain"] = r["exact_s"] / r["plain_dp_s"]
+        out += [f"Exact DPPLA against the plain banded DP (d = {int(d0['d'].iloc[0])}; median seconds, "
+                "JIT excluded; below 1 means exact is faster):", "",
+                _table(_pivot(r, "exact/plain")), "", _table(r), ""]
+    out += ["Median seconds and error ratio to the exact optimum, at the largest sizes:", ""]
     for n in sorted(e["n"].unique())[-2:]:
-        d = e[(e["n"] == n) & (e["d"] == e["d"].min())]
+        d = d0[d0["n"] == n]
         piv = d.pivot_table(index="method", columns="rate", values=["seconds", "error_ratio"], aggfunc="first")
         piv.columns = [f"{a} @{b:.2f}" for a, b in piv.columns]
         out += [f"### n = {n}, d = {int(d['d'].iloc[0])}", "", _table(piv.reset_index()), ""]
     worst = e[e["method"].isin(["dppla_window", "dppla_reduced", "dppla_nested"])]
     if not worst.empty:
         w = worst.groupby("method")["error_ratio"].max()
-        out += ["Worst error ratio of the relaxed variants over every size and rate: "
-                + ", ".join(f"{k} {v:.4f}" for k, v in w.items()), ""]
-    if "dppla" in set(e["method"]):
-        mem = e[e["method"].isin(["dppla", "dppla_unpruned"])]["peak_mb"].max()
-        out += [f"Peak memory growth of exact DPPLA: {mem:.0f} MB.", ""]
+        out += ["Worst error ratio of the relaxed variants over every size, rate and dimension: "
+                + ", ".join(f"{k} {v:.6f}" for k, v in w.items()), ""]
+    mem = e.pivot_table(index="method", columns="n", values="peak_mb", aggfunc="max")
+    mem.columns = [f"MB @n={c}" for c in mem.columns]
+    out += ["Peak memory growth (MB, largest over rates and dimensions):", "", _table(mem.reset_index(), "{:.0f}"), ""]
+    lb = d0[d0["method"] == "lower_bound"]
+    if not lb.empty:
+        out += ["`lower_bound` (seconds; its ratio to the optimum, 1 where it certifies it):", "",
+                _table(_pivot(lb, "seconds").merge(_pivot(lb, "error_ratio"), on="n")), ""]
     r = engine[engine["method"] == "ruptures.Dynp"]
     if not r.empty:
         out += ["ruptures.Dynp with the same objective: "
-                + "; ".join(f"n={int(x.n)}: {x.seconds:.2f} s, {x.speedup_of_dppla:.0f}x slower, "
-                            f"error ratio {x.error_ratio:.6f}" for x in r.itertuples()), ""]
+                + "; ".join(f"n={int(x.n)}, M={int(x.n_targets)}: {x.seconds:.2f} s, {x.speedup_of_dppla:.0f}x "
+                            f"slower than exact DPPLA, error ratio {x.error_ratio:.6f}" for x in r.itertuples()), ""]
+    return out
+
+
+def benchmark_markdown(engine, correlations, comparison):
+    """Markdown text from the engine benchmark and the study tables."""
+    out = ["# dppla-bench: benchmark report", ""] + engine_markdown(engine)
     c = correlations[(correlations["reference"] == "estimated") & (correlations["method"] == "dppla")]
     piv = c.pivot_table(index="gesture", columns="measure", values="pearson", aggfunc="mean")
     out += ["## Correlations (exact DPPLA, mean Pearson r over rates)", "", _table(piv.reset_index()), ""]

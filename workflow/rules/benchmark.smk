@@ -13,7 +13,9 @@ rule benchmark_engine:
         svg="results/benchmarks/engine_time.svg",
     log:
         "logs/benchmark_engine.log",
-    threads: 2
+    # one thread: on a shared machine a parallel kernel waits for busy cores, and
+    # the figures are those of one core (the plain DP included)
+    threads: 1
     script:
         "../scripts/benchmark_engine.py"
 

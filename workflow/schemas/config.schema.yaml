@@ -304,10 +304,11 @@ properties:
     default: {}
     additionalProperties: false
     properties:
-      sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for every method., default: [1000, 2000, 5000, 10000]}
-      large_sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for the relaxed methods only., default: [100000]}
+      sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for every method and the plain banded DP., default: [1000, 2000, 5000, 10000]}
+      large_sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for every method but the plain banded DP (hours and tens of GB there); one run each., default: [100000]}
       rates: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}, description: Rates., default: [0.5, 0.8, 0.95]}
       dims: {type: array, items: {type: integer, minimum: 1}, description: Dimensions., default: [3, 6]}
       repeats: {type: integer, minimum: 1, description: Timed runs (median)., default: 3}
-      ruptures_sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for ruptures.Dynp., default: [100, 200]}
+      ruptures_sizes: {type: array, items: {type: integer, minimum: 16}, description: Sizes for ruptures.Dynp., default: [240]}
+      ruptures_rate: {type: number, minimum: 0, exclusiveMaximum: 1, description: Compression rate of the ruptures.Dynp comparison., default: 0.9}
 required: [data_dir, fs, seed, rates, methods, filter, differentiation, bootstrap, target_curvature, max_gap_s]

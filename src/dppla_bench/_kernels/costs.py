@@ -2,34 +2,16 @@
 
 Contract
 --------
-A *kind* is an integer constant of this module: ``
-def _clear_stale_caches():
-    here = Path(__file__).parent
-    digest = hashlib.sha256(b"".join(p.read_bytes() for p in sorted(here.glob("*.py")))).hexdigest()
-    cache = here / "__pycache__"
-    stamp = cache / "kernels.sha256"
-    try:
-        if stamp.exists() and stamp.read_text() == digest:
-            return
-        for f in [*cache.glob("*.nbi"), *cache.glob("*.nbc")]:
-            f.unlink(missing_ok=True)
-        cache.mkdir(exist_ok=True)
-        stamp.write_text(digest)
-    except OSError:  # a read-only install: numba keeps its caches elsewhere
-        pass
-
-
-_clear_stale_caches()
-
-LINEAR = 0`` (time-linear
+A *kind* is an integer constant of this module: ``LINEAR = 0`` (time-linear
 interpolation between the keys, the paper's cost). ``BEZIER = 1`` and
 ``HERMITE = 2`` are reserved for the smooth reconstructions. Each kind defines
 three numba functions, and each dispatcher below has one branch per kind:
 
 ``prefix(kind, Xc) -> S``
     ONE 2-D float64 array with ``n + 1`` rows (row ``k`` summarises the samples
-    ``< k``) whose columns the kind lays out as it needs. LINEAR: ``[S1 | ST | S2]``,
-    the prefix sums of ``X`` (``d`` columns), ``t * X`` (``d``) and ``|X|^2`` (1).
+    ``< k``) whose columns the kind lays out as it needs. LINEAR: ``[S1 | ST | S2 | E]``,
+    the prefix sums of ``X`` (``d`` columns), ``t * X`` (``d``) and ``|X|^2`` (1), then
+    the directly summed costs of the segments ``[k, k + L]``, ``L = 2 .. 4`` (3).
 ``seg_cost(kind, Xc, S, V, a, b)``
     The error of the segment ``[a, b]`` (``a < b``): the sum over the samples
     strictly inside of the squared distance to the reconstruction, which
@@ -42,8 +24,14 @@ three numba functions, and each dispatcher below has one branch per kind:
 ``Xc`` is the mean-centred ``(n, d)`` trajectory; ``V`` an ``(n, d)`` float64
 array of per-sample derivatives (HERMITE only; pass ``empty_derivatives(d)``
 otherwise). The kernels take ``(kind, Xc, S, V)`` and never look inside ``S``;
-the Python helpers take ``kind`` (default LINEAR) and pass it through, so adding a
-kind means adding its three functions here and nothing else.
+the Python helpers take ``kind`` (default LINEAR) and pass it through
+(``methods._common.cost_args`` checks it against :data:`KINDS` and builds ``S``),
+so adding a kind means adding its three functions here (and the kind to
+:data:`KINDS`) and nothing else.
+
+Speed: ``seg_cost`` is inlined into the DP loops and called 1e7-1e8 times; a loop
+inside it (even on a branch rarely taken) stops the compiler from optimising the
+callers' loops, about 3x slower (hence LINEAR's table of short-segment costs).
 
 Numba caches each compiled kernel by the time stamp of its own file only, so an
 edit of this file (or of a cost module) would leave the callers' caches stale:

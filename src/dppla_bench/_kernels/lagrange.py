@@ -15,7 +15,7 @@ better one. Ties in ``F`` and ``G`` go to fewer segments.
 """
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from .costs import fit_bound, seg_cost
 
@@ -41,7 +41,7 @@ def fit_starts(kind, Xc, S, V, cand, max_span, bound):
     return jlow
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@njit(cache=True, nogil=True)
 def build_set(kind, Xc, S, V, cand, jlow):
     """The dense segment set ``{(j, i) : jlow[i] <= j < i}`` with its costs."""
     N = cand.shape[0]
@@ -51,18 +51,16 @@ def build_set(kind, Xc, S, V, cand, jlow):
         ptr[i + 1] = ptr[i] + (i - jlow[i])
         width = max(width, i - jlow[i])
     cost = np.empty(ptr[N])
-    n_chunks = 64
-    step = (N + n_chunks - 1) // n_chunks
-    for c in prange(n_chunks):
-        # costs go to a private buffer first: a store into ``cost`` could alias the
-        # inputs as far as the compiler knows, which stops it hoisting their loads
-        buf = np.empty(width)
-        for i in range(max(1, c * step), min(N, (c + 1) * step)):
-            ci = cand[i]
-            L = i - jlow[i]
-            for q in range(L):
-                buf[q] = seg_cost(kind, Xc, S, V, cand[i - 1 - q], ci)
-            cost[ptr[i] : ptr[i] + L] = buf[:L]
+    # the costs of a row go to a private buffer first: a store into ``cost`` could
+    # alias the inputs as far as the compiler knows, which stops it hoisting their
+    # loads out of the loop (2.5x slower)
+    buf = np.empty(width)
+    for i in range(1, N):
+        ci = cand[i]
+        L = i - jlow[i]
+        for q in range(L):
+            buf[q] = seg_cost(kind, Xc, S, V, cand[i - 1 - q], ci)
+        cost[ptr[i] : ptr[i] + L] = buf[:L]
     return ptr, np.empty(0, np.int64), cost
 
 

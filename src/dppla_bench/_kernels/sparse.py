@@ -131,22 +131,15 @@ def sparse_layered(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
     last = N - 1
     if not (lo[last] <= M <= hi[last]):
         return np.zeros(0, np.int64), INF
+    # back from (last, M): the best predecessor again, the latest on ties
     targets = np.empty(M, np.int64)
     targets[M - 1] = last
-    i = last
-    m = M
-    while m > 1:
+    for m in range(M, 1, -1):
+        i = targets[m - 1]
         best = INF
-        bj = -1
         for p in range(ptr[i], ptr[i + 1]):
             j = _start(ptr, pred, i, p)
-            if m - 1 < lo[j] or m - 1 > hi[j]:
-                continue
-            v = D[base[j] + m - 1] + cost[p]
-            if v < best:
-                best = v
-                bj = j
-        i = bj
-        m -= 1
-        targets[m - 1] = i
+            if lo[j] <= m - 1 <= hi[j] and D[base[j] + m - 1] + cost[p] < best:
+                best = D[base[j] + m - 1] + cost[p]
+                targets[m - 2] = j
     return targets, D[base[last] + M]

@@ -32,6 +32,13 @@ from ._common import search, to_exact_count, window_set
 SPAN = 3.0
 #: penalties around the optimal one whose DPs bound the layers of each row
 RANGE_FACTORS = (0.9, 0.97, 0.99, 1.0, 1.01, 1.03, 1.1)
+#: most stored segments (8 bytes each): beyond, the engine gives way to the plain DP
+#: (very few targets, where segments are long and the pairs O(n^2))
+MAX_SEGMENTS = 200_000_000
+
+
+class TooLarge(Exception):
+    """The segment set would exceed :data:`MAX_SEGMENTS`."""
 
 
 class Bound:
@@ -100,9 +107,14 @@ def reduced_set(args, M, max_span, cand):
         return None
     # 1. a near-optimal solution from the penalised DP over short segments
     span = min(max_span, max(math.ceil((N - 1) / K), math.ceil(SPAN * N / M)))
-    lam, _, _ = search(window_set(args, cand, span), K, bound.ub / K, bound, close=0.01 * K)
+    lam = bound.ub / K
+    if N * span <= MAX_SEGMENTS:
+        lam, _, _ = search(window_set(args, cand, span), K, lam, bound, close=0.01 * K)
     # 2. every segment that fits under the bound, 3. the dual over them, 4. reduced costs
-    R = lg.build_set(*args, cand, lg.fit_starts(*args, cand, max_span, bound.fit_threshold()))
+    jlow = lg.fit_starts(*args, cand, max_span, bound.fit_threshold())
+    if np.sum(np.arange(N) - jlow) > MAX_SEGMENTS:
+        raise TooLarge(f"{N} candidates, {M} targets")
+    R = lg.build_set(*args, cand, jlow)
     lam, dual, hit = search(R, K, lam, bound, close=0.002 * K)
     C = reduce(R, K, lam, bound)
     del R
@@ -120,8 +132,16 @@ def _all(args, cand):
 def dual_bound(args, M, max_span, cand=None):
     """A certified lower bound on the optimum: the Lagrangian dual over the segments
     that can be in a solution better than a known one (restricting the dual to a
-    set that still holds the optimum keeps it a bound, and raises it)."""
-    r = reduced_set(args, M, max_span, _all(args, cand))
+    set that still holds the optimum keeps it a bound, and raises it). 0 (the dual
+    at no penalty) where the set would be too large: a handful of targets on a
+    long trajectory."""
+    cand = _all(args, cand)
+    if M == 2:
+        return float(total_error(*args, cand[[0, -1]]))
+    try:
+        r = reduced_set(args, M, max_span, cand)
+    except TooLarge:
+        return 0.0
     return 0.0 if r is None else max(0.0, min(r[3], r[0].ub))
 
 
@@ -149,9 +169,12 @@ def solve(args, M, max_span, cand=None):
     more than ``max_span`` candidates.
 
     Returns ``(targets, error)``, or ``(None, inf)`` if rounding defeated the slack
-    (the caller then runs the plain DP).
+    or the segment set would be too large (the caller then runs the plain DP).
     """
-    p = prune(args, M, max_span, cand)
+    try:
+        p = prune(args, M, max_span, cand)
+    except TooLarge:
+        return None, math.inf
     if p is None:  # a zero-error solution: optimal
         c = _all(args, cand)
         return c[np.round(np.linspace(0, len(c) - 1, M)).astype(np.int64)], 0.0
