@@ -1,6 +1,7 @@
 """The selection API: one entry point for every target-selection method."""
 
 import numpy as np
+import numpy.typing as npt
 
 from ._kernels.segment import total_error
 from ._validation import check_n_targets, check_targets, check_trajectory
@@ -108,7 +109,7 @@ def interpolation_error(X, targets):
     return float(total_error(Xc, t))
 
 
-def lower_bound(X, n_targets):
+def lower_bound(X: npt.ArrayLike, n_targets: int) -> float:
     """Certified lower bound on the least error with exactly ``n_targets`` targets.
 
     The Lagrangian bound ``max_lam [min over target sets (E + lam * k) - lam * (M - 1)]``

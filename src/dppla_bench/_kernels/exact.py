@@ -1,7 +1,8 @@
-"""Layered DPPLA dynamic programme (exact, or with a segment-length cap).
+"""The plain banded layered DPPLA programme: the reference of the exact engine.
 
-``D_i[m]`` is the least error of a piecewise-linear approximation of ``X[0..i]``
-with ``m`` targets, the last at ``i``. Only the layers that can still lead to
+Every segment cost once, no pruning (O(M n^2) time), optionally with a
+segment-length cap. ``D_i[m]`` is the least error of a piecewise-linear
+approximation of ``X[0..i]`` with ``m`` targets, the last at ``i``. Only the layers that can still lead to
 exactly ``M`` targets at ``n - 1`` are stored (a band per row), which halves the
 memory at rate 0.50. Each segment cost ``e(j, i)`` is computed once and applied to
 all layers of row ``j`` in one contiguous min-plus loop; the breakpoints are then
@@ -12,7 +13,7 @@ The layers of a row are split in chunks run on the available threads.
 import numpy as np
 from numba import njit, prange
 
-from .costs import fit_bound, prefix, seg_cost
+from .costs import seg_cost
 
 INF = np.inf
 
@@ -53,39 +54,16 @@ def _minplus(dst, src, e):
         dst[k] = min(dst[k], src[k] + e)
 
 
-@njit(cache=True)
-def first_predecessors(kind, Xc, S, V, max_len, bound):
-    """For each sample ``i``, the earliest ``j`` a segment ``(j, i)`` may start at.
-
-    A segment longer than ``max_len``, or whose best affine fit already costs more
-    than ``bound`` (the error of a known solution), cannot be part of a solution
-    better than that one. The line-fit cost only grows with the interval, so the
-    allowed starts form an interval ``[jlow[i], i - 1]``, and ``jlow`` is
-    non-decreasing: one O(n) sweep finds it.
-    """
-    n = Xc.shape[0]
-    jlow = np.zeros(n, np.int64)
-    j = 0
-    for i in range(1, n):
-        j = max(j, i - max_len)
-        while j < i - 1 and fit_bound(kind, Xc, S, V, j, i) > bound:
-            j += 1
-        jlow[i] = j
-    return jlow
-
-
 @njit(cache=True, parallel=True, nogil=True)
-def layered_dp(kind, Xc, S, V, M, max_len, n_chunks, block, bound=np.inf):
+def layered_dp(kind, Xc, S, V, M, max_len, n_chunks, block):
     """Exact DP for ``M`` targets with segments of at most ``max_len`` samples.
 
-    ``bound`` is an upper bound on the optimum (the error of any solution with
-    ``M`` targets, or inf): segments that cannot beat it are pruned, exactly.
     Rows are processed in blocks of ``block`` rows: every earlier row ``j`` is read
     once per block and applied to all the rows of the block while it is in cache.
     Returns the target indices (int64, length ``M``) and the optimal error.
     """
     n = Xc.shape[0]
-    jlow = first_predecessors(kind, Xc, S, V, max_len, bound)
+    jlow = np.maximum(np.arange(n) - max_len, 0)
     lo, hi, off = _band(n, M)
     D = np.full(off[n], INF)
     D[0] = 0.0
