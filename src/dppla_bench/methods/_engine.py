@@ -96,9 +96,10 @@ class Pruned:
 
 
 def reduced_set(args, M, max_span, cand):
-    """Steps 1-4 of the module docstring: ``(bound, C, lam, dual)``, where ``dual``
-    is the best dual value met (a lower bound on the optimum, equal to it when a
-    penalised optimum had ``M`` targets); ``None`` when a zero-error solution exists."""
+    """Steps 1-4 of the module docstring: ``(bound, C, lam, dual, hit)``, where
+    ``dual`` is the best dual value met (a lower bound on the optimum, equal to it
+    when a penalised optimum had ``M`` targets: ``hit``); ``None`` when a zero-error
+    solution exists."""
     N = len(cand)
     K = M - 1
     bound = Bound(args, M, cand, max_span)
@@ -119,10 +120,10 @@ def reduced_set(args, M, max_span, cand):
     C = reduce(R, K, lam, bound)
     del R
     if not hit:  # C holds every solution of error <= ub: its dual is a bound too
-        lam, dual_c, _ = search(C, K, lam, bound)
+        lam, dual_c, hit = search(C, K, lam, bound)
         dual = max(dual, dual_c)
         C = reduce(C, K, lam, bound)
-    return bound, C, lam, dual
+    return bound, C, lam, dual, hit
 
 
 def _all(args, cand):
@@ -151,9 +152,10 @@ def prune(args, M, max_span, cand=None):
     r = reduced_set(args, M, max_span, cand)
     if r is None:
         return None
-    bound, C, lam, _ = r
-    # 5. layer ranges from the chain counts and a few penalties around the best
-    lams = np.array([lam * f for f in RANGE_FACTORS])
+    bound, C, lam, _, hit = r
+    # 5. layer ranges from the chain counts and a few penalties around the best (the
+    # optimal penalty alone where it gave the optimum: C is little more than it)
+    lams = np.array([lam * f for f in ((1.0,) if hit else RANGE_FACTORS)])
     Fs = np.empty((len(lams), len(cand)))
     Gs = np.empty((len(lams), len(cand)))
     for k, x in enumerate(lams):
