@@ -105,10 +105,10 @@ synthesis:
 figures:
   rate: 0.80
 benchmark:
-  sizes: [1000, 2000, 5000, 10000]
+  sizes: [250, 500, 1000, 2000, 5000, 10000]
   large_sizes: [100000]
   rates: [0.5, 0.8, 0.9, 0.95]
   dims: [3, 6]
   repeats: 3
   ruptures_sizes: [240]
-  ruptures_rate: 0.9
+  ruptures_rate: 0.8333  # M = 40 at n = 240

@@ -62,4 +62,5 @@ benchmark:
   rates: [0.5, 0.9]
   dims: [3]
   repeats: 1
-  ruptures_sizes: [60]
+  ruptures_sizes: [240]
+  ruptures_rate: 0.8333  # M = 40 at n = 240

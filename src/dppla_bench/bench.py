@@ -104,7 +104,8 @@ def run(cfg, log=sys.stderr):
                 rows.append(_row("dppla", n, d, rate, M, sec, mb, ref, ref))
                 if not large and d == cfg["dims"][0]:
                     t, sec, mb = timed(X, M, "dppla", 1, prune=False)
-                    rows.append(_row("dppla_unpruned", n, d, rate, M, sec, mb, interpolation_error(X, t), ref))
+                    err = interpolation_error(X, t)
+                    rows.append(_row("dppla_unpruned", n, d, rate, M, sec, mb, err, ref))
                 with PeakMemory() as mem:
                     t0 = time.perf_counter()
                     bound = lower_bound(X, M)
@@ -184,7 +185,8 @@ def benchmark(cfg, out, log=sys.stderr):
     """Run the benchmark of a ``benchmark`` config section; write the table and figure."""
     df = run(cfg, log)
     if cfg.get("ruptures_sizes"):
-        rup = ruptures_comparison(cfg["ruptures_sizes"], cfg.get("ruptures_rate", 0.9), cfg["repeats"], log=log)
+        ours = max(5, cfg["repeats"])  # ours is cheap: a steadier median
+        rup = ruptures_comparison(cfg["ruptures_sizes"], cfg.get("ruptures_rate", 0.9), ours, log=log)
         df = pd.concat([df, rup], ignore_index=True)
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     df.to_csv(out + ".tmp", index=False, float_format="%.6g")

@@ -36,7 +36,8 @@ def engine_markdown(engine):
     out += ["Median seconds and error ratio to the exact optimum, at the largest sizes:", ""]
     for n in sorted(e["n"].unique())[-2:]:
         d = d0[d0["n"] == n]
-        piv = d.pivot_table(index="method", columns="rate", values=["seconds", "error_ratio"], aggfunc="first")
+        piv = d.pivot_table(index="method", columns="rate", values=["seconds", "error_ratio"],
+                            aggfunc="first")
         piv.columns = [f"{a} @{b:.2f}" for a, b in piv.columns]
         out += [f"### n = {n}, d = {int(d['d'].iloc[0])}", "", _table(piv.reset_index()), ""]
     worst = e[e["method"].isin(["dppla_window", "dppla_reduced", "dppla_nested"])]
@@ -46,7 +47,8 @@ def engine_markdown(engine):
                 + ", ".join(f"{k} {v:.6f}" for k, v in w.items()), ""]
     mem = e.pivot_table(index="method", columns="n", values="peak_mb", aggfunc="max")
     mem.columns = [f"MB @n={c}" for c in mem.columns]
-    out += ["Peak memory growth (MB, largest over rates and dimensions):", "", _table(mem.reset_index(), "{:.0f}"), ""]
+    out += ["Peak memory growth (MB, largest over rates and dimensions):", "",
+            _table(mem.reset_index(), "{:.0f}"), ""]
     lb = d0[d0["method"] == "lower_bound"]
     if not lb.empty:
         out += ["`lower_bound` (seconds; its ratio to the optimum, 1 where it certifies it):", "",
@@ -54,8 +56,9 @@ def engine_markdown(engine):
     r = engine[engine["method"] == "ruptures.Dynp"]
     if not r.empty:
         out += ["ruptures.Dynp with the same objective: "
-                + "; ".join(f"n={int(x.n)}, M={int(x.n_targets)}: {x.seconds:.2f} s, {x.speedup_of_dppla:.0f}x "
-                            f"slower than exact DPPLA, error ratio {x.error_ratio:.6f}" for x in r.itertuples()), ""]
+                + "; ".join(f"n={int(x.n)}, M={int(x.n_targets)}: {x.seconds:.2f} s, "
+                            f"{x.speedup_of_dppla:.0f}x slower than exact DPPLA, "
+                            f"error ratio {x.error_ratio:.6f}" for x in r.itertuples()), ""]
     return out
 
 
@@ -73,7 +76,8 @@ def benchmark_markdown(engine, correlations, comparison):
 
 
 def write_benchmark_report(engine_csv, correlations_csv, comparison_csv, path):
-    text = benchmark_markdown(pd.read_csv(engine_csv), pd.read_csv(correlations_csv), pd.read_csv(comparison_csv))
+    tables = (pd.read_csv(engine_csv), pd.read_csv(correlations_csv), pd.read_csv(comparison_csv))
+    text = benchmark_markdown(*tables)
     tmp = f"{path}.tmp"
     with open(tmp, "w") as fh:
         fh.write(text)

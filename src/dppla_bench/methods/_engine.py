@@ -127,7 +127,9 @@ def reduced_set(args, M, max_span, cand):
 
 
 def _all(args, cand):
-    return np.arange(args[1].shape[0], dtype=np.int64) if cand is None else np.ascontiguousarray(cand, np.int64)
+    if cand is None:
+        return np.arange(args[1].shape[0], dtype=np.int64)
+    return np.ascontiguousarray(cand, np.int64)
 
 
 def dual_bound(args, M, max_span, cand=None):
