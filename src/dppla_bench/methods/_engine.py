@@ -32,8 +32,9 @@ from ._common import search, to_exact_count, window_set
 SPAN = 3.0
 #: penalties around the optimal one whose DPs bound the layers of each row
 RANGE_FACTORS = (0.9, 0.97, 0.99, 1.0, 1.01, 1.03, 1.1)
-#: most stored segments (8 bytes each): beyond, the engine gives way to the plain DP
-#: (very few targets, where segments are long and the pairs O(n^2))
+#: most stored segments (8 bytes each): beyond, the engine gives way to the plain DP.
+#: It happens where ``fit_bound`` prunes little: very few targets (long segments),
+#: or white noise, where one long segment fits no worse than many short ones
 MAX_SEGMENTS = 200_000_000
 
 
