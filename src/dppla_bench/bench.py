@@ -2,9 +2,9 @@
 
 ``python -m dppla_bench.bench --config config/config.yaml --out results/benchmarks/engine.csv``
 
-Times are medians of ``repeats`` runs after a warm-up (JIT compile excluded).
-Peak memory is the largest resident-set growth seen during a run (sampled every
-millisecond from another thread; the kernels release the GIL). Exact DPPLA runs
+Times are medians of at least ``repeats`` runs (more for short runs) after a
+warm-up (JIT compile excluded). Peak memory is the largest resident-set growth
+seen during a run of its own (sampled every millisecond from another thread). Exact DPPLA runs
 at every size; the plain banded DP (``dppla_unpruned``, the reference of the
 engine's speed) at the ``sizes`` only, in the first dimension; ``lower_bound`` at
 every size. The error ratio is to the exact optimum.
@@ -15,6 +15,7 @@ import os
 import sys
 import threading
 import time
+from functools import partial
 
 import numpy as np
 import pandas as pd
@@ -64,13 +65,30 @@ def gesture(n, d, seed=0):
     return lowpass(g.X, g.fs)
 
 
-def timed(X, M, method, repeats, **options):
-    times = []
+def timed(X, M, method, repeats, min_seconds=0.2, **options):
+    """Targets (the bound for ``lower_bound``), median seconds and peak memory
+    growth (MB) of one method.
+
+    Memory is taken on a first run of its own: the sampling thread needs the GIL,
+    which slows short runs of many kernel calls. Then at least ``repeats`` runs,
+    more (up to 1000) until they add up to ``min_seconds``; a single run longer
+    than a second is its own timing.
+    """
+    if method == "lower_bound":
+        run = partial(lower_bound, X, M)
+    else:
+        run = partial(select_targets, X, M, method, **options)
     with PeakMemory() as mem:
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            t = select_targets(X, M, method, **options)
-            times.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        t = run()
+        first = time.perf_counter() - t0
+    if repeats == 1 and first > 1.0:
+        return t, first, mem.megabytes
+    times = []
+    while len(times) < repeats or (sum(times) < min_seconds and len(times) < 1000):
+        t0 = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - t0)
     return t, float(np.median(times)), mem.megabytes
 
 
@@ -106,11 +124,8 @@ def run(cfg, log=sys.stderr):
                     t, sec, mb = timed(X, M, "dppla", 1, prune=False)
                     err = interpolation_error(X, t)
                     rows.append(_row("dppla_unpruned", n, d, rate, M, sec, mb, err, ref))
-                with PeakMemory() as mem:
-                    t0 = time.perf_counter()
-                    bound = lower_bound(X, M)
-                    sec = time.perf_counter() - t0
-                rows.append(_row("lower_bound", n, d, rate, M, sec, mem.megabytes, bound, ref))
+                bound, sec, mb = timed(X, M, "lower_bound", repeats)
+                rows.append(_row("lower_bound", n, d, rate, M, sec, mb, bound, ref))
                 for method in METHODS:
                     if method != "dppla":
                         t, sec, mb = timed(X, M, method, repeats)
@@ -202,7 +217,11 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--config", default="config/config.yaml")
     p.add_argument("--out", default="results/benchmarks/engine.csv")
+    p.add_argument("--threads", type=int, default=1, help="numba threads (default 1: one core)")
     a = p.parse_args(argv)
+    import numba
+
+    numba.set_num_threads(max(1, min(a.threads, numba.config.NUMBA_NUM_THREADS)))
     with open(a.config) as fh:
         benchmark(yaml.safe_load(fh)["benchmark"], a.out)
 
