@@ -126,15 +126,23 @@ def corridor_dp(kind, Xc, S, V, lo, hi):
     C = np.full(off[M], INF)
     A = np.zeros(off[M], np.int64)
     C[0] = 0.0
+    width = 1
+    for k in range(M):
+        width = max(width, hi[k] - lo[k] + 1)
+    buf = np.empty(width)  # the costs first, in a loop free of stores the compiler fears
     for k in range(1, M):
         for p in range(lo[k], hi[k] + 1):
+            q0 = lo[k - 1]
+            L = min(hi[k - 1], p - 1) - q0 + 1
+            for r in range(L):
+                buf[r] = seg_cost(kind, Xc, S, V, q0 + r, p)
             best = INF
             bq = -1
-            for q in range(lo[k - 1], min(hi[k - 1], p - 1) + 1):
-                v = C[off[k - 1] + q - lo[k - 1]] + seg_cost(kind, Xc, S, V, q, p)
+            for r in range(L):
+                v = C[off[k - 1] + r] + buf[r]
                 if v < best:
                     best = v
-                    bq = q
+                    bq = q0 + r
             C[off[k] + p - lo[k]] = best
             A[off[k] + p - lo[k]] = bq
     out = np.empty(M, np.int64)
