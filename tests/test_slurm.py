@@ -27,7 +27,7 @@ import pytest
 import yaml
 
 from conftest import DATA_DIR, ROOT
-from test_workflow import SNAKEMAKE, copy_workflow, run_snakemake
+from workflow_support import SNAKEMAKE, copy_workflow, run_snakemake
 
 # Seconds before the plugin's first status check; it then waits 10 s longer after each
 # check that finds no finished job and drops back to this after one that does (plugin

@@ -1,0 +1,208 @@
+"""The exact engine: Lagrangian reduced-cost pruning, then a sparse layered DP.
+
+1. A near-optimal solution (the penalised DP over short segments, its count made
+   exact) bounds the optimum: ``ub``.
+2. The segment set ``R``: every segment whose ``fit_bound`` is at most ``ub`` (no
+   segment of a better solution is left out), costs computed once and stored.
+3. The Lagrangian dual ``max_lam F_lam(n - 1) - lam (M - 1)`` is maximised over ``R``;
+   a penalised optimum with exactly ``M - 1`` segments is the optimum. Every
+   solution met on the way, its count made exact, may lower ``ub``.
+4. The reduced-cost test with the forward and backward DPs ``F_lam``, ``G_lam`` keeps
+   only the segments of ``R`` that can be in a solution of error ``<= ub``: ``C``.
+5. On ``C``, the segment counts of the chains through each row and a few more
+   penalties bound the layers a row can hold; the layered DP runs on those states.
+
+Every step keeps every solution of error ``<= ub`` (plus a rounding slack), so the
+answer is the optimum, with the same targets as the plain banded DP. Everything
+works on candidate positions: the targets may be restricted to a sorted subset
+``cand`` of the samples (the last level of ``dppla_nested``), ``max_span`` counting
+candidates.
+"""
+
+import math
+
+import numpy as np
+
+from .._kernels import lagrange as lg
+from .._kernels.costs import total_error
+from .._kernels.sparse import layer_ranges, sparse_layered
+from ._common import search, to_exact_count, window_set
+
+#: window factor of the first penalised DP (segments up to ``SPAN * n / M``)
+SPAN = 3.0
+#: penalties around the optimal one whose DPs bound the layers of each row
+RANGE_FACTORS = (0.9, 0.97, 0.99, 1.0, 1.01, 1.03, 1.1)
+#: most stored segments (8 bytes each): beyond, the engine gives way to the plain DP.
+#: It happens where ``fit_bound`` prunes little: very few targets (long segments),
+#: or white noise, where one long segment fits no worse than many short ones
+MAX_SEGMENTS = 200_000_000
+
+
+class TooLarge(Exception):
+    """The segment set would exceed :data:`MAX_SEGMENTS`."""
+
+
+class Bound:
+    """The best known solution with ``M`` targets on the candidates ``cand``, no
+    segment skipping more than ``max_span`` of them (``targets``, error ``ub``).
+    Called with a chain (candidate positions), it is a ``search`` visitor."""
+
+    def __init__(self, args, M, cand, max_span):
+        self.args, self.M, self.cand, self.max_span = args, M, cand, max_span
+        self.allowed = None
+        if len(cand) < args[1].shape[0]:
+            self.allowed = np.zeros(args[1].shape[0], np.bool_)
+            self.allowed[cand] = True
+        self.ub = math.inf
+        self.targets = None
+        # the rounding of one segment cost (measured: below 4e-14 sum |Xc|^2 at n = 1e5)
+        self.cost_slack = 1e-12 * float((args[1] * args[1]).sum())
+
+    def __call__(self, arg, k):
+        if abs(k - (self.M - 1)) <= 0.02 * self.M + 2:
+            self.offer(lg.chain(arg))
+
+    def offer(self, pos):
+        """Make a solution's count exact and keep it if it is the best so far."""
+        t = to_exact_count(self.args, self.cand[pos], self.M, self.allowed)
+        if np.diff(np.searchsorted(self.cand, t)).max() > self.max_span:
+            return
+        e = total_error(*self.args, t)
+        if e < self.ub:
+            self.ub, self.targets = e, t
+
+    def fit_threshold(self):
+        """Most ``fit_bound`` of a segment of a solution better than ``ub`` (with the
+        rounding of one cost: ``fit_bound`` and ``seg_cost`` are different formulas)."""
+        return self.ub * (1 + 1e-9) + self.cost_slack
+
+    def threshold(self, lam):
+        """``ub`` plus the rounding of a sum of stored costs penalised at ``lam``: every
+        test below compares such sums (of the same stored costs) with ``ub``."""
+        return self.ub + 1e-9 * (self.ub + abs(lam) * self.M) + 1e-300
+
+
+def reduce(R, n_segments, lam, bound):
+    """The segments of ``R`` whose reduced cost at ``lam`` does not exceed ``ub``."""
+    F, _, _ = lg.forward(*R, lam)
+    G, _ = lg.backward(*R, lam)
+    return lg.reduced_filter(*R, F, G, lam, bound.threshold(lam) + lam * n_segments)
+
+
+class Pruned:
+    """What survives the bounds: the segment set ``C`` and the layers of each row."""
+
+    def __init__(self, C, lo, hi, Gs, lams, thr, bound):
+        self.C, self.lo, self.hi, self.Gs, self.lams, self.thr, self.bound = C, lo, hi, Gs, lams, thr, bound
+
+
+def reduced_set(args, M, max_span, cand):
+    """Steps 1-4 of the module docstring: ``(bound, C, lam, dual, hit)``, where
+    ``dual`` is the best dual value met (a lower bound on the optimum, equal to it
+    when a penalised optimum had ``M`` targets: ``hit``); ``None`` when a zero-error
+    solution exists."""
+    N = len(cand)
+    K = M - 1
+    bound = Bound(args, M, cand, max_span)
+    bound.offer(np.round(np.linspace(0, N - 1, M)).astype(np.int64))
+    if bound.ub == 0.0:
+        return None
+    # 1. a near-optimal solution from the penalised DP over short segments
+    span = min(max_span, max(math.ceil((N - 1) / K), math.ceil(SPAN * N / M)))
+    lam = bound.ub / K
+    if N * span <= MAX_SEGMENTS:
+        lam, _, _ = search(window_set(args, cand, span), K, lam, bound, close=0.01 * K)
+    # 2. every segment that fits under the bound, 3. the dual over them, 4. reduced costs
+    jlow = lg.fit_starts(*args, cand, max_span, bound.fit_threshold())
+    if np.sum(np.arange(N) - jlow) > MAX_SEGMENTS:
+        raise TooLarge(f"{N} candidates, {M} targets")
+    R = lg.build_set(*args, cand, jlow)
+    lam, dual, hit = search(R, K, lam, bound, close=0.002 * K)
+    C = reduce(R, K, lam, bound)
+    del R
+    if not hit:  # C holds every solution of error <= ub: its dual is a bound too
+        lam, dual_c, hit = search(C, K, lam, bound)
+        dual = max(dual, dual_c)
+        C = reduce(C, K, lam, bound)
+    return bound, C, lam, dual, hit
+
+
+def _all(args, cand):
+    if cand is None:
+        return np.arange(args[1].shape[0], dtype=np.int64)
+    return np.ascontiguousarray(cand, np.int64)
+
+
+def dual_bound(args, M, max_span, cand=None):
+    """A certified lower bound on the optimum: the Lagrangian dual over the segments
+    that can be in a solution better than a known one (restricting the dual to a
+    set that still holds the optimum keeps it a bound, and raises it). 0 (the dual
+    at no penalty) where the set would be too large: a handful of targets on a
+    long trajectory."""
+    cand = _all(args, cand)
+    if M == 2:
+        return float(total_error(*args, cand[[0, -1]]))
+    try:
+        r = reduced_set(args, M, max_span, cand)
+    except TooLarge:
+        return 0.0
+    return 0.0 if r is None else max(0.0, min(r[3], r[0].ub))
+
+
+def prune(args, M, max_span, cand=None):
+    """Steps 1-5 of the module docstring; ``None`` when a zero-error solution exists."""
+    cand = _all(args, cand)
+    r = reduced_set(args, M, max_span, cand)
+    if r is None:
+        return None
+    bound, C, lam, _, hit = r
+    # 5. layer ranges from the chain counts and a few penalties around the best (the
+    # optimal penalty alone where it gave the optimum: C is little more than it)
+    lams = np.array([lam * f for f in ((1.0,) if hit else RANGE_FACTORS)])
+    Fs = np.empty((len(lams), len(cand)))
+    Gs = np.empty((len(lams), len(cand)))
+    for k, x in enumerate(lams):
+        Fs[k] = lg.forward(*C, x)[0]
+        Gs[k] = lg.backward(*C, x)[0]
+    thr = bound.threshold(lams.max())
+    lo, hi = layer_ranges(*lg.count_ranges(C[0], C[1]), Fs, Gs, lams, M, thr)
+    return Pruned(C, lo, hi, Gs, lams, thr, bound)
+
+
+def solve(args, M, max_span, cand=None):
+    """Optimal ``M`` targets (on ``cand``, default all samples), no segment skipping
+    more than ``max_span`` candidates.
+
+    Returns ``(targets, error)``, or ``(None, inf)`` if rounding defeated the slack
+    or the segment set would be too large (the caller then runs the plain DP).
+    """
+    try:
+        p = prune(args, M, max_span, cand)
+    except TooLarge:
+        return None, math.inf
+    if p is None:  # a zero-error solution: optimal
+        c = _all(args, cand)
+        return c[np.round(np.linspace(0, len(c) - 1, M)).astype(np.int64)], 0.0
+    targets, err = sparse_layered(*p.C, p.lo, p.hi, M, p.Gs, p.lams, p.thr)
+    if not np.isfinite(err):
+        return None, math.inf
+    return p.bound.cand[targets], err
+
+
+def plain_pairs(n, max_len):
+    """Segments the plain DP costs: every ``(j, i)`` up to ``max_len`` apart."""
+    L = min(max_len, n - 1)
+    return L * (L + 1) // 2 + (n - 1 - L) * L
+
+
+#: measured on the benchmark machine (benchmarks/crossover.py, n = 30 .. 2000, four
+#: rates, a gesture and a random walk): the plain DP costs about PAIR_SECONDS per
+#: segment; the engine a fixed ENGINE_SECONDS plus ENGINE_SLOPE * n^2 / M
+PAIR_SECONDS = 17e-9
+ENGINE_SECONDS = 1.2e-4
+ENGINE_SLOPE = 1.5e-7
+
+
+def plain_is_faster(n, M, max_len):
+    """Whether the plain banded DP is expected to beat the engine (small problems)."""
+    return plain_pairs(n, max_len) * PAIR_SECONDS < ENGINE_SECONDS + ENGINE_SLOPE * n * n / M
