@@ -29,8 +29,9 @@ def test_killed_run_resumes_to_the_same_tables(tiny_run, tmp_path):
     assert not (work / "results" / "tables" / "correlations.csv").exists()
     run_snakemake(work, "--unlock")
     run_snakemake(work)  # the default profile has rerun-incomplete
-    for name in STUDY_TABLES:
-        assert (work / "results" / "tables" / name).read_bytes() == (ref / "results" / "tables" / name).read_bytes()
+    differ = [name for name in STUDY_TABLES
+              if (work / "results" / "tables" / name).read_bytes() != (ref / "results" / "tables" / name).read_bytes()]
+    assert differ == [], f"tables differ after the resumed run: {differ}"
     assert not list((work / "results").rglob("*.tmp*"))
 
 

@@ -14,6 +14,8 @@ sm = snakemake  # noqa: F821
 p = sm.params
 tables = {path: pd.read_csv(path) for path in sm.input.correlations}
 table = summary(tables, p.columns)
+# the family without its noise level, the same in every value of a noise sweep
+table = table.drop(columns=["family"], errors="ignore")
 table.insert(len(p.columns[sm.input.correlations[0]]) + 1, "family", table["gesture"].map(p.families))
 write_csv(table, sm.output.table)
 keys = list(p.columns[sm.input.correlations[0]])
