@@ -251,7 +251,7 @@ def test_varied_drawing_is_not_a_pure_harmonic():
 def test_varied_drawing_follows_the_power_law_within_each_stroke(beta):
     """``v q^beta`` equals the stroke's gain ``K`` away from the junction windows, and
     the gains (tempi) differ between strokes."""
-    from dppla_bench.gestures._strokes import _signed_curvature
+    from dppla_bench.gestures._curves import signed_curvature
 
     n, fs = 6000, 120.0
     g = make_gesture("draw_varied", n_samples=n, seed=4, beta=beta)
@@ -265,7 +265,7 @@ def test_varied_drawing_follows_the_power_law_within_each_stroke(beta):
     assert plan.gain.std() / plan.gain.mean() > 0.1
     # the curvature from the exact derivatives is that of the plane curve
     (_, c1, c2, _), _, _ = plan.curve(Phi)
-    assert np.allclose(k, np.abs(_signed_curvature(c1, c2)), rtol=1e-9)
+    assert np.allclose(k, np.abs(signed_curvature(c1, c2)), rtol=1e-9)
     assert np.all(np.abs(g.X - g.X.mean(axis=0)) < 0.4)  # stays within an arm's workspace
 
 

@@ -21,45 +21,13 @@ from scipy.spatial.transform import Rotation
 
 from ..errors import InputError
 from ._clock import integrate, invert_cumulative, panel_edges, smooth_step
+from ._curves import fourier, signed_curvature, unit_curve
 from ._space import WORKSPACE_CENTRE, check_timing
 
 #: shapes of the varied drawing family
 SHAPES = ("ellipse", "limacon", "figure8", "free")
-_H = 3  # highest harmonic of a stroke's curve
 _CANDIDATES = 64  # start phases tried for each stroke
 _MATCH = 3.0  # weight of the turning-rate match against the centre's distance and the size
-
-
-def _unit_curve(name, rng, aspect):
-    """Fourier coefficients ``Z`` (H + 1, 2) of a curve of semi-axis 1:
-    ``C(phi) = Re sum_m Z_m exp(i m phi)``."""
-    Z = np.zeros((_H + 1, 2), complex)
-    if name == "figure8":
-        Z[1, 0], Z[2, 1] = -1j, -0.5j * aspect
-        return Z
-    Z[1, 0], Z[1, 1] = 1.0, -1j * aspect
-    if name == "limacon":  # r = 1 + e cos(phi), squashed by the aspect
-        e = float(rng.uniform(0.2, 0.6))
-        Z[0, 0] = Z[2, 0] = 0.5 * e
-        Z[2, 1] = -0.5j * aspect * e
-    elif name == "free":
-        for _ in range(20):
-            W = Z.copy()
-            W[2:] += (rng.normal(size=(2, 2)) + 1j * rng.normal(size=(2, 2))) * np.array([[0.12], [0.05]])
-            _, d1, d2 = _fourier(W[None], np.linspace(0, 2 * np.pi, 257), 2)
-            speed = np.hypot(d1[:, 0], d1[:, 1])
-            if speed.min() > 0.5 * speed.mean() and np.abs(_signed_curvature(d1, d2)).max() < 2 / aspect**2:
-                return W
-    return Z
-
-
-def _fourier(Z, phase, order):
-    """``[C, C', ..., C^(order)]`` of curves ``Z`` ((len, H + 1, 2), or (1, H + 1, 2)
-    for one curve) at ``phase`` (len,)."""
-    m = np.arange(Z.shape[1])
-    e = np.exp(1j * np.outer(phase, m))
-    Z = np.broadcast_to(Z, (len(phase),) + Z.shape[1:])
-    return [np.real(np.einsum("lm,lmc->lc", (1j * m) ** r * e, Z)) for r in range(order + 1)]
 
 
 @dataclass
@@ -86,8 +54,8 @@ class _Plan:
         kr = np.where(left | right, j, k)
         u = np.where(left | right, (Phi - self.starts[j]) / self.blend + 0.5, 0.0)
         S = [d / self.blend**i for i, d in enumerate(smooth_step(u))]
-        Dl = _fourier(self.Z[kl], self.phi0[kl] + Phi - self.starts[kl], order)
-        Dr = _fourier(self.Z[kr], self.phi0[kr] + Phi - self.starts[kr], order)
+        Dl = fourier(self.Z[kl], self.phi0[kl] + Phi - self.starts[kl], order)
+        Dr = fourier(self.Z[kr], self.phi0[kr] + Phi - self.starts[kr], order)
         binom = [[1], [1, 1], [1, 2, 1], [1, 3, 3, 1]]
         C = [Dl[r] + sum(binom[r][i] * S[i][:, None] * (Dr[r - i] - Dl[r - i]) for i in range(r + 1))
              for r in range(order + 1)]
@@ -121,10 +89,6 @@ class _Plan:
         return Phi, cum[np.searchsorted(edges, self.starts[1:-1])]
 
 
-def _signed_curvature(d1, d2):
-    return (d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]) / np.hypot(d1[..., 0], d1[..., 1]) ** 3
-
-
 def _place(rng, name, size, aspect, end, size_range):
     """A stroke's curve through the previous stroke's end point, along its tangent.
 
@@ -136,14 +100,14 @@ def _place(rng, name, size, aspect, end, size_range):
     ``size_range``), so curvature and speed are continuous at the junction.
     """
     point, d1, d2 = end
-    before = _signed_curvature(d1, d2) * np.hypot(*d1)
-    Z = _unit_curve(name, rng, aspect)
+    before = signed_curvature(d1, d2) * np.hypot(*d1)
+    Z = unit_curve(name, rng, aspect)
     if before < 0:  # mirrored: it turns the same way as the previous stroke
         Z[:, 1] *= -1
     phases = rng.uniform(0, 2 * np.pi) + np.linspace(0, 2 * np.pi, _CANDIDATES, endpoint=False)
-    C, dC, ddC = _fourier(Z[None], phases, 2)
+    C, dC, ddC = fourier(Z[None], phases, 2)
     speed = np.hypot(dC[:, 0], dC[:, 1])
-    turn = _signed_curvature(dC, ddC) * speed
+    turn = signed_curvature(dC, ddC) * speed
     scale = np.clip(np.hypot(*d1) / speed, *size_range)
     angle = np.arctan2(d1[1], d1[0]) - np.arctan2(dC[:, 1], dC[:, 0])
     c, s = np.cos(angle), np.sin(angle)
@@ -215,7 +179,7 @@ def plan_drawing(duration: float, rng: np.random.Generator, *, shapes=SHAPES, be
         phi0.append(p)
         extent.append(ext)
         periods.append(float(rng.uniform(*period_s)))
-        end[:] = (v[0] for v in _fourier(W[None], np.array([p + ext]), 2))
+        end[:] = (v[0] for v in fourier(W[None], np.array([p + ext]), 2))
         return periods[-1] * ext / (2 * np.pi)
 
     total = 0.0
