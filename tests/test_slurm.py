@@ -291,7 +291,7 @@ def test_a_job_failing_on_the_node_is_reported_with_its_slurm_log(cluster, tmp_p
     assert proc.returncode != 0
     jobs = parse_jobs(proc.stderr)
     failed = [j for j in jobs.values() if j["failed"]]
-    assert [j["wildcards"] for j in failed] == ["gesture=wrong_marker"], proc.stderr[-3000:]
+    assert [j["wildcards"] for j in failed] == ["study=results, gesture=wrong_marker"], proc.stderr[-3000:]
     slurm_log = Path(failed[0]["slurm_log"])
     assert slurm_log.is_file() and str(slurm_log) in proc.stderr.split("Error in rule")[1]
     assert "Error in rule" in slurm_log.read_text()
