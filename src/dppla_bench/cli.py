@@ -10,6 +10,7 @@ import os
 import sys
 import threading
 import time
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -160,7 +161,21 @@ def _write(rows, header, meta, out):
             fh.close()
 
 
-def run(args, progress):
+def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
+    """Run one parsed ``targets`` or ``reconstruct`` command and write its output.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (see ``dppla-bench --help``).
+    progress : callable
+        Called with one short line per stage.
+
+    Raises
+    ------
+    InputError
+        If ``--max-error`` is negative or the input cannot be used.
+    """
     from .reconstruct import make_keys, reconstruct
     from .selection import budget
     from .smooth_keys import choose_keys
@@ -168,9 +183,7 @@ def run(args, progress):
     progress(f"reading {args.file}")
     X = _load(args)
     n, d = X.shape
-    M = None
-    if args.rate is not None:
-        M = budget(n, args.rate)
+    M = budget(n, args.rate) if args.rate is not None else None
     if args.max_error is not None and not args.max_error >= 0:
         raise InputError(f"--max-error must be >= 0; got {args.max_error}")
     progress(f"choosing keys ({args.method}, {args.kind}, {n} samples)")
@@ -201,7 +214,19 @@ def run(args, progress):
     _write(rows, header, meta, args.out)
 
 
-def main(argv=None):
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``dppla-bench`` command.
+
+    Parameters
+    ----------
+    argv : sequence of str or None
+        The arguments; None reads ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0 success, 2 bad input (one line on stderr), 1 internal error.
+    """
     progress = Progress()
     try:
         args = _parser().parse_args(argv)

@@ -16,17 +16,32 @@ can force a worse chord), hence two levels of guarantee:
   order. The first within the bound is the global fewest.
 """
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 
 from .methods._common import check_float_option
 from .errors import InputError
 
 
-def least_passing(passes, lo, hi):
+def least_passing(passes: Callable[[int], bool], lo: int, hi: int) -> tuple[int, list[int]]:
     """Doubling then bisection on ``M`` in ``(lo, hi]``, assuming ``passes(hi)``.
 
-    Returns ``(M, fails)``: ``passes(M)`` holds and ``passes(M - 1)`` does not (or
-    ``M == lo + 1``); ``fails`` is the list of ``M`` found failing.
+    Parameters
+    ----------
+    passes : callable
+        ``passes(M)`` is True when ``M`` targets are enough.
+    lo, hi : int
+        ``lo`` is known to fail (or is a lower limit), ``hi`` to pass.
+
+    Returns
+    -------
+    M : int
+        ``passes(M)`` holds and ``passes(M - 1)`` does not (or ``M == lo + 1``).
+    fails : list of int
+        The ``M`` found failing.
     """
     fails = []
     step = 1
@@ -49,7 +64,8 @@ def least_passing(passes, lo, hi):
     return hi, fails
 
 
-def fewest_targets(X, max_error, method="dppla", *, certify=True, **options):
+def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = "dppla", *, certify: bool = True,
+                   **options: Any) -> tuple[npt.NDArray[np.int64], dict[str, Any]]:
     """The fewest targets (linear reconstruction) with RMS error per sample ``<= max_error``.
 
     Parameters
@@ -71,6 +87,11 @@ def fewest_targets(X, max_error, method="dppla", *, certify=True, **options):
         ``n_targets``, ``rms``, ``certified`` (the answer is proved the global fewest),
         ``infeasible_up_to`` (every ``M`` at or below it is proved infeasible; 1 when
         nothing is proved).
+
+    Raises
+    ------
+    InputError
+        If ``max_error`` is not a float ``>= 0`` (or ``X`` or the method options are bad).
     """
     from .selection import _centred, interpolation_error, lower_bound, select_targets
 
@@ -121,8 +142,21 @@ def fewest_targets(X, max_error, method="dppla", *, certify=True, **options):
     return cache[M][1], info
 
 
-def check_mode(n_targets, max_error):
-    """Exactly one of ``n_targets`` and ``max_error``."""
+def check_mode(n_targets: int | None, max_error: float | None) -> None:
+    """Check that exactly one of ``n_targets`` and ``max_error`` is given.
+
+    Parameters
+    ----------
+    n_targets : int or None
+        A target count.
+    max_error : float or None
+        An RMS error bound per sample.
+
+    Raises
+    ------
+    InputError
+        If both or neither are given.
+    """
     if (n_targets is None) == (max_error is None):
         raise InputError(
             "give exactly one of n_targets (a target count) and max_error (an RMS error bound); "

@@ -47,7 +47,22 @@ class Keys:
     fs: float
 
 
-def check_kind(kind):
+def check_kind(kind: str) -> str:
+    """Return ``kind`` after checking it.
+
+    Parameters
+    ----------
+    kind : str
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        If ``kind`` is not one of :data:`KINDS`.
+    """
     if kind not in KINDS:
         raise InputError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
     return kind
@@ -55,7 +70,25 @@ def check_kind(kind):
 
 def stored_floats(kind: str, n_targets: int, n_dims: int, uniform_times: bool = False) -> int:
     """Numbers a reconstruction stores: ``M (1 + d)`` linear, ``M (1 + 2 d)`` Hermite,
-    ``M (1 + d) + 2 d (M - 1)`` Bezier; ``uniform_times`` drops the ``M`` key times."""
+    ``M (1 + d) + 2 d (M - 1)`` Bezier.
+
+    Parameters
+    ----------
+    kind : {"linear", "bezier", "hermite"}
+    n_targets, n_dims : int
+        ``M >= 2`` and ``d >= 1``.
+    uniform_times : bool
+        Evenly spaced keys: the ``M`` key times are not stored.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InputError
+        If ``kind`` is unknown, ``n_targets < 2`` or ``n_dims < 1``.
+    """
     check_kind(kind)
     M, d = int(n_targets), int(n_dims)
     if M < 2 or d < 1:
@@ -119,6 +152,10 @@ def make_keys(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
         estimate (:func:`dppla_bench.kinematics.derivatives`, Savitzky-Golay).
     fs : float
         Sampling rate in Hz.
+
+    Returns
+    -------
+    Keys
     """
     X = check_trajectory(X)
     t = check_targets(targets, X.shape[0])
@@ -132,8 +169,23 @@ def make_keys(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
     return Keys(kind, t, X[t].copy(), handles, tangents, fs)
 
 
-def derivative(X, V, fs):
-    """``V`` checked against ``X``, or the study's derivative estimate of ``X``."""
+def derivative(X: npt.NDArray[np.float64], V: npt.ArrayLike | None, fs: float) -> npt.NDArray[np.float64]:
+    """``V`` checked against ``X``, or the study's derivative estimate of ``X``.
+
+    Parameters
+    ----------
+    X, V, fs
+        As in :func:`make_keys`.
+
+    Returns
+    -------
+    array (n_samples, n_dims)
+
+    Raises
+    ------
+    InputError
+        If ``V`` is not a finite array of the shape of ``X``.
+    """
     if V is None:
         from .kinematics import derivatives
 
@@ -144,8 +196,17 @@ def derivative(X, V, fs):
     return V
 
 
-def evaluate(keys: Keys) -> np.ndarray:
-    """The reconstruction at every sample ``0 .. times[-1]`` from the keys alone."""
+def evaluate(keys: Keys) -> npt.NDArray[np.float64]:
+    """The reconstruction at every sample ``0 .. times[-1]`` from the keys alone.
+
+    Parameters
+    ----------
+    keys : Keys
+
+    Returns
+    -------
+    array (times[-1] + 1, n_dims)
+    """
     t = keys.times
     Y = keys.values
     seg, s = _segments(t)
@@ -167,11 +228,21 @@ def evaluate(keys: Keys) -> np.ndarray:
 
 def reconstruct(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
                 V: npt.ArrayLike | None = None, fs: float = 120.0,
-                return_keys: bool = False):
+                return_keys: bool = False) -> npt.NDArray[np.float64] | tuple[npt.NDArray[np.float64], Keys]:
     """The reconstruction of ``X`` from its keys at ``targets``, at every sample.
 
-    Parameters are those of :func:`make_keys`. Returns an ``(n_samples, n_dims)``
-    array, and the :class:`Keys` too when ``return_keys``.
+    Parameters
+    ----------
+    X, targets, kind, V, fs
+        As in :func:`make_keys`.
+    return_keys : bool
+        Also return the :class:`Keys`.
+
+    Returns
+    -------
+    Y : array (n_samples, n_dims)
+    keys : Keys
+        Only when ``return_keys``.
     """
     keys = make_keys(X, targets, kind, V=V, fs=fs)
     out = evaluate(keys)
