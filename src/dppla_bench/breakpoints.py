@@ -6,11 +6,18 @@ between targets over the gesture's mean stroke duration, so that recordings at
 different sampling rates and tempi compare.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
 from .errors import InputError
+
+if TYPE_CHECKING:
+    from .gestures.base import Gesture
 
 BREAKPOINT_COLUMNS = [
     "gesture", "method", "reference", "measure", "threshold", "n_rates", "r_first", "rate_below", "r_below",
@@ -22,27 +29,61 @@ BREAKPOINT_COLUMNS = [
 def stroke_duration(n_samples: int, fs: float, boundaries: npt.ArrayLike | None) -> float:
     """Mean duration (s) of the phases that known boundaries cut a gesture into.
 
-    ``n_samples / fs / (len(boundaries) + 1)``; NaN when no boundary is known
-    (``None`` or empty). For a recording, boundaries from
-    :func:`dppla_bench.segmentation.velocity_boundaries` can stand in.
+    Parameters
+    ----------
+    n_samples : int
+    fs : float
+        Sampling rate in Hz.
+    boundaries : int array or None
+        Phase boundaries (sample indices); for a recording, those of
+        :func:`dppla_bench.segmentation.velocity_boundaries` can stand in.
+
+    Returns
+    -------
+    float
+        ``n_samples / fs / (len(boundaries) + 1)``; NaN when no boundary is known.
     """
     if boundaries is None or len(boundaries) == 0:
         return np.nan
     return float(n_samples) / float(fs) / (len(boundaries) + 1)
 
 
-def gesture_info(gesture_id: str, gesture, boundaries: npt.ArrayLike | None = None) -> dict:
-    """A row of the ``gestures`` table of :func:`breakpoints`: ``gesture, n_samples,
-    fs, stroke_s``, the stroke duration from the gesture's known boundaries, else
-    from ``boundaries`` (e.g. :func:`dppla_bench.segmentation.velocity_boundaries` of
-    a recording), else NaN."""
+def gesture_info(gesture_id: str, gesture: Gesture, boundaries: npt.ArrayLike | None = None
+                 ) -> dict[str, Any]:
+    """A row of the ``gestures`` table of :func:`breakpoints`.
+
+    Parameters
+    ----------
+    gesture_id : str
+    gesture : Gesture
+    boundaries : int array or None
+        Used when the gesture has no known boundaries (e.g.
+        :func:`dppla_bench.segmentation.velocity_boundaries` of a recording).
+
+    Returns
+    -------
+    dict
+        ``gesture, n_samples, fs, stroke_s`` (:func:`stroke_duration`, NaN when unknown).
+    """
     b = gesture.boundaries if gesture.boundaries is not None else boundaries
     return {"gesture": gesture_id, "n_samples": gesture.n_samples, "fs": float(gesture.fs),
             "stroke_s": stroke_duration(gesture.n_samples, gesture.fs, b)}
 
 
 def mean_target_gap(n_samples: npt.ArrayLike, n_targets: npt.ArrayLike, fs: float) -> np.ndarray:
-    """Mean time between consecutive targets, s: ``(n_samples - 1) / (n_targets - 1) / fs``."""
+    """Mean time between consecutive targets (s).
+
+    Parameters
+    ----------
+    n_samples, n_targets : int or int array
+    fs : float
+        Sampling rate in Hz.
+
+    Returns
+    -------
+    float array
+        ``(n_samples - 1) / (n_targets - 1) / fs``.
+    """
     return (np.asarray(n_samples, float) - 1) / (np.asarray(n_targets, float) - 1) / float(fs)
 
 
@@ -91,6 +132,11 @@ def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, mea
         (conservative), ``gap_s_*`` the mean time between targets at ``rate_below`` and
         at ``drop_to``, and ``gap_over_stroke_*`` those over ``stroke_s``. Rates whose r
         is NaN are left out (``n_rates`` counts the others).
+
+    Raises
+    ------
+    InputError
+        If ``corr`` lacks a needed column.
     """
     need = {"gesture", "method", "rate", "n_targets", "measure", "reference", "pearson", "ci_low", "ci_high"}
     missing = need - set(corr.columns)

@@ -1,6 +1,7 @@
 """The gesture container and its file format (``.npz`` with JSON metadata)."""
 
 import json
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -35,16 +36,25 @@ class Gesture:
     meta: dict = field(default_factory=dict)
 
     @property
-    def n_samples(self):
+    def n_samples(self) -> int:
+        """Number of samples."""
         return self.X.shape[0]
 
     @property
-    def n_dims(self):
+    def n_dims(self) -> int:
+        """Number of dimensions."""
         return self.X.shape[1]
 
 
-def save_gesture(gesture, path):
-    """Write a gesture atomically to ``path`` (``.npz``)."""
+def save_gesture(gesture: Gesture, path: str | os.PathLike[str]) -> None:
+    """Write a gesture atomically to ``path`` (``.npz``).
+
+    Parameters
+    ----------
+    gesture : Gesture
+    path : str or path-like
+        The ``.npz`` file written (replaced whole, never left half-written).
+    """
     arrays = {"X": gesture.X, "fs": np.array(gesture.fs)}
     for name in ("dX", "ddX", "boundaries"):
         value = getattr(gesture, name)
@@ -55,8 +65,23 @@ def save_gesture(gesture, path):
         np.savez(tmp, **arrays)
 
 
-def load_gesture(path):
-    """Read a gesture written by :func:`save_gesture`."""
+def load_gesture(path: str | os.PathLike[str]) -> Gesture:
+    """Read a gesture written by :func:`save_gesture`.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A ``.npz`` file.
+
+    Returns
+    -------
+    Gesture
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or is not a gesture file.
+    """
     try:
         with np.load(path, allow_pickle=False) as z:
             return Gesture(

@@ -7,7 +7,10 @@ traversed at constant speed within each stroke (``timing="constant_speed"``): th
 same paths, with speed carrying no geometry.
 """
 
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 
 from .._validation import check_positive
 from ..synthesis.arm import Arm
@@ -20,6 +23,11 @@ from ._strokes import draw_varied
 from .base import Gesture
 
 __all__ = ["GENERATORS", "WORKSPACE_CENTRE", "WORKSPACE_HALF", "make_gesture"]
+
+_F = npt.NDArray[np.float64]
+#: what a generator returns: ``X, dX, ddX`` (n, d) and the stroke boundaries (sample indices)
+Generated = tuple[_F, _F, _F, npt.NDArray[np.int64]]
+Range = tuple[float, float]
 
 
 def _constant_speed(t, subs, deltas, lat, start, onsets, ends):
@@ -55,8 +63,9 @@ def _constant_speed(t, subs, deltas, lat, start, onsets, ends):
     return X, dX, ddX
 
 
-def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0.7), bow=(0.1, 0.3),
-          timing="natural"):
+def reach(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 1.1),
+          pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7), bow: Range = (0.1, 0.3),
+          timing: str = "natural") -> Generated:
     """Minimum-jerk reaches through a random via point, with pauses (3-D).
 
     Each reach is two overlapping minimum-jerk submovements (start -> via,
@@ -64,6 +73,24 @@ def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0
     bump of ``bow`` times its length, so the path is curved everywhere. Stroke
     boundaries are the onsets and ends of the reaches. ``timing="constant_speed"``
     traverses the same paths at constant speed within each reach.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    fs : float
+        Sampling rate in Hz.
+    rng : numpy.random.Generator
+    move_s, pause_s, overlap : (float, float)
+        Ranges of the movement and pause durations (s) and of the submovements' overlap.
+    bow : (float, float)
+        Range of the sideways bump, as a share of the submovement's length.
+    timing : {"natural", "constant_speed"}
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 3)
+    boundaries : int array
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     if check_timing(timing) == "constant_speed":
@@ -73,13 +100,35 @@ def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0
     return X, dX, ddX, _boundaries(onsets, ends, n, fs)
 
 
-def pose6d(n, fs, rng, *, length_scale=0.1, max_turn=0.5, move_s=(0.5, 1.1), pause_s=(0.15, 0.6),
-           overlap=(0.3, 0.7), bow=(0.1, 0.3)):
+def pose6d(n: int, fs: float, rng: np.random.Generator, *, length_scale: float = 0.1, max_turn: float = 0.5,
+           move_s: Range = (0.5, 1.1), pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7),
+           bow: Range = (0.1, 0.3)) -> Generated:
     """End-point position plus orientation (6-D), with the reach timing.
 
     The orientation is a rotation vector that moves with the same submovements
     (each turns it by up to ``max_turn`` rad per axis), scaled by
     ``length_scale`` m/rad (docs/design.md 1).
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    fs : float
+        Sampling rate in Hz.
+    rng : numpy.random.Generator
+    move_s, pause_s, overlap : (float, float)
+        Ranges of the movement and pause durations (s) and of the submovements' overlap.
+    length_scale : float
+        Metres per radian of the orientation columns.
+    max_turn : float
+        Largest turn per submovement and axis (rad).
+    bow : (float, float)
+        As in :func:`reach`.
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 6)
+    boundaries : int array
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     P, dP, ddP = _superpose(t, subs, deltas, start, lat)
@@ -89,12 +138,28 @@ def pose6d(n, fs, rng, *, length_scale=0.1, max_turn=0.5, move_s=(0.5, 1.1), pau
     return np.hstack([P, R]), np.hstack([dP, dR]), np.hstack([ddP, ddR]), bounds
 
 
-def joints(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0.7)):
+def joints(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 1.1),
+           pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7)) -> Generated:
     """Elbow, wrist and hand positions (9-D) from smooth joint-space movements.
 
     Shoulder and elbow angles move by minimum-jerk submovements within the arm's
     limits; positions from the arm's forward kinematics, derivatives from the
     generator evaluated at ``t +- h`` (fourth-order, h = 1 ms).
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    fs : float
+        Sampling rate in Hz.
+    rng : numpy.random.Generator
+    move_s, pause_s, overlap : (float, float)
+        Ranges of the movement and pause durations (s) and of the submovements' overlap.
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 9)
+    boundaries : int array
     """
     arm = Arm()
     duration = (n - 1) / fs
@@ -125,7 +190,8 @@ def joints(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 
 GENERATORS = {"reach": reach, "draw": draw, "draw_varied": draw_varied, "pose6d": pose6d, "joints": joints}
 
 
-def make_gesture(kind, *, n_samples=10000, seed=0, noise_mm=0.0, fs=120.0, **params):
+def make_gesture(kind: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: float = 0.0, fs: float = 120.0,
+                 **params: Any) -> Gesture:
     """A seeded synthetic gesture with its exact ground truth.
 
     Parameters
@@ -146,6 +212,12 @@ def make_gesture(kind, *, n_samples=10000, seed=0, noise_mm=0.0, fs=120.0, **par
     -------
     Gesture
         ``X`` with noise; ``dX``, ``ddX`` exact and noise-free; ``boundaries``.
+
+    Raises
+    ------
+    InputError
+        If ``kind`` is unknown, ``n_samples < 16``, ``fs <= 0``, ``noise_mm < 0`` or
+        ``params`` does not fit the generator.
     """
     if kind not in GENERATORS:
         raise InputError(f"unknown gesture kind {kind!r}; known: {sorted(GENERATORS)}")
