@@ -2,6 +2,7 @@
 the speed-controlled (partial) curvature correlation (docs/design.md 8)."""
 
 import zlib
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -23,8 +24,20 @@ CORRELATION_COLUMNS = [
 ]
 
 
-def seed_for(base_seed, *keys):
-    """A stable seed from a base seed and string keys (independent of PYTHONHASHSEED)."""
+def seed_for(base_seed: int, *keys: object) -> int:
+    """A stable seed from a base seed and string keys (independent of PYTHONHASHSEED).
+
+    Parameters
+    ----------
+    base_seed : int
+    *keys
+        Joined by ``|`` as strings.
+
+    Returns
+    -------
+    int
+        In ``[0, 2**32)``.
+    """
     h = zlib.crc32("|".join(str(k) for k in keys).encode())
     return (int(base_seed) * 1_000_003 + h) % (2**32)
 
@@ -38,10 +51,25 @@ def _pearson_rows(A, B):
         return np.where(den > 0, (A * B).sum(axis=1) / den, np.nan)
 
 
-def paired_values(x, y, log):
+def paired_values(x: npt.ArrayLike, y: npt.ArrayLike, log: bool
+                  ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], int]:
     """Keep the pairs usable for a correlation; on logs, values <= 0 or non-finite go.
 
-    Returns ``(a, b, n_excluded)``.
+    Parameters
+    ----------
+    x, y : 1-D arrays of the same length
+    log : bool
+        Return the logs of the kept values.
+
+    Returns
+    -------
+    a, b : 1-D float arrays
+    n_excluded : int
+
+    Raises
+    ------
+    InputError
+        If ``x`` and ``y`` are not 1-D of the same length.
     """
     x = np.asarray(x, float)
     y = np.asarray(y, float)
@@ -54,7 +82,8 @@ def paired_values(x, y, log):
     return a, b, int((~ok).sum())
 
 
-def correlate(x, y, *, log, n_resamples=200, block=10, level=0.95, seed=0):
+def correlate(x: npt.ArrayLike, y: npt.ArrayLike, *, log: bool, n_resamples: int = 200, block: int = 10,
+              level: float = 0.95, seed: int = 0) -> dict[str, Any]:
     """Pearson and Spearman correlation with a moving-block bootstrap interval.
 
     Parameters
@@ -75,6 +104,11 @@ def correlate(x, y, *, log, n_resamples=200, block=10, level=0.95, seed=0):
     -------
     dict
         ``pearson, spearman, ci_low, ci_high, n_used, n_excluded``.
+
+    Raises
+    ------
+    InputError
+        As :func:`paired_values`.
     """
     a, b, n_excl = paired_values(x, y, log)
     n = len(a)
@@ -117,7 +151,7 @@ def _partial_rows(A, B, C):
 
 
 def partial_correlation(x: npt.ArrayLike, y: npt.ArrayLike, z: npt.ArrayLike, *, log: bool = True,
-                        n_resamples: int = 200, block: int = 10, level: float = 0.95, seed: int = 0) -> dict:
+                        n_resamples: int = 200, block: int = 10, level: float = 0.95, seed: int = 0) -> dict[str, Any]:
     """Correlation of ``x`` with ``y`` given ``z``, with a moving-block bootstrap interval.
 
     ``r_xy.z = (r_xy - r_xz r_yz) / sqrt((1 - r_xz^2)(1 - r_yz^2))`` on the values
@@ -136,6 +170,11 @@ def partial_correlation(x: npt.ArrayLike, y: npt.ArrayLike, z: npt.ArrayLike, *,
     -------
     dict
         ``pearson, spearman, ci_low, ci_high, n_used, n_excluded`` (partial).
+
+    Raises
+    ------
+    InputError
+        If ``x``, ``y`` and ``z`` are not 1-D of the same length.
     """
     x, y, z = (np.asarray(v, float) for v in (x, y, z))
     if not x.shape == y.shape == z.shape or x.ndim != 1:

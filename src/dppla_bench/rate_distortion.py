@@ -9,7 +9,13 @@ count within each float budget, including the budgets Blender's points used, so 
 the comparison is at equal stored floats.
 """
 
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 
 from .errors import InputError
@@ -17,6 +23,9 @@ from .peers import blender_decimate, blender_decimate_many, uniform_spline
 from .reconstruct import derivative, reconstruct, stored_floats
 from .selection import select_targets
 from .smooth_keys import select_smooth
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 #: scheme -> (reconstruction kind, selection); "spline" is uniform keys + cubic spline
 SCHEMES = {
@@ -30,8 +39,22 @@ SCHEMES = {
 COLUMNS = ["gesture", "scheme", "setting", "n_keys", "stored_floats", "share", "sse", "rmse", "status"]
 
 
-def keys_within(kind, budget, n, d):
-    """The most keys whose stored floats fit in ``budget`` (0 if fewer than 2 fit)."""
+def keys_within(kind: str, budget: float, n: int, d: int) -> int:
+    """The most keys whose stored floats fit in ``budget``.
+
+    Parameters
+    ----------
+    kind : {"linear", "bezier", "hermite", "spline"}
+    budget : float
+        Stored floats allowed.
+    n, d : int
+        Samples and dimensions of the trajectory (at most ``n`` keys).
+
+    Returns
+    -------
+    int
+        The key count, 0 if fewer than 2 fit.
+    """
     per = {"linear": 1 + d, "bezier": 1 + 3 * d, "hermite": 1 + 2 * d, "spline": d}[kind]
     M = int((budget + (2 * d if kind == "bezier" else 0)) // per)
     M = min(M, n)
@@ -77,9 +100,12 @@ def _blender_rows(X, gesture, ratios, errors, python):
     return rows
 
 
-def rate_distortion(X, fs=120.0, *, gesture="", shares=(0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5),
-                    schemes=tuple(SCHEMES), blender_ratios=(0.9, 0.95, 0.98, 0.99, 0.995),
-                    blender_errors=(), blender=True, blender_python=None, V=None):
+def rate_distortion(X: npt.ArrayLike, fs: float = 120.0, *, gesture: str = "",
+                    shares: Sequence[float] = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5),
+                    schemes: Sequence[str] = tuple(SCHEMES),
+                    blender_ratios: Sequence[float] = (0.9, 0.95, 0.98, 0.99, 0.995),
+                    blender_errors: Sequence[float] = (), blender: bool = True, blender_python: str | None = None,
+                    V: npt.ArrayLike | None = None) -> pd.DataFrame:
     """The rate-distortion table of one trajectory.
 
     Parameters
@@ -97,12 +123,20 @@ def rate_distortion(X, fs=120.0, *, gesture="", shares=(0.01, 0.02, 0.05, 0.1, 0
         Blender Decimate settings: shares of keys removed; error margins (units of X).
     blender : bool
         Run Blender (a row says so when it is not available).
+    blender_python : str or None
+        The Python that has ``bpy`` (default: this one).
     V : array, optional
         Hermite derivative (units per second); default the study's estimate.
 
     Returns
     -------
-    pandas.DataFrame with columns :data:`COLUMNS`, one row per scheme and budget.
+    pandas.DataFrame
+        Columns :data:`COLUMNS`, one row per scheme and budget.
+
+    Raises
+    ------
+    InputError
+        If a scheme is unknown.
     """
     X = np.asarray(X, dtype=np.float64)
     unknown = set(schemes) - set(SCHEMES)
@@ -127,10 +161,20 @@ def rate_distortion(X, fs=120.0, *, gesture="", shares=(0.01, 0.02, 0.05, 0.1, 0
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
-def plot_rate_distortion(df):
-    """RMSE against stored floats (share of raw), one panel per gesture; ``(fig, axes)``.
+def plot_rate_distortion(df: pd.DataFrame) -> tuple[Figure, npt.NDArray[np.object_]]:
+    """RMSE against stored floats (share of raw), one panel per gesture.
 
     Points above 100% of the raw numbers (no compression) are drawn grey.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        A table of :func:`rate_distortion`.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : array (1, n_gestures) of matplotlib Axes
     """
     from .figures._style import plt_sns
 
@@ -160,12 +204,28 @@ def plot_rate_distortion(df):
     return fig, axes
 
 
-def blender_comparison(X, fs=120.0, *, ratios=(0.8, 0.95), blender_python=None):
+def blender_comparison(X: npt.ArrayLike, fs: float = 120.0, *, ratios: Sequence[float] = (0.8, 0.95),
+                       blender_python: str | None = None) -> pd.DataFrame:
     """Blender's ratio mode against DPPLA at equal keys and at equal stored floats.
 
     One row per ratio: Blender's keys per channel, floats and SSE; linear DPPLA with as
     many keys as a Blender channel; linear, Bezier and Hermite DPPLA within Blender's
     float budget (not run when that budget exceeds the raw ``n d``). SSE in units of X^2.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    fs : float
+        Sampling rate (Hz), for the Hermite derivative.
+    ratios : sequence of float
+        Blender's shares of keys removed.
+    blender_python : str or None
+        As in :func:`rate_distortion`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per ratio (a ``status`` column; only that when Blender is not available).
     """
     X = np.asarray(X, dtype=np.float64)
     n, d = X.shape
