@@ -27,15 +27,19 @@ import json
 import os
 import re
 from collections.abc import Callable, Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import jsonschema
 import numpy as np
+import numpy.typing as npt
 import pandas as pd
 import yaml
 
 from ..errors import InputError
 from . import config as cfgs
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 NAME = re.compile(r"^[A-Za-z0-9_-]+$")
 LABEL = re.compile(r"^[A-Za-z0-9_.+-]+$")
@@ -45,7 +49,16 @@ FIXED = {"methods": "sweep one method's option instead, e.g. methods.dppla_windo
 
 
 def label(value: Any) -> str:
-    """Path text of a swept value, as ``Paramspace`` writes it (``str``)."""
+    """Path text of a swept value, as ``Paramspace`` writes it.
+
+    Parameters
+    ----------
+    value : object
+
+    Returns
+    -------
+    str
+    """
     return str(value)
 
 
@@ -54,9 +67,12 @@ def load_sweep(path: str | os.PathLike, schema: Mapping[str, Any], base: Mapping
 
     Parameters
     ----------
-    path : path of the sweep file.
-    schema : the config's JSON Schema (a dict).
-    base : the validated config the sweep starts from.
+    path : str or path-like
+        The sweep file.
+    schema : mapping
+        The config's JSON Schema.
+    base : mapping
+        The validated config the sweep starts from.
 
     Returns
     -------
@@ -140,6 +156,19 @@ def owner(runs: Mapping[str, Mapping[str, Any]], run: str, signature: Callable[[
     the inputs' own signatures). A job is run once, by that first run, and read
     by every run that agrees with it: a sweep over a correlation-only key shares
     the gestures and targets of its first value.
+
+    Parameters
+    ----------
+    runs : mapping
+        ``{run path: config}``, in order.
+    run : str
+        A key of ``runs``.
+    signature : callable
+        ``signature(config)``, JSON-serialisable.
+
+    Returns
+    -------
+    str
     """
     def text(conf):
         return json.dumps(signature(conf), sort_keys=True, default=str)
@@ -153,8 +182,14 @@ def summary(tables: Mapping[str, pd.DataFrame], values: Mapping[str, Mapping[str
 
     Parameters
     ----------
-    tables : ``{run path: correlations table}``.
-    values : ``{run path: {key: label}}``.
+    tables : mapping
+        ``{run path: correlations table}``.
+    values : mapping
+        ``{run path: {key: label}}``.
+
+    Returns
+    -------
+    pandas.DataFrame
     """
     parts = []
     for run, df in tables.items():
@@ -166,18 +201,24 @@ def summary(tables: Mapping[str, pd.DataFrame], values: Mapping[str, Mapping[str
 
 
 def sweep_figure(table: pd.DataFrame, key: str, *, rates: Sequence[float], method: str = "dppla",
-                 reference: str = "estimated"):
+                 reference: str = "estimated") -> tuple[Figure, npt.NDArray[np.object_]]:
     """Each measure's correlation against the swept value, with its bootstrap band.
 
     Parameters
     ----------
-    table : the sweep's :func:`summary` with a ``family`` column.
-    key : the swept key on the x-axis (a second swept key, if any, splits lines).
-    rates : compression rates shown (one line style each).
+    table : pandas.DataFrame
+        The sweep's :func:`summary` with a ``family`` column.
+    key : str
+        The swept key on the x-axis (a second swept key, if any, splits lines).
+    rates : sequence of float
+        Compression rates shown (one line style each).
+    method, reference : str
+        Which rows are drawn.
 
     Returns
     -------
-    (fig, axes)
+    fig : matplotlib.figure.Figure
+    axes : array (3,) of matplotlib Axes
     """
     from ..figures._style import plt_sns
 
