@@ -22,9 +22,31 @@ def fill_gaps(X: npt.ArrayLike, fs: float, *, max_gap_s: float = 0.1, channel: s
               source: str = "array") -> np.ndarray:
     """Fill NaN gaps no longer than ``max_gap_s`` by cubic interpolation.
 
-    Gaps at either end are filled with the nearest valid sample. A longer gap
-    raises :class:`~dppla_bench.errors.GapError` naming ``source``, ``channel``
-    and the frame range (0-based, inclusive).
+    Gaps at either end are filled with the nearest valid sample.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+        NaN where missing.
+    fs : float
+        Sampling rate in Hz.
+    max_gap_s : float
+        Longest gap filled (s).
+    channel, source : str
+        Named in the errors.
+
+    Returns
+    -------
+    array (n_samples, n_dims)
+        A copy, without NaN.
+
+    Raises
+    ------
+    InputError
+        If ``X`` is not 2-D or has infinite values, or ``fs <= 0``.
+    GapError
+        If a gap is longer than ``max_gap_s`` (naming ``source``, ``channel`` and the
+        frames, 0-based, inclusive) or every frame is missing.
     """
     A = np.array(X, dtype=np.float64)
     if A.ndim != 2:
@@ -58,7 +80,19 @@ def fill_gaps(X: npt.ArrayLike, fs: float, *, max_gap_s: float = 0.1, channel: s
 
 
 def resample(X: npt.ArrayLike, fs_in: float, fs_out: float) -> np.ndarray:
-    """Resample uniformly sampled ``X`` from ``fs_in`` to ``fs_out`` (cubic spline)."""
+    """Resample uniformly sampled ``X`` from ``fs_in`` to ``fs_out`` (cubic spline).
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    fs_in, fs_out : float
+        Sampling rates in Hz.
+
+    Returns
+    -------
+    array (n_out, n_dims)
+        Samples at ``k / fs_out`` up to the last input time (``X`` itself when the rates agree).
+    """
     X = check_trajectory(X)
     fs_in = check_positive(fs_in, "fs_in")
     fs_out = check_positive(fs_out, "fs_out")
@@ -70,7 +104,27 @@ def resample(X: npt.ArrayLike, fs_in: float, fs_out: float) -> np.ndarray:
 
 
 def lowpass(X: npt.ArrayLike, fs: float, *, cutoff_hz: float = 10.0, order: int = 4) -> np.ndarray:
-    """Zero-phase Butterworth low-pass (``butter(..., output="sos")`` + ``sosfiltfilt``)."""
+    """Zero-phase Butterworth low-pass (``butter(..., output="sos")`` + ``sosfiltfilt``).
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    fs : float
+        Sampling rate in Hz.
+    cutoff_hz : float
+        Cut-off frequency, below ``fs / 2``.
+    order : int
+        Filter order.
+
+    Returns
+    -------
+    array (n_samples, n_dims)
+
+    Raises
+    ------
+    InputError
+        If ``X`` is not a usable trajectory or ``fs``, ``cutoff_hz`` are out of range.
+    """
     X = check_trajectory(X)
     fs = check_positive(fs, "fs")
     cutoff_hz = check_positive(cutoff_hz, "cutoff_hz")

@@ -10,7 +10,28 @@ from .markers import Markers, unit_scale
 
 
 def parse_bvh(text: str, path: str = "<bvh>") -> tuple[list[dict], np.ndarray, float]:
-    """Parse a BVH text: joints ``(name, parent, offset, channels)``, frames, frame time."""
+    """Parse a BVH text.
+
+    Parameters
+    ----------
+    text : str
+        The file's contents.
+    path : str
+        Named in the errors.
+
+    Returns
+    -------
+    joints : list of dict
+        ``name, parent, offset, channels`` per joint, parents first.
+    motion : array (n_frames, n_channels)
+    frame_time : float
+        Seconds per frame.
+
+    Raises
+    ------
+    RecordingError
+        If the text is not a well-formed BVH file.
+    """
     tok = text.split()
     joints = []
     stack = []
@@ -79,6 +100,19 @@ def bvh_forward_kinematics(joints: list[dict], motion: np.ndarray) -> tuple[dict
 
     Rotation channels are applied in their listed order (intrinsic); a joint with
     position channels uses them as its translation in place of its OFFSET.
+
+    Parameters
+    ----------
+    joints : list of dict
+        As :func:`parse_bvh` returns them.
+    motion : array (n_frames, n_channels)
+
+    Returns
+    -------
+    positions : dict
+        ``{name: array (F, 3)}``, in the file's units.
+    rotations : dict
+        ``{name: array (F, 3, 3)}``.
     """
     F = motion.shape[0]
     pos, rot = [], []
@@ -111,7 +145,24 @@ def bvh_forward_kinematics(joints: list[dict], motion: np.ndarray) -> tuple[dict
 
 
 def read_bvh(path: str, units: str | None) -> Markers:
-    """World positions of every joint of a BVH file, in metres (``units`` required)."""
+    """World positions of every joint of a BVH file, in metres.
+
+    Parameters
+    ----------
+    path : str
+    units : str or None
+        Length unit of the file (BVH declares none: required).
+
+    Returns
+    -------
+    Markers
+        With the joints' world rotations.
+
+    Raises
+    ------
+    RecordingError
+        If the file cannot be read or parsed, or ``units`` is missing or unknown.
+    """
     try:
         with open(path, encoding="utf-8", errors="strict") as fh:
             text = fh.read()

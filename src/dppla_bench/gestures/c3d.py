@@ -15,8 +15,28 @@ from .markers import Markers, unit_scale
 
 
 def read_c3d(path: str, units: str | None, timeout_s: float = 120) -> Markers:
-    """C3D through ezc3d, run in a subprocess so that a corrupt file cannot crash
-    (or hang) the caller: a crash or a time-out becomes a RecordingError."""
+    """Every marker of a C3D file, in metres.
+
+    Read through ezc3d in a subprocess so that a corrupt file cannot crash (or hang)
+    the caller.
+
+    Parameters
+    ----------
+    path : str
+    units : str or None
+        Overrides the file's declared unit.
+    timeout_s : float
+        Longest time the reader may take.
+
+    Returns
+    -------
+    Markers
+
+    Raises
+    ------
+    RecordingError
+        If the reader fails, crashes or times out, or the unit is unknown.
+    """
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "points.npz")
         try:

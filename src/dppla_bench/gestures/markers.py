@@ -29,7 +29,26 @@ class Markers:
 
 
 def unit_scale(units: str | None, path: str, declared: str | None = None) -> float:
-    """Metres per unit of a file: ``units`` if given, else what the file declares."""
+    """Metres per unit of a file: ``units`` if given, else what the file declares.
+
+    Parameters
+    ----------
+    units : str or None
+        A key of :data:`UNITS`, or None.
+    path : str
+        Named in the error.
+    declared : str or None
+        The unit the file declares.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    RecordingError
+        If neither gives a unit, or the unit is unknown.
+    """
     u = units if units is not None else declared
     if u is None:
         raise RecordingError(f"{path}: the file does not declare its units; pass units= ({', '.join(UNITS)})")

@@ -33,6 +33,15 @@ def read_markers(path: str | os.PathLike, *, units: str | None = None) -> Marker
     path : str
     units : str, optional
         Length unit of the file, overriding what it declares (needed for BVH).
+
+    Returns
+    -------
+    Markers
+
+    Raises
+    ------
+    RecordingError
+        If the file type is unknown or the file cannot be read.
     """
     path = str(path)
     if not os.path.isfile(path):
@@ -101,6 +110,16 @@ def load_recording(path: str | os.PathLike, *, endpoint: str | list[str], origin
         usable stretch of a recording with long gaps.
     min_samples : int
         Fewer samples than this after resampling is an error.
+
+    Returns
+    -------
+    Gesture
+        ``X`` (n, 3) in metres at ``rate``; ``meta`` records the source and choices.
+
+    Raises
+    ------
+    RecordingError
+        If a name is unknown, a gap is too long (:class:`GapError`) or too few samples remain.
     """
     markers = read_markers(path, units=units)
     n = markers.n_frames

@@ -9,7 +9,23 @@ from .markers import Markers, unit_scale
 
 
 def read_trc(path: str, units: str | None) -> Markers:
-    """Every marker of a TRC file, in metres (its Units header, unless ``units`` is given)."""
+    """Every marker of a TRC file, in metres.
+
+    Parameters
+    ----------
+    path : str
+    units : str or None
+        Overrides the file's Units header.
+
+    Returns
+    -------
+    Markers
+
+    Raises
+    ------
+    RecordingError
+        If the file is malformed or its unit unknown.
+    """
     try:
         with open(path, encoding="utf-8", errors="strict") as fh:
             lines = fh.read().splitlines()

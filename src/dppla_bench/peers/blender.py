@@ -77,6 +77,11 @@ def blender_decimate(X: npt.ArrayLike, *, mode: str = "ratio", ratio: float = 0.
         Seconds before the Blender process is stopped.
     python : str, optional
         Interpreter with ``bpy`` installed; default this one.
+
+    Returns
+    -------
+    BlenderResult
+        ``available`` False (and why, in ``message``) when Blender cannot be run.
     """
     setting = (mode, ratio if mode == "ratio" else max_error)
     return blender_decimate_many(X, [setting], scale=scale, timeout=timeout, python=python)[0]
@@ -84,8 +89,26 @@ def blender_decimate(X: npt.ArrayLike, *, mode: str = "ratio", ratio: float = 0.
 
 def blender_decimate_many(X: npt.ArrayLike, settings: list[tuple[str, float]], *, scale: float = 1000.0,
                           timeout: float = 1800.0, python: str | None = None) -> list[BlenderResult]:
-    """:func:`blender_decimate` at several ``(mode, value)`` settings in one Blender
-    process (``value``: the ratio, or the error margin in the units of X)."""
+    """:func:`blender_decimate` at several settings in one Blender process.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    settings : list of (str, float)
+        ``(mode, value)``: ``("ratio", share removed)`` or ``("error", margin in units of X)``.
+    scale, timeout, python
+        As in :func:`blender_decimate`.
+
+    Returns
+    -------
+    list of BlenderResult
+        One per setting, in order.
+
+    Raises
+    ------
+    InputError
+        If a mode is unknown or a value out of range.
+    """
     X = check_trajectory(X)
     for mode, value in settings:
         if mode not in ("ratio", "error"):

@@ -8,14 +8,33 @@ from .._validation import check_n_targets, check_trajectory
 
 
 def uniform_times(n_samples: int, n_keys: int) -> np.ndarray:
-    """Key indices ``round(linspace(0, n - 1, M))``: known from ``n`` and ``M`` alone."""
+    """Key indices ``round(linspace(0, n - 1, M))``: known from ``n`` and ``M`` alone.
+
+    Parameters
+    ----------
+    n_samples, n_keys : int
+
+    Returns
+    -------
+    int array (n_keys,)
+    """
     return np.unique(np.round(np.linspace(0, n_samples - 1, n_keys)).astype(np.int64))
 
 
 def uniform_spline(X: npt.ArrayLike, n_keys: int) -> tuple[np.ndarray, np.ndarray]:
     """Keys at uniform times and the not-a-knot cubic spline through them.
 
-    Returns ``(times, reconstruction)``; stored numbers ``M d`` (the times are implied).
+    Stored numbers: ``M d`` (the times are implied).
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    n_keys : int
+
+    Returns
+    -------
+    times : int array (n_keys,)
+    reconstruction : array (n_samples, n_dims)
     """
     X = check_trajectory(X)
     M = check_n_targets(n_keys, X.shape[0])
