@@ -25,7 +25,18 @@ def _csv(path: str) -> pd.DataFrame | None:
 
 
 def run_times(runs: pd.DataFrame) -> list[str]:
-    """Wall time of the last ``make reproduce`` and of each sweep (``runs.csv``)."""
+    """Wall time of the last ``make reproduce`` and of each sweep.
+
+    Parameters
+    ----------
+    runs : pandas.DataFrame
+        The table ``runs.csv``.
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     last = runs[runs["returncode"] == 0].groupby("name", sort=False).last()
     out = []
     if "reproduce" in last.index:
@@ -39,7 +50,20 @@ def run_times(runs: pd.DataFrame) -> list[str]:
 
 
 def compression(rd: pd.DataFrame, share: float = 0.3) -> list[str]:
-    """Bezier DPPLA against Blender's Decimate at equal stored floats (``rate_distortion.csv``)."""
+    """Bezier DPPLA against Blender's Decimate at equal stored floats.
+
+    Parameters
+    ----------
+    rd : pandas.DataFrame
+        The table ``rate_distortion.csv``.
+    share : float
+        The stored floats compared, as a share of the raw ``n d``.
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     ok = rd[rd["rmse"].notna() & (rd["share"] <= share + 1e-9)]
     blender = ok[ok["scheme"].str.startswith("blender")]
     if blender.empty:
@@ -59,7 +83,18 @@ def compression(rd: pd.DataFrame, share: float = 0.3) -> list[str]:
 
 
 def slurm(table: pd.DataFrame) -> list[str]:
-    """The tiny study through SLURM against a local run (``slurm.csv``)."""
+    """The tiny study through SLURM against a local run.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table ``slurm.csv``.
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     v = dict(zip(table["metric"], table["value"]))
     if "slurm_wall_s" not in v:
         return []
@@ -78,7 +113,17 @@ SOURCES: list[tuple[str, Callable[[pd.DataFrame], list[str]]]] = [
 
 def build(results: str = "results") -> str:
     """``docs/summary.md``'s text: the study's summary with the measured lines appended
-    to its headline."""
+    to its headline.
+
+    Parameters
+    ----------
+    results : str
+        The study's results folder.
+
+    Returns
+    -------
+    str
+    """
     with open(os.path.join(results, "summary.md")) as fh:
         text = fh.read()
     extra = []
@@ -91,7 +136,18 @@ def build(results: str = "results") -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Write ``docs/summary.md`` and regenerate the README's measured block."""
+    """Write ``docs/summary.md`` and regenerate the README's measured block.
+
+    Parameters
+    ----------
+    argv : list of str or None
+        ``[results folder]`` (default ``results``); None reads ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     argv = sys.argv[1:] if argv is None else argv
     results = argv[0] if argv else "results"
     text = build(results)

@@ -30,6 +30,22 @@ def quantize(values: npt.ArrayLike, n_levels: int = 7) -> np.ndarray:
     """Equal-frequency levels ``0..n_levels-1`` of the finite values (-1 elsewhere).
 
     Level edges are the quantiles ``k / n_levels``; ties go to the lower level.
+
+    Parameters
+    ----------
+    values : 1-D array
+    n_levels : int
+        At least 2.
+
+    Returns
+    -------
+    int array
+        The level of each value.
+
+    Raises
+    ------
+    InputError
+        If ``n_levels < 2``.
     """
     v = np.asarray(values, float)
     if n_levels < 2:
@@ -44,7 +60,18 @@ def quantize(values: npt.ArrayLike, n_levels: int = 7) -> np.ndarray:
 
 
 def weighted_kappa(a: npt.ArrayLike, b: npt.ArrayLike, n_levels: int = 7) -> float:
-    """Linearly weighted Cohen's kappa of two codings (pairs with a -1 left out)."""
+    """Linearly weighted Cohen's kappa of two codings (pairs with a -1 left out).
+
+    Parameters
+    ----------
+    a, b : int arrays of the same length
+        Levels ``0..n_levels-1`` (as :func:`quantize` gives), -1 for none.
+    n_levels : int
+
+    Returns
+    -------
+    float
+    """
     a = np.asarray(a, np.int64)
     b = np.asarray(b, np.int64)
     ok = (a >= 0) & (b >= 0)
@@ -64,7 +91,16 @@ def weighted_kappa(a: npt.ArrayLike, b: npt.ArrayLike, n_levels: int = 7) -> flo
 def agreement(p_inst: npt.ArrayLike, p_target: npt.ArrayLike, n_levels: int = 7) -> dict[str, float]:
     """Agreement of the codings of two products at the same positions.
 
-    Returns ``share_same, kappa_w, spearman, n_used``.
+    Parameters
+    ----------
+    p_inst, p_target : 1-D arrays of the same length
+        The two products (e.g. instantaneous and target-based), coded by :func:`quantize`.
+    n_levels : int
+
+    Returns
+    -------
+    dict
+        ``share_same, kappa_w, spearman, n_used``.
     """
     p_inst = np.asarray(p_inst, float)
     p_target = np.asarray(p_target, float)
@@ -87,7 +123,22 @@ def product_boundaries(positions: npt.ArrayLike, product: npt.ArrayLike, fs: flo
     """Phase boundaries: peaks of the coded product in its top ``top`` level(s).
 
     Peaks closer than ``min_duration_s`` are merged (the highest kept).
-    ``positions`` are the sample indices of ``product`` (the targets, or all samples).
+
+    Parameters
+    ----------
+    positions : int array
+        Sample indices of ``product`` (the targets, or all samples).
+    product : array
+        The product at ``positions``.
+    fs : float
+        Sampling rate in Hz.
+    min_duration_s, n_levels, top
+        Shortest phase (s), number of levels, levels counted as the top.
+
+    Returns
+    -------
+    int array
+        Boundary sample indices, sorted.
     """
     positions = np.asarray(positions, np.int64)
     p = np.asarray(product, float)
@@ -114,7 +165,23 @@ def velocity_boundaries(speed: npt.ArrayLike, dX: np.ndarray, fs: float, *, thre
     """Classical baseline: movement onsets and ends (speed crossing ``threshold``
     times its 95th percentile) and speed minima inside movements where the direction
     turns by more than ``angle_deg`` (Kita et al.: a change of direction with a
-    velocity discontinuity)."""
+    velocity discontinuity).
+
+    Parameters
+    ----------
+    speed : array (n_samples,)
+    dX : array (n_samples, n_dims)
+        The velocity.
+    fs : float
+        Sampling rate in Hz.
+    threshold, angle_deg, min_duration_s, window_s
+        As above; the shortest phase and the window of the direction change, s.
+
+    Returns
+    -------
+    int array
+        Boundary sample indices, sorted.
+    """
     speed = np.asarray(speed, float)
     ref = np.nanquantile(speed, 0.95)
     moving = speed > threshold * ref
@@ -137,7 +204,21 @@ def velocity_boundaries(speed: npt.ArrayLike, dX: np.ndarray, fs: float, *, thre
 def boundary_scores(detected: npt.ArrayLike, truth: npt.ArrayLike, fs: float,
                     tolerance_s: float = 0.1) -> dict[str, float]:
     """Precision, recall and F1 of detected boundaries within a tolerance
-    (one-to-one matching, nearest first)."""
+    (one-to-one matching, nearest first).
+
+    Parameters
+    ----------
+    detected, truth : int arrays
+        Boundary sample indices.
+    fs : float
+        Sampling rate in Hz.
+    tolerance_s : float
+
+    Returns
+    -------
+    dict
+        ``precision, recall, f1, n_detected, n_true``.
+    """
     detected = np.sort(np.asarray(detected, np.int64))
     truth = np.sort(np.asarray(truth, np.int64))
     tol = tolerance_s * fs

@@ -40,7 +40,19 @@ def _unit_list(verdicts, claim, verdict, reference="estimated"):
 
 def headline(verdicts: pd.DataFrame, corr: pd.DataFrame, seg: pd.DataFrame | None = None,
              breaks: pd.DataFrame | None = None, *, method: str = "dppla") -> str:
-    """The headline bullets (Markdown), every number from the tables."""
+    """The headline bullets (Markdown), every number from the tables.
+
+    Parameters
+    ----------
+    verdicts, corr, seg, breaks : pandas.DataFrame
+        The study's claim verdicts, correlations, segmentation and breakpoints tables
+        (the last two optional).
+    method : str
+
+    Returns
+    -------
+    str
+    """
     t = units(corr)
     d = t[t["method"] == method]
     est, exact = d[d["reference"] == "estimated"], d[d["reference"] == "exact"]
@@ -97,7 +109,17 @@ def headline(verdicts: pd.DataFrame, corr: pd.DataFrame, seg: pd.DataFrame | Non
 def summary_markdown(verdicts: pd.DataFrame, corr: pd.DataFrame, seg: pd.DataFrame | None = None,
                      breaks: pd.DataFrame | None = None, *, method: str = "dppla") -> str:
     """The content of ``results/summary.md``: the headline (between markers, for the
-    README) and the count of verdicts per claim and reference."""
+    README) and the count of verdicts per claim and reference.
+
+    Parameters
+    ----------
+    verdicts, corr, seg, breaks, method
+        As in :func:`headline`.
+
+    Returns
+    -------
+    str
+    """
     rows = ["| claim | tolerance | reference | holds | fails | inconclusive |", "|---|---|---|---|---|---|"]
     for (claim, ref), v in verdicts.groupby(["claim", "reference"], sort=False):
         c = v["verdict"].value_counts()
@@ -110,7 +132,22 @@ def summary_markdown(verdicts: pd.DataFrame, corr: pd.DataFrame, seg: pd.DataFra
 
 
 def measured_section(summary: str) -> str:
-    """The README's "Measured" block: the summary's headline between :data:`BEGIN` and :data:`END`."""
+    """The README's "Measured" block: the summary's headline between :data:`BEGIN` and :data:`END`.
+
+    Parameters
+    ----------
+    summary : str
+        Made by :func:`summary_markdown`.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        If ``summary`` has no headline markers.
+    """
     try:
         body = summary.split(_HEAD[0], 1)[1].split(_HEAD[1], 1)[0].strip("\n")
     except IndexError:
@@ -126,13 +163,42 @@ def _split(readme):
 
 
 def update_readme(readme: str, summary: str) -> str:
-    """``readme`` with its measured block replaced by :func:`measured_section` of ``summary``."""
+    """``readme`` with its measured block replaced by :func:`measured_section` of ``summary``.
+
+    Parameters
+    ----------
+    readme, summary : str
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        If ``readme`` has not exactly one measured block, or ``summary`` no headline.
+    """
     head, tail = _split(readme)
     return head + measured_section(summary) + tail
 
 
 def check_readme(readme: str, summary: str) -> list[str]:
-    """Differences between the README's measured block and the summary ([] when in sync)."""
+    """Differences between the README's measured block and the summary.
+
+    Parameters
+    ----------
+    readme, summary : str
+
+    Returns
+    -------
+    list of str
+        Empty when in sync.
+
+    Raises
+    ------
+    InputError
+        As :func:`update_readme`.
+    """
     head, tail = _split(readme)
     current = readme[len(head): len(readme) - len(tail)]
     wanted = measured_section(summary)
