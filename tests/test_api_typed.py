@@ -50,7 +50,7 @@ def _problems(fn):
     if _arguments(fn) and "Parameters\n----------" not in doc:
         out.append("docstring has no Parameters section")
     returns_none = isinstance(fn.returns, ast.Constant) and fn.returns.value is None
-    if not returns_none and "Returns\n-------" not in doc:
+    if not returns_none and "Returns\n-------" not in doc and "Yields\n------" not in doc:
         out.append("docstring has no Returns section")
     return out
 

@@ -40,8 +40,22 @@ def segment_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep
 
     Parameters
     ----------
-    segmentation : the config's segmentation block (``n_levels``,
-        ``min_duration_s``, ``tolerance_s``, ``velocity_threshold``, ``angle_deg``).
+    gid : str
+        Gesture id.
+    gesture : Gesture
+    sweeps : mapping
+        ``{method: TargetSweep}``.
+    segmentation : mapping
+        The config's segmentation block (``n_levels``, ``min_duration_s``,
+        ``tolerance_s``, ``velocity_threshold``, ``angle_deg``).
+    differentiation : mapping
+        The config's differentiation block.
+    target_curvature : {"mean", "next"}
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per method and rate (:data:`SEGMENTATION_COLUMNS`).
     """
     nl = int(segmentation["n_levels"])
     min_dur = float(segmentation["min_duration_s"])
@@ -81,8 +95,29 @@ def segment_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep
 
 
 def synthesis_inputs(gesture: Gesture, synthesis: Mapping[str, Any]) -> tuple[np.ndarray, float, float, IKSolver]:
-    """The trajectory the arm follows (aligned and scaled as configured), the
-    scale, the alignment angle (deg) and the solver."""
+    """What the arm follows, as configured.
+
+    Parameters
+    ----------
+    gesture : Gesture
+        A 3-D or 6-D gesture.
+    synthesis : mapping
+        The config's synthesis block.
+
+    Returns
+    -------
+    X : array (n_samples, n_dims)
+        The trajectory, aligned and scaled.
+    scale : float
+    angle : float
+        The alignment angle (deg).
+    solver : IKSolver
+
+    Raises
+    ------
+    InputError
+        If the gesture is not 3-D or 6-D, or it must be shrunk and ``scale`` is ``"reject"``.
+    """
     cfg = synthesis
     solver = IKSolver(damping=cfg["damping"], max_iter=cfg["max_iter"], tol=cfg["tol"],
                       unreachable_tol=cfg["unreachable_tol"], length_scale=cfg["length_scale"])
@@ -111,7 +146,13 @@ def synthesise_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSw
 
     Parameters
     ----------
-    synthesis : the config's synthesis block (``methods``, ``rates``, IK options).
+    gid : str
+        Gesture id.
+    gesture : Gesture
+    sweeps : mapping
+        ``{method: TargetSweep}``.
+    synthesis : mapping
+        The config's synthesis block (``methods``, ``rates``, IK options).
 
     Returns
     -------
@@ -149,9 +190,24 @@ def synthesise_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSw
 
 def gesture_row(gid: str, gesture: Gesture, *, segmentation: Mapping[str, Any],
                 differentiation: Mapping[str, Any]) -> dict[str, Any]:
-    """The gesture's row of ``tables/gestures.csv`` (``gesture, n_samples, fs,
-    stroke_s``): strokes from its true boundaries, or for a recording from the
-    velocity baseline's boundaries (the time scale of the breakpoints)."""
+    """The gesture's row of ``tables/gestures.csv``.
+
+    Strokes from its true boundaries, or for a recording from the velocity
+    baseline's boundaries (the time scale of the breakpoints).
+
+    Parameters
+    ----------
+    gid : str
+        Gesture id.
+    gesture : Gesture
+    segmentation, differentiation : mapping
+        The config's blocks.
+
+    Returns
+    -------
+    dict
+        ``gesture, n_samples, fs, stroke_s``.
+    """
     from ..breakpoints import gesture_info
 
     bounds = gesture.boundaries

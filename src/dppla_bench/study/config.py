@@ -60,7 +60,19 @@ def coerce(value: Any, schema: Mapping[str, Any]) -> Any:
 
 
 def keys(schema: Mapping[str, Any], prefix: str = "") -> Iterator[str]:
-    """Every dotted key the schema defines (objects and their properties)."""
+    """Every dotted key the schema defines (objects and their properties).
+
+    Parameters
+    ----------
+    schema : mapping
+        A JSON Schema.
+    prefix : str
+        Put before every key (with a dot).
+
+    Yields
+    ------
+    str
+    """
     for name, sub in schema.get("properties", {}).items():
         key = f"{prefix}{name}"
         yield key
@@ -69,7 +81,22 @@ def keys(schema: Mapping[str, Any], prefix: str = "") -> Iterator[str]:
 
 
 def subschema(schema: Mapping[str, Any], key: str) -> Mapping[str, Any]:
-    """The schema of a dotted key (``filter.cutoff_hz``); unknown keys raise."""
+    """The schema of a dotted key (``filter.cutoff_hz``).
+
+    Parameters
+    ----------
+    schema : mapping
+    key : str
+
+    Returns
+    -------
+    mapping
+
+    Raises
+    ------
+    InputError
+        If the key is unknown (naming the closest valid one).
+    """
     node = schema
     for part in key.split("."):
         props = node.get("properties", {})
@@ -80,13 +107,33 @@ def subschema(schema: Mapping[str, Any], key: str) -> Mapping[str, Any]:
 
 
 def closest(key: str, schema: Mapping[str, Any]) -> str:
-    """``"; did you mean 'x'?"`` for the nearest valid key, or ``""``."""
+    """``"; did you mean 'x'?"`` for the nearest valid key, or ``""``.
+
+    Parameters
+    ----------
+    key : str
+    schema : mapping
+
+    Returns
+    -------
+    str
+    """
     match = difflib.get_close_matches(key, list(keys(schema)), n=1, cutoff=0.5)
     return f"; did you mean {match[0]!r}?" if match else ""
 
 
 def get(config: Mapping[str, Any], key: str) -> Any:
-    """The value at a dotted key."""
+    """The value at a dotted key.
+
+    Parameters
+    ----------
+    config : mapping
+    key : str
+
+    Returns
+    -------
+    object
+    """
     node: Any = config
     for part in key.split("."):
         node = node[part]
@@ -94,7 +141,18 @@ def get(config: Mapping[str, Any], key: str) -> Any:
 
 
 def with_value(config: Mapping[str, Any], key: str, value: Any) -> dict[str, Any]:
-    """A deep copy of ``config`` with the dotted ``key`` set to ``value``."""
+    """A deep copy of ``config`` with the dotted ``key`` set to ``value``.
+
+    Parameters
+    ----------
+    config : mapping
+    key : str
+    value : object
+
+    Returns
+    -------
+    dict
+    """
     out = copy.deepcopy(dict(config))
     node = out
     parts = key.split(".")
@@ -105,7 +163,18 @@ def with_value(config: Mapping[str, Any], key: str, value: Any) -> dict[str, Any
 
 
 def check_study(config: Mapping[str, Any]) -> None:
-    """Cross-key checks the schema cannot express (raise :class:`InputError`)."""
+    """Cross-key checks the schema cannot express.
+
+    Parameters
+    ----------
+    config : mapping
+        The validated config.
+
+    Raises
+    ------
+    InputError
+        Naming the keys that disagree.
+    """
     syn = config["synthesis"]
     missing = set(syn["methods"]) - set(config["methods"])
     if missing:

@@ -19,6 +19,16 @@ def instantaneous(gesture: Gesture, differentiation: Mapping[str, Any]) -> dict[
 
     ``estimated`` differentiates the filtered trajectory as configured; ``exact``
     uses the synthetic ground truth where the gesture has it.
+
+    Parameters
+    ----------
+    gesture : Gesture
+    differentiation : mapping
+        The config's differentiation block.
+
+    Returns
+    -------
+    dict
     """
     est = kinematics(gesture.X, gesture.fs, **differentiation_options(differentiation))
     exact = None
@@ -29,7 +39,17 @@ def instantaneous(gesture: Gesture, differentiation: Mapping[str, Any]) -> dict[
 
 
 def estimated_derivatives(gesture: Gesture, differentiation: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
-    """First and second derivatives of the gesture, estimated as configured."""
+    """First and second derivatives of the gesture, estimated as configured.
+
+    Parameters
+    ----------
+    gesture : Gesture
+    differentiation : mapping
+
+    Returns
+    -------
+    dX, ddX : array (n_samples, n_dims)
+    """
     d = differentiation_options(differentiation)
     return derivatives(gesture.X, gesture.fs, d.pop("method"), **d)
 
@@ -44,14 +64,24 @@ def analyse_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep
     gid : str
         Gesture id (it seeds the bootstrap with the method, rate and measure).
     gesture : Gesture
-    sweeps : ``{method: TargetSweep}``
-    differentiation : the config's differentiation block.
-    target_curvature : ``"mean"`` or ``"next"`` (see :func:`target_kinematics`).
-    bootstrap : ``{"n_resamples", "block", "level"}``.
-    seed : base seed of the bootstrap.
+    sweeps : mapping
+        ``{method: TargetSweep}``.
+    differentiation : mapping
+        The config's differentiation block.
+    target_curvature : {"mean", "next"}
+        See :func:`dppla_bench.kinematics.target_kinematics`.
+    bootstrap : mapping
+        ``{"n_resamples", "block", "level"}``.
+    seed : int
+        Base seed of the bootstrap.
     partial : bool
         Also the partial correlation of log K_Tg with log curvature given log
         speed (measure ``curvature_given_speed``, docs/design.md 8).
+
+    Returns
+    -------
+    pandas.DataFrame
+        :data:`dppla_bench.correlation.CORRELATION_COLUMNS`.
     """
     inst = instantaneous(gesture, differentiation)
     rows = []
@@ -82,7 +112,18 @@ def analyse_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSweep
 
 
 def tag(table: pd.DataFrame, entry: Mapping[str, Any]) -> pd.DataFrame:
-    """``table`` with the gesture's ``family``, ``seed`` and ``source`` after ``gesture``."""
+    """``table`` with the gesture's ``family``, ``seed`` and ``source`` after ``gesture``.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+    entry : mapping
+        The gesture's entry (:func:`dppla_bench.study.gestures.gesture_entries`).
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
     t = table.copy()
     for i, col in enumerate(("family", "seed", "source"), start=1):
         t.insert(i, col, entry[col])
@@ -90,7 +131,18 @@ def tag(table: pd.DataFrame, entry: Mapping[str, Any]) -> pd.DataFrame:
 
 
 def error_table(gid: str, sweeps: Mapping[str, TargetSweep]) -> pd.DataFrame:
-    """Interpolation error of every method and rate, and its ratio to exact DPPLA."""
+    """Interpolation error of every method and rate, and its ratio to exact DPPLA.
+
+    Parameters
+    ----------
+    gid : str
+    sweeps : mapping
+        ``{method: TargetSweep}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
     rows = []
     exact = sweeps.get("dppla")
     for method, res in sweeps.items():
@@ -104,7 +156,19 @@ def error_table(gid: str, sweeps: Mapping[str, TargetSweep]) -> pd.DataFrame:
 
 
 def timing_table(gid: str, n_samples: int, sweeps: Mapping[str, TargetSweep]) -> pd.DataFrame:
-    """Selection time of every method and rate (seconds, after a warm-up)."""
+    """Selection time of every method and rate (seconds, after a warm-up).
+
+    Parameters
+    ----------
+    gid : str
+    n_samples : int
+    sweeps : mapping
+        ``{method: TargetSweep}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
     return pd.DataFrame([
         {"gesture": gid, "method": m, "rate": round(float(r), 2), "n_samples": n_samples, "seconds": s}
         for m, res in sweeps.items() for r, s in zip(res.rates, res.seconds)
@@ -118,6 +182,19 @@ def evaluate_differentiation(gid: str, gesture: Gesture, candidates: Sequence[Ma
     Rows: ``gesture, noise_mm, method, params, speed_rel_rmse,
     acceleration_rel_rmse, curvature_log_mdae, speed_log_r, curvature_log_r``
     (samples within ``edge_s`` of either end left out).
+
+    Parameters
+    ----------
+    gid : str
+    gesture : Gesture
+        With exact derivatives.
+    candidates : sequence of mapping
+        ``{"method", "params"}`` each.
+    edge_s : float
+
+    Returns
+    -------
+    pandas.DataFrame
     """
     sp0, acc0, k0 = kinematic_measures(gesture.dX, gesture.ddX)
     e = int(round(edge_s * gesture.fs))

@@ -12,7 +12,16 @@ from ..preprocess import lowpass
 
 
 def noise_label(noise_mm: float) -> str:
-    """Canonical text of a noise level: 0.5 -> '0.5mm', 2 -> '2mm'."""
+    """Canonical text of a noise level: 0.5 -> '0.5mm', 2 -> '2mm'.
+
+    Parameters
+    ----------
+    noise_mm : float
+
+    Returns
+    -------
+    str
+    """
     return f"{float(noise_mm):g}mm"
 
 
@@ -77,6 +86,11 @@ def build_gesture(entry: Mapping[str, Any], *, fs: float, cutoff_hz: float, orde
     -------
     Gesture
         ``X`` filtered; ``meta["filter"]`` records the filter.
+
+    Raises
+    ------
+    RecordingError
+        If a recording's file is missing or unusable.
     """
     spec = entry["spec"]
     if entry["type"] == "synthetic":
