@@ -27,14 +27,35 @@ _PER_RUN = ("tables/correlations.csv", "tables/errors.csv", "tables/gestures.csv
 
 
 def entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
-    """The gestures of one run's config, ``{id: entry}``."""
+    """The gestures of one run's config.
+
+    Parameters
+    ----------
+    conf : mapping
+        A run's config.
+
+    Returns
+    -------
+    dict
+        ``{id: entry}`` (:func:`dppla_bench.study.gestures.gesture_entries`).
+    """
     return gesture_entries(synthetic=conf["synthetic"], recordings=conf["recordings"],
                            noise_mm=conf["synthetic_noise_mm"])
 
 
 def arm_follows(entry: Mapping[str, Any]) -> bool:
     """Synthesised: a family's first seed or a recording, but no 9-D joint gesture
-    (the arm chain follows 3-D end-points and 6-D poses)."""
+    (the arm chain follows 3-D end-points and 6-D poses).
+
+    Parameters
+    ----------
+    entry : mapping
+        A gesture entry.
+
+    Returns
+    -------
+    bool
+    """
     return entry["primary"] and not (entry["type"] == "synthetic" and entry["spec"]["kind"] == "joints")
 
 

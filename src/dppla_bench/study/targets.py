@@ -64,7 +64,16 @@ class TargetSweep:
 
 
 def load_sweeps(paths: Iterable[str | os.PathLike]) -> dict[str, TargetSweep]:
-    """``{method: TargetSweep}`` from target files, in the given order."""
+    """``{method: TargetSweep}`` from target files, in the given order.
+
+    Parameters
+    ----------
+    paths : iterable of str or path-like
+
+    Returns
+    -------
+    dict
+    """
     out = {}
     for p in paths:
         s = TargetSweep.load(p)
@@ -75,7 +84,23 @@ def load_sweeps(paths: Iterable[str | os.PathLike]) -> dict[str, TargetSweep]:
 def method_options(name: str, options: Mapping[str, Any] | None, *, fs: float,
                    differentiation: Mapping[str, Any]) -> dict[str, Any]:
     """Keyword options of a method: its config block, plus the study's ``fs`` and
-    differentiation for the methods that differentiate (curvature extrema)."""
+    differentiation for the methods that differentiate (curvature extrema).
+
+    Parameters
+    ----------
+    name : str
+        The method.
+    options : mapping or None
+        Its config block.
+    fs : float
+        The study's sampling rate.
+    differentiation : mapping
+        The config's differentiation block.
+
+    Returns
+    -------
+    dict
+    """
     opts = dict(options or {})
     if name == "curvature_extrema":
         opts.setdefault("fs", float(fs))
@@ -84,7 +109,16 @@ def method_options(name: str, options: Mapping[str, Any] | None, *, fs: float,
 
 
 def differentiation_options(differentiation: Mapping[str, Any]) -> dict[str, Any]:
-    """``{"method": ..., **params}`` from the config's differentiation block."""
+    """``{"method": ..., **params}`` from the config's differentiation block.
+
+    Parameters
+    ----------
+    differentiation : mapping
+
+    Returns
+    -------
+    dict
+    """
     return {"method": differentiation["method"], **(differentiation.get("params") or {})}
 
 
@@ -95,7 +129,21 @@ def _warm_up(method: str, options: Mapping[str, Any]) -> None:
 
 
 def run_method(gesture: Gesture, method: str, rates: Sequence[float], options: Mapping[str, Any]) -> TargetSweep:
-    """Targets of one method at every rate, with their error and run time."""
+    """Targets of one method at every rate, with their error and run time.
+
+    Parameters
+    ----------
+    gesture : Gesture
+    method : str
+    rates : sequence of float
+        Compression rates.
+    options : mapping
+        The method's keyword options (:func:`method_options`).
+
+    Returns
+    -------
+    TargetSweep
+    """
     _warm_up(method, options)
     n = gesture.n_samples
     out: dict[str, list] = {"n": [], "e": [], "s": [], "t": []}
@@ -112,7 +160,20 @@ def run_method(gesture: Gesture, method: str, rates: Sequence[float], options: M
 
 def figure_targets(sweeps: Mapping[str, TargetSweep], rate: float) -> tuple[npt.NDArray[np.int64], float]:
     """Targets shown in the per-gesture figures: exact DPPLA (else the first
-    method) at the rate nearest ``rate``. Returns ``(targets, rate)``."""
+    method) at the rate nearest ``rate``.
+
+    Parameters
+    ----------
+    sweeps : mapping
+        ``{method: TargetSweep}``.
+    rate : float
+
+    Returns
+    -------
+    targets : int array
+    rate : float
+        The rate used.
+    """
     main = sweeps["dppla"] if "dppla" in sweeps else next(iter(sweeps.values()))
     k = main.index(rate)
     return main.at(k), float(main.rates[k])

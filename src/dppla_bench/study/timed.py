@@ -16,7 +16,18 @@ import time
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command after ``--``, append its wall time to the CSV, return its status."""
+    """Run the command after ``--`` and append its wall time to the CSV.
+
+    Parameters
+    ----------
+    argv : list of str or None
+        ``OUT.csv NAME -- COMMAND ...``; None reads ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The command's exit status (2 for a bad command line).
+    """
     argv = list(sys.argv[1:] if argv is None else argv)
     if "--" not in argv or argv.index("--") != 2 or len(argv) < 4:
         print("usage: python -m dppla_bench.study.timed OUT.csv NAME -- COMMAND ...", file=sys.stderr)
