@@ -70,6 +70,11 @@ def derivatives(X: npt.ArrayLike, fs: float, method: str = DEFAULT_DIFFERENTIATI
     Returns
     -------
     dX, ddX : arrays (n_samples, n_dims)
+
+    Raises
+    ------
+    InputError
+        If the method or one of its options is unknown.
     """
     X = check_trajectory(X, min_samples=8)
     fs = check_positive(fs, "fs")
@@ -150,6 +155,11 @@ def target_kinematics(X: npt.ArrayLike, targets: npt.ArrayLike, fs: float, *, cu
         One row per target, indexed by its sample index (``sample``), columns
         ``speed`` (V_Tg), ``acceleration`` (A_Tg), ``curvature`` (K_Tg); NaN where a
         target lacks the neighbours that define it, and inf where a distance is 0.
+
+    Raises
+    ------
+    InputError
+        If ``curvature`` is unknown (or ``X``, ``targets`` or ``fs`` is bad).
     """
     X = check_trajectory(X)
     targets = check_targets(targets, X.shape[0])

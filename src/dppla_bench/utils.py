@@ -44,7 +44,13 @@ def atomic_write(path: str | os.PathLike, suffix: str = "") -> Iterator[str]:
 
 
 def write_text(path: str | os.PathLike, text: str) -> None:
-    """Write a text file atomically (see :func:`atomic_write`)."""
+    """Write a text file atomically (see :func:`atomic_write`).
+
+    Parameters
+    ----------
+    path : str or path-like
+    text : str
+    """
     with atomic_write(path) as tmp, open(tmp, "w") as fh:
         fh.write(text)
 

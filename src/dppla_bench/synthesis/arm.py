@@ -22,8 +22,22 @@ X_AXIS, Y_AXIS, Z_AXIS = 0, 1, 2
 
 @njit(cache=True)
 def chain(q: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Elbow, wrist and hand positions (3, 3) and the hand's rotation of one
-    posture ``q`` (4 or 7 angles); ``lengths`` = upper arm, forearm, hand (m)."""
+    """Forward kinematics of one posture of the arm chain.
+
+    Parameters
+    ----------
+    q : array (4,) or (7,)
+        Joint angles (rad).
+    lengths : array (3,)
+        Upper arm, forearm, hand (m).
+
+    Returns
+    -------
+    positions : array (3, 3)
+        Elbow, wrist and hand, one per row.
+    rotation : array (3, 3)
+        The hand's rotation.
+    """
     Rs = axis_rotation(Y_AXIS, -q[0]) @ axis_rotation(X_AXIS, q[1]) @ axis_rotation(Z_AXIS, q[2])
     Re = Rs @ axis_rotation(Y_AXIS, -q[3])
     Rw = Re

@@ -11,7 +11,17 @@ from numba import njit
 
 @njit(cache=True)
 def axis_rotation(axis: int, angle: float) -> np.ndarray:
-    """Right-handed rotation by ``angle`` (rad) about axis ``0, 1, 2`` (x, y, z)."""
+    """Right-handed rotation by ``angle`` (rad) about axis ``0, 1, 2`` (x, y, z).
+
+    Parameters
+    ----------
+    axis : int
+    angle : float
+
+    Returns
+    -------
+    array (3, 3)
+    """
     c, s = np.cos(angle), np.sin(angle)
     R = np.eye(3)
     j, k = (axis + 1) % 3, (axis + 2) % 3
@@ -24,7 +34,17 @@ def axis_rotation(axis: int, angle: float) -> np.ndarray:
 
 @njit(cache=True)
 def axis_rotations(axis: int, angles: np.ndarray) -> np.ndarray:
-    """:func:`axis_rotation` for each angle: array (F, 3, 3)."""
+    """:func:`axis_rotation` for each angle.
+
+    Parameters
+    ----------
+    axis : int
+    angles : array (F,)
+
+    Returns
+    -------
+    array (F, 3, 3)
+    """
     out = np.empty((angles.shape[0], 3, 3))
     for f in range(angles.shape[0]):
         out[f] = axis_rotation(axis, angles[f])
@@ -39,14 +59,35 @@ def _skew(r: np.ndarray) -> np.ndarray:
 @njit(cache=True)
 def rodrigues(axis: np.ndarray, s: float, c: float) -> np.ndarray:
     """Rotation about the unit vector ``axis`` by the angle whose sine and cosine
-    are ``s`` and ``c``: ``I + s K + (1 - c) K^2`` (Rodrigues' formula)."""
+    are ``s`` and ``c``: ``I + s K + (1 - c) K^2`` (Rodrigues' formula).
+
+    Parameters
+    ----------
+    axis : array (3,)
+        A unit vector.
+    s, c : float
+        Sine and cosine of the angle.
+
+    Returns
+    -------
+    array (3, 3)
+    """
     K = _skew(axis)
     return np.eye(3) + s * K + (1.0 - c) * (K @ K)
 
 
 @njit(cache=True)
 def exp_map(r: np.ndarray) -> np.ndarray:
-    """Rotation matrix of a rotation vector ``r`` (axis times angle)."""
+    """Rotation matrix of a rotation vector ``r`` (axis times angle).
+
+    Parameters
+    ----------
+    r : array (3,)
+
+    Returns
+    -------
+    array (3, 3)
+    """
     ang = np.sqrt(r[0] ** 2 + r[1] ** 2 + r[2] ** 2)
     if ang < 1e-12:
         return np.eye(3) + _skew(r)
@@ -55,7 +96,16 @@ def exp_map(r: np.ndarray) -> np.ndarray:
 
 @njit(cache=True)
 def rotvec(R: np.ndarray) -> np.ndarray:
-    """Rotation vector of a rotation matrix (the inverse of :func:`exp_map`)."""
+    """Rotation vector of a rotation matrix (the inverse of :func:`exp_map`).
+
+    Parameters
+    ----------
+    R : array (3, 3)
+
+    Returns
+    -------
+    array (3,)
+    """
     tr = R[0, 0] + R[1, 1] + R[2, 2]
     c = min(1.0, max(-1.0, 0.5 * (tr - 1.0)))
     ang = np.arccos(c)
@@ -83,8 +133,17 @@ def rotvec(R: np.ndarray) -> np.ndarray:
 def rotation_between(u: npt.ArrayLike, v: npt.ArrayLike) -> tuple[np.ndarray, float]:
     """The smallest rotation taking direction ``u`` onto direction ``v``.
 
-    Returns the matrix and its angle in degrees (for opposite directions, a
-    half turn about an axis perpendicular to both).
+    Parameters
+    ----------
+    u, v : array (3,)
+        Directions (any length but 0).
+
+    Returns
+    -------
+    R : array (3, 3)
+        For opposite directions, a half turn about an axis perpendicular to both.
+    angle : float
+        In degrees.
     """
     u = np.asarray(u, float) / np.linalg.norm(u)
     v = np.asarray(v, float) / np.linalg.norm(v)

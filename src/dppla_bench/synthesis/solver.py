@@ -81,7 +81,20 @@ class IKSolver:
 
 
 def fit_scale(P: npt.ArrayLike, arm: Arm, margin: float = 0.95) -> float:
-    """Scale factor that brings every position within ``margin`` of the arm's reach."""
+    """Scale factor that brings every position within ``margin`` of the arm's reach.
+
+    Parameters
+    ----------
+    P : array (n, 3 or 6)
+        Positions (or poses) relative to the shoulder.
+    arm : Arm
+    margin : float
+        Share of the arm's reach allowed.
+
+    Returns
+    -------
+    float
+    """
     r = np.linalg.norm(np.asarray(P)[:, :3], axis=1).max()
     return float(min(1.0, margin * arm.reach / r)) if r > 0 else 1.0
 
@@ -89,14 +102,45 @@ def fit_scale(P: npt.ArrayLike, arm: Arm, margin: float = 0.95) -> float:
 def align_rotation(P: npt.ArrayLike, solver: IKSolver) -> tuple[np.ndarray, float]:
     """Rotation taking the mean direction of ``P`` (from the shoulder) onto the
     direction of the arm's start posture: puts a recording given in laboratory axes
-    into the arm's frame (x forward, z up). Returns the matrix and its angle (deg)."""
+    into the arm's frame (x forward, z up).
+
+    Parameters
+    ----------
+    P : array (n, 3 or 6)
+    solver : IKSolver
+
+    Returns
+    -------
+    R : array (3, 3)
+    angle : float
+        In degrees.
+    """
     u = np.asarray(P, float)[:, :3].mean(axis=0)
     return rotation_between(u, solver.forward(START[None, :4])[0])
 
 
 def interpolate(values: npt.ArrayLike, targets: npt.ArrayLike, n: int, kind: str = "linear") -> np.ndarray:
     """Values at the targets interpolated to every sample: linearly, or by a
-    minimum-jerk profile on each segment (``kind="minjerk"``)."""
+    minimum-jerk profile on each segment (``kind="minjerk"``).
+
+    Parameters
+    ----------
+    values : array (M, k)
+        The values at the targets.
+    targets : int array (M,)
+    n : int
+        Number of samples.
+    kind : {"linear", "minjerk"}
+
+    Returns
+    -------
+    array (n, k)
+
+    Raises
+    ------
+    InputError
+        If ``kind`` is unknown.
+    """
     targets = np.asarray(targets)
     t = np.arange(n)
     seg = np.clip(np.searchsorted(targets, t, side="right") - 1, 0, len(targets) - 2)
@@ -133,6 +177,11 @@ def synthesise(X: npt.ArrayLike, targets: npt.ArrayLike, solver: IKSolver, *, fu
         ``endpoint_rmse_full, endpoint_rmse_targets`` (m), ``joint_rmse_deg``,
         ``iterations_full, iterations_targets``, ``unreachable_full,
         unreachable_targets`` and the arrays ``Q_full, Q_targets, E_targets``.
+
+    Raises
+    ------
+    InputError
+        If ``space`` is unknown (or ``X``, ``targets`` or ``interpolation`` is bad).
     """
     X = check_trajectory(X)
     targets = check_targets(targets, X.shape[0])
