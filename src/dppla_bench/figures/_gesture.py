@@ -1,9 +1,12 @@
 """Figures of one gesture (the paper's 1, 2, 4, 5 and 6)."""
 
+from __future__ import annotations
+
 import numpy as np
 import numpy.typing as npt
+import pandas as pd
 
-from ._style import COLUMN_IN, plt_sns
+from ._style import COLUMN_IN, FigAxes, plt_sns
 
 
 def _window(t, window_s):
@@ -14,8 +17,20 @@ def _window(t, window_s):
     return (t >= window_s[0]) & (t <= window_s[1])
 
 
-def fig1_targets(X: npt.ArrayLike, targets: npt.ArrayLike, title: str = ""):
-    """Targets on the trajectory: 3-D view and x-y plane."""
+def fig1_targets(X: npt.ArrayLike, targets: npt.ArrayLike, title: str = "") -> FigAxes:
+    """Targets on the trajectory: 3-D view and x-y plane.
+
+    Parameters
+    ----------
+    X : array (n_samples, >= 2)
+    targets : int array
+    title : str
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : (Axes3D, Axes)
+    """
     plt, _ = plt_sns()
     fig = plt.figure(figsize=(COLUMN_IN * 2, 3.0))
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
@@ -40,7 +55,16 @@ def fig1_targets(X: npt.ArrayLike, targets: npt.ArrayLike, title: str = ""):
 
 
 def zscore_log(x: npt.ArrayLike) -> np.ndarray:
-    """``(log x - mean) / std`` over the finite positive values (NaN elsewhere)."""
+    """``(log x - mean) / std`` over the finite positive values (NaN elsewhere).
+
+    Parameters
+    ----------
+    x : array
+
+    Returns
+    -------
+    float array
+    """
     x = np.asarray(x, float)
     ok = np.isfinite(x) & (x > 0)
     out = np.full(x.shape, np.nan)
@@ -50,12 +74,26 @@ def zscore_log(x: npt.ArrayLike) -> np.ndarray:
     return out
 
 
-def fig2_zscored(t_all: npt.ArrayLike, inst, t_tg: npt.ArrayLike, tgt, title: str = "", *,
-                 window_s: tuple | None = None):
+def fig2_zscored(t_all: npt.ArrayLike, inst: pd.DataFrame, t_tg: npt.ArrayLike, tgt: pd.DataFrame,
+                 title: str = "", *, window_s: tuple[float, float] | None = None) -> FigAxes:
     """z-scored logs of target-based (black) vs instantaneous (red) velocity and
-    curvature over time (the paper's figure 2); ``inst`` and ``tgt`` are DataFrames
-    with ``speed`` and ``curvature``; ``window_s`` limits the time shown (the z-scores
-    use the whole gesture)."""
+    curvature over time (the paper's figure 2).
+
+    Parameters
+    ----------
+    t_all, t_tg : array
+        Times (s) of every sample and of the targets.
+    inst, tgt : pandas.DataFrame
+        ``speed`` and ``curvature`` at those times.
+    title : str
+    window_s : (float, float) or None
+        The time shown (the z-scores use the whole gesture).
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : array (2,) of Axes
+    """
     plt, _ = plt_sns()
     fig, axes = plt.subplots(2, 1, figsize=(COLUMN_IN, 3.4), sharex=True)
     wa, wt = _window(t_all, window_s), _window(t_tg, window_s)
@@ -76,13 +114,31 @@ def fig2_zscored(t_all: npt.ArrayLike, inst, t_tg: npt.ArrayLike, tgt, title: st
 
 def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike, P_tg: npt.ArrayLike,
                       title: str = "", *, fs: float = 120.0, boundaries: npt.ArrayLike | None = None,
-                      window_s: tuple | None = (0.0, 20.0), n_levels: int = 7):
+                      window_s: tuple[float, float] | None = (0.0, 20.0), n_levels: int = 7) -> FigAxes:
     """The 7-level coding as time series (the paper's figure 4, without overlapping paths).
 
     Top: the coordinates of ``X`` with the targets; middle: the level of
     ``P = v kappa`` at every sample; bottom: the level of ``P_Tg = V_Tg K_Tg`` at the
     targets. Known stroke boundaries are dashed in every panel. ``window_s`` is the
     stretch shown, in seconds (None: all); levels are those of the whole gesture.
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+    P : array (n_samples,)
+    targets : int array
+    P_tg : array (n_targets,)
+    title : str
+    fs : float
+        Sampling rate in Hz.
+    boundaries : int array or None
+    window_s : (float, float) or None
+    n_levels : int
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : array (3,) of Axes
     """
     from ..segmentation import LEVELS, quantize
 
@@ -119,9 +175,27 @@ def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike
     return fig, axes
 
 
-def fig5_targets_error(n: int, targets: npt.ArrayLike, error: npt.ArrayLike, fs: float, title: str = ""):
+def fig5_targets_error(n: int, targets: npt.ArrayLike, error: npt.ArrayLike, fs: float,
+                       title: str = "") -> FigAxes:
     """Targets as vertical bars along the frame axis (top); end-point error of the
-    target-driven IK against the original (bottom)."""
+    target-driven IK against the original (bottom).
+
+    Parameters
+    ----------
+    n : int
+        Number of frames.
+    targets : int array
+    error : array (n,)
+        End-point error (m).
+    fs : float
+        Sampling rate in Hz.
+    title : str
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : array (2,) of Axes
+    """
     plt, _ = plt_sns()
     fig, axes = plt.subplots(2, 1, figsize=(COLUMN_IN, 2.8), sharex=True,
                              gridspec_kw={"height_ratios": [1, 2]})
@@ -136,8 +210,22 @@ def fig5_targets_error(n: int, targets: npt.ArrayLike, error: npt.ArrayLike, fs:
     return fig, axes
 
 
-def fig6_wrist(X: npt.ArrayLike, targets: npt.ArrayLike, E: npt.ArrayLike, title: str = ""):
-    """Wrist trajectory in 3-D: original, targets interpolated, IK output."""
+def fig6_wrist(X: npt.ArrayLike, targets: npt.ArrayLike, E: npt.ArrayLike, title: str = "") -> FigAxes:
+    """Wrist trajectory in 3-D: original, targets interpolated, IK output.
+
+    Parameters
+    ----------
+    X : array (n_samples, >= 3)
+    targets : int array
+    E : array (n_samples, 3)
+        The IK output's end-point path.
+    title : str
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : Axes3D
+    """
     plt, _ = plt_sns()
     fig = plt.figure(figsize=(COLUMN_IN, 3.2))
     ax = fig.add_subplot(1, 1, 1, projection="3d")

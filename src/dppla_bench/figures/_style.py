@@ -1,7 +1,21 @@
 """What every figure shares: the theme, labels with symbols and units, the paper's
 levels, method styles, data-driven axis limits and atomic saving."""
 
+from __future__ import annotations
+
+from collections.abc import Sequence
+from types import ModuleType
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+import numpy.typing as npt
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+#: what a figure function returns: the figure and its axes (one, a tuple or an array)
+FigAxes = tuple["Figure", Any]
 
 #: width of one column and of the whole page, inches
 COLUMN_IN = 3.4
@@ -24,8 +38,14 @@ PAPER_LEVELS = {"velocity": (1.0, 0.50, 0.95), "acceleration": (0.90, 0.50, 0.70
 VARIANTS = ("dppla_window", "dppla_reduced", "dppla_nested")
 
 
-def plt_sns():
-    """matplotlib (Agg) and seaborn with the figures' theme: small type for one column."""
+def plt_sns() -> tuple[ModuleType, ModuleType]:
+    """matplotlib (Agg) and seaborn with the figures' theme: small type for one column.
+
+    Returns
+    -------
+    plt, sns : module
+        ``matplotlib.pyplot`` and ``seaborn``.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -39,9 +59,19 @@ def plt_sns():
     return plt, sns
 
 
-def save(fig, stem: str, dpi: int = 300) -> None:
-    """Save ``stem.png`` and ``stem.svg``, each written atomically; fixed metadata
-    keeps the files byte-stable."""
+def save(fig: Figure, stem: str, dpi: int = 300) -> None:
+    """Save ``stem.png`` and ``stem.svg``, each written atomically, then close ``fig``.
+
+    Fixed metadata keeps the files byte-stable.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    stem : str
+        The path without its extension.
+    dpi : int
+        Resolution of the PNG.
+    """
     import matplotlib.pyplot as plt
 
     from ..utils import atomic_write
@@ -52,9 +82,21 @@ def save(fig, stem: str, dpi: int = 300) -> None:
     plt.close(fig)
 
 
-def method_style(method, palette):
+def method_style(method: str, palette: dict[str, Any]) -> dict[str, Any]:
     """Line style of a method: exact DPPLA black, thick, on top; its relaxed variants
-    thin and dashed beneath it; baselines in colour."""
+    thin and dashed beneath it; baselines in colour.
+
+    Parameters
+    ----------
+    method : str
+    palette : dict
+        ``{method: colour}`` (:func:`method_palette`).
+
+    Returns
+    -------
+    dict
+        Keyword arguments of ``Axes.plot``.
+    """
     if method == "dppla":
         return {"color": "black", "lw": 1.6, "zorder": 6, "marker": "o", "ms": 3.2, "label": "dppla (exact)"}
     if method in VARIANTS:
@@ -63,24 +105,53 @@ def method_style(method, palette):
     return {"color": palette[method], "lw": 1.0, "zorder": 5, "marker": "s", "ms": 2.4, "label": method}
 
 
-def method_palette(methods, sns):
-    """Colours: greys-blues for the variants, a colour-blind palette for the others."""
+def method_palette(methods: Sequence[str], sns: ModuleType) -> dict[str, Any]:
+    """Colours: greys-blues for the variants, a colour-blind palette for the others.
+
+    Parameters
+    ----------
+    methods : sequence of str
+    sns : module
+        seaborn.
+
+    Returns
+    -------
+    dict
+        ``{method: colour}``.
+    """
     others = [m for m in methods if m not in VARIANTS and m != "dppla"]
     pal = dict(zip(others, sns.color_palette("colorblind", max(3, len(others)))[: len(others)]))
     pal.update(dict(zip(VARIANTS, sns.color_palette("Blues_d", 3))))
     return pal
 
 
-def paper_level(ax, measure):
-    """The paper's level as a dotted line over the rates it claims it for."""
+def paper_level(ax: Axes, measure: str) -> None:
+    """The paper's level as a dotted line over the rates it claims it for.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    measure : str
+        A key of :data:`PAPER_LEVELS` (others draw nothing).
+    """
     if measure in PAPER_LEVELS:
         r, lo, hi = PAPER_LEVELS[measure]
         ax.plot([lo, hi], [r, r], color="tab:red", ls=":", lw=1.0, zorder=3, label="paper")
 
 
-def fit_ylim(ax, values, measure=None, pad=0.05):
+def fit_ylim(ax: Axes, values: npt.ArrayLike, measure: str | None = None, pad: float = 0.05) -> None:
     """y range from the data (never clipped), widened to show the paper's level of
-    ``measure`` when it has one."""
+    ``measure`` when it has one.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    values : array
+        The values drawn (NaN ignored).
+    measure : str or None
+    pad : float
+        Margin, as a share of the range.
+    """
     v = np.asarray(np.ravel(values), float)
     v = v[np.isfinite(v)]
     if measure in PAPER_LEVELS:
@@ -90,8 +161,14 @@ def fit_ylim(ax, values, measure=None, pad=0.05):
     ax.set_ylim(lo - pad * span, hi + pad * span)
 
 
-def rate_axis(ax, rates):
-    """x limits and ticks (every 0.1) covering the rates shown."""
+def rate_axis(ax: Axes, rates: npt.ArrayLike) -> None:
+    """x limits and ticks (every 0.1) covering the rates shown.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    rates : array
+    """
     lo, hi = float(np.min(rates)), float(np.max(rates))
     ax.set_xlim(lo - 0.02, hi + 0.02)
     ax.set_xticks(np.round(np.arange(np.floor(lo * 10) / 10, hi + 1e-9, 0.1), 1))

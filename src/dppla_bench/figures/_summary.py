@@ -5,14 +5,23 @@ import pandas as pd
 
 from ..claims import units
 from ._style import (
-    COLUMN_IN, LABELS, MEASURE_ORDER, PAGE_IN, RATE_LABEL, TITLES, fit_ylim, method_palette,
+    COLUMN_IN, LABELS, MEASURE_ORDER, PAGE_IN, RATE_LABEL, TITLES, FigAxes, fit_ylim, method_palette,
     method_style, paper_level, plt_sns, rate_axis,
 )
 
 
 def unit_series(d: pd.DataFrame) -> pd.DataFrame:
-    """Per unit and rate: the line (mean over seeds) and its band (the seed range for a
-    family, the bootstrap interval for one gesture)."""
+    """Per unit and rate: the line (mean over seeds) and its band (the seed range for a family, the
+    bootstrap interval for one gesture); ``d`` has a ``unit`` column (:func:`dppla_bench.claims.units`).
+
+    Parameters
+    ----------
+    d : pandas.DataFrame
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
     agg = d.groupby(["unit", "rate"], sort=False).agg(
         r=("pearson", "mean"), n=("pearson", "size"), rmin=("pearson", "min"), rmax=("pearson", "max"),
         lo=("ci_low", "min"), hi=("ci_high", "max")).reset_index()
@@ -29,13 +38,20 @@ def _lines(ax, agg, palette, style):
         ax.fill_between(s["rate"], s["band_lo"], s["band_hi"], color=palette[unit], alpha=0.15, lw=0)
 
 
-def fig3_summary(df: pd.DataFrame, method: str = "dppla", reference: str = "estimated"):
-    """Correlation vs compression rate of one method, every gesture: one row per measure,
-    synthetic families (mean over seeds, band: seed range) left, recordings (band:
-    bootstrap 95%) right, the paper's levels dotted. One column wide.
+def fig3_summary(df: pd.DataFrame, method: str = "dppla", reference: str = "estimated") -> FigAxes:
+    """Correlation vs compression rate of one method, every gesture: one row per measure, synthetic
+    families (mean over seeds, band: seed range) left, recordings (band: bootstrap 95%) right, the
+    paper's levels dotted. One column wide.
 
-    ``df``: the correlation table with its exact rows (or a ``source`` column), so that
-    synthetic gestures can be told from recordings.
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The correlation table with its exact rows (or a ``source`` column): synthetic vs recorded.
+    method, reference : str
+
+    Returns
+    -------
+    fig, axes : matplotlib Figure and array (n_measures, 2) of Axes
     """
     plt, sns = plt_sns()
     t = units(df)
@@ -72,10 +88,19 @@ def fig3_summary(df: pd.DataFrame, method: str = "dppla", reference: str = "esti
     return fig, axes
 
 
-def fig3_correlation(df: pd.DataFrame, title: str = ""):
-    """Correlation vs compression rate of one gesture: one panel per measure, one line
-    per method with its bootstrap band; exact DPPLA black and on top. ``df``: the
-    gesture's rows of one reference."""
+def fig3_correlation(df: pd.DataFrame, title: str = "") -> FigAxes:
+    """Correlation vs compression rate of one gesture: one panel per measure, one line per method
+    with its bootstrap band; exact DPPLA black and on top. ``df``: one gesture, one reference.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+    title : str
+
+    Returns
+    -------
+    fig, axes : matplotlib Figure and array (n_measures,) of Axes
+    """
     plt, sns = plt_sns()
     measures = [m for m in MEASURE_ORDER if m in set(df["measure"])]
     methods = list(dict.fromkeys(df["method"]))
@@ -103,12 +128,21 @@ def fig3_correlation(df: pd.DataFrame, title: str = ""):
     return fig, axes
 
 
-def fig_methods(errors: pd.DataFrame, corr: pd.DataFrame, reference: str = "estimated"):
-    """Methods compared (page wide): error ratio to the exact optimum, and each
-    correlation's median over gestures, synthetic (top row) and recorded (bottom).
-    Exact DPPLA is drawn black and last, so its variants never hide it; the error
-    panel shows how far each variant is from it. ``corr``: the whole correlation
-    table (its exact rows, or a ``source`` column, tell synthetic from recorded)."""
+def fig_methods(errors: pd.DataFrame, corr: pd.DataFrame, reference: str = "estimated") -> FigAxes:
+    """Methods compared (page wide): error ratio to the exact optimum, and each correlation's median
+    over gestures, synthetic (top row) and recorded (bottom). Exact DPPLA is drawn black and last, so
+    its variants never hide it; the error panel shows how far each variant is from it.
+
+    Parameters
+    ----------
+    errors, corr : pandas.DataFrame
+        The interpolation-error table and the whole correlation table (as in :func:`fig3_summary`).
+    reference : str
+
+    Returns
+    -------
+    fig, axes : matplotlib Figure and array (2, 1 + n_measures) of Axes
+    """
     plt, sns = plt_sns()
     t = units(corr)
     sources = t.groupby("gesture")["source"].first()
@@ -146,11 +180,20 @@ def fig_methods(errors: pd.DataFrame, corr: pd.DataFrame, reference: str = "esti
     return fig, axes
 
 
-def fig_geometry(corr: pd.DataFrame, method: str = "dppla", baseline: str = "uniform"):
-    """Geometry beyond speed, synthetic families: the plain (left) and the partial
-    (right, given log v) curvature correlation of ``method`` (solid) and ``baseline``
-    (dashed), against the estimated (top) and exact (bottom) curvature; bands: the
-    seed range."""
+def fig_geometry(corr: pd.DataFrame, method: str = "dppla", baseline: str = "uniform") -> FigAxes:
+    """Geometry beyond speed, synthetic families: the plain (left) and the partial (right, given log v)
+    curvature correlation of ``method`` (solid) and ``baseline`` (dashed), against the estimated
+    (top) and exact (bottom) curvature; bands: the seed range; ``corr`` with its partial rows.
+
+    Parameters
+    ----------
+    corr : pandas.DataFrame
+    method, baseline : str
+
+    Returns
+    -------
+    fig, axes : matplotlib Figure and array (2, 2) of Axes
+    """
     plt, sns = plt_sns()
     t = units(corr)
     t = t[(t["source"] == "synthetic") & t["method"].isin([method, baseline])]
@@ -179,8 +222,18 @@ def fig_geometry(corr: pd.DataFrame, method: str = "dppla", baseline: str = "uni
     return fig, axes
 
 
-def fig_differentiation(df: pd.DataFrame):
-    """Error of each differentiation candidate against the exact ground truth."""
+def fig_differentiation(df: pd.DataFrame) -> FigAxes:
+    """Error of each differentiation candidate against the exact ground truth.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        As :func:`dppla_bench.study.correlations.evaluate_differentiation` makes it.
+
+    Returns
+    -------
+    fig, axes : matplotlib Figure and array (3,) of Axes
+    """
     plt, sns = plt_sns()
     d = df.copy()
     d["candidate"] = d["method"] + " " + d["params"]
