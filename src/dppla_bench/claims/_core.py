@@ -10,6 +10,9 @@ holds at every one and fails when it fails at any. Spearman's r is judged beside
 Pearson's on its point value (the table has no interval for it).
 """
 
+from collections.abc import Iterable, Mapping
+from typing import Any
+
 import numpy as np
 import numpy.typing as npt
 import pandas as pd
@@ -21,11 +24,24 @@ VERDICT_COLUMNS = [
 ]
 
 
-def units(table: pd.DataFrame, sources=None) -> pd.DataFrame:
+def units(table: pd.DataFrame, sources: Mapping[str, str] | None = None) -> pd.DataFrame:
     """``table`` with ``unit`` (its ``family``, else the gesture), ``seed`` (0 when
     absent) and ``source``: its ``source``, else ``sources[gesture]`` when given, else
     "synthetic" for gestures with rows against the exact ground truth; "recorded"
-    for the others. Missing values in those columns are filled the same way."""
+    for the others. Missing values in those columns are filled the same way.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Rows with a ``gesture`` column.
+    sources : mapping or None
+        ``{gesture: "synthetic" or "recorded"}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        A copy.
+    """
     t = table.copy()
     t["unit"] = t["family"].fillna(t["gesture"]) if "family" in t.columns else t["gesture"]
     t["seed"] = t["seed"].fillna(0) if "seed" in t.columns else 0
@@ -39,7 +55,19 @@ def units(table: pd.DataFrame, sources=None) -> pd.DataFrame:
 
 def interval_status(low: npt.ArrayLike, high: npt.ArrayLike, lo_tol: float, hi_tol: float) -> np.ndarray:
     """Per interval: "inside", "below" or "above" (wholly outside), or "straddles"
-    (across an edge, or NaN)."""
+    (across an edge, or NaN).
+
+    Parameters
+    ----------
+    low, high : array
+        The intervals.
+    lo_tol, hi_tol : float
+        The tolerance band.
+
+    Returns
+    -------
+    str array
+    """
     low, high = np.atleast_1d(np.asarray(low, float)), np.atleast_1d(np.asarray(high, float))
     out = np.full(low.shape, "straddles", dtype=object)
     out[(low >= lo_tol) & (high <= hi_tol)] = "inside"
@@ -48,8 +76,19 @@ def interval_status(low: npt.ArrayLike, high: npt.ArrayLike, lo_tol: float, hi_t
     return out
 
 
-def combine(statuses) -> tuple[str, str]:
-    """Verdict over several points, and the side of the first failure."""
+def combine(statuses: Iterable[str]) -> tuple[str, str]:
+    """Verdict over several points, and the side of the first failure.
+
+    Parameters
+    ----------
+    statuses : iterable of str
+        :func:`interval_status` values, one per point.
+
+    Returns
+    -------
+    verdict : {"holds", "fails", "inconclusive"}
+    side : {"below", "above", ""}
+    """
     st = list(statuses)
     bad = [s for s in st if s in ("below", "above")]
     if bad:
@@ -57,12 +96,22 @@ def combine(statuses) -> tuple[str, str]:
     return ("holds", "") if st and all(s == "inside" for s in st) else ("inconclusive", "")
 
 
-def judge(points: pd.DataFrame, lo_tol: float, hi_tol: float) -> dict:
+def judge(points: pd.DataFrame, lo_tol: float, hi_tol: float) -> dict[str, Any]:
     """Verdict of per-seed values at one or more points.
 
-    ``points``: columns ``point, value, low, high`` and optionally ``spearman`` (one
-    row per seed and point). Returns the verdict, side, the summary at the worst
-    point (least margin) and the Spearman verdict.
+    Parameters
+    ----------
+    points : pandas.DataFrame
+        Columns ``point, value, low, high`` and optionally ``spearman`` (one row per
+        seed and point).
+    lo_tol, hi_tol : float
+        The tolerance band.
+
+    Returns
+    -------
+    dict
+        The verdict, side, the summary at the worst point (least margin) and the
+        Spearman verdict.
     """
     if "spearman" not in points.columns:
         points = points.assign(spearman=np.nan)
@@ -88,8 +137,25 @@ def judge(points: pd.DataFrame, lo_tol: float, hi_tol: float) -> dict:
 
 
 def verdict_row(g: pd.DataFrame, method: str, ref: str, claim_id: str, paper: str, tolerance: str, rates: str,
-                result: dict, detail: str, n_seeds: int | None = None) -> dict:
-    """One row of the verdict table from a unit's rows ``g`` and a :func:`judge` result."""
+                result: dict[str, Any], detail: str, n_seeds: int | None = None) -> dict[str, Any]:
+    """One row of the verdict table from a unit's rows ``g`` and a :func:`judge` result.
+
+    Parameters
+    ----------
+    g : pandas.DataFrame
+        The unit's rows (``unit, seed, source``).
+    method, ref, claim_id, paper, tolerance, rates, detail : str
+        Written as they are.
+    result : dict
+        From :func:`judge`.
+    n_seeds : int or None
+        Default: the distinct seeds of ``g``.
+
+    Returns
+    -------
+    dict
+        Keys :data:`VERDICT_COLUMNS`.
+    """
     n_seeds = int(g["seed"].nunique()) if n_seeds is None else n_seeds
     out = {"unit": g["unit"].iloc[0], "source": g["source"].iloc[0], "n_seeds": n_seeds,
            "method": method, "reference": ref, "claim": claim_id, "paper": paper, "tolerance": tolerance,
@@ -98,14 +164,34 @@ def verdict_row(g: pd.DataFrame, method: str, ref: str, claim_id: str, paper: st
     return out
 
 
-def listed(s) -> str:
-    """Distinct values as ``0.70, 0.75`` ("none" when there are none)."""
+def listed(s: Iterable[float]) -> str:
+    """Distinct values as ``0.70, 0.75`` ("none" when there are none).
+
+    Parameters
+    ----------
+    s : iterable of float
+        NaN left out.
+
+    Returns
+    -------
+    str
+    """
     v = pd.Series(s, dtype=float).dropna()
     return "none" if v.empty else ", ".join(f"{x:.2f}" for x in sorted(set(v)))
 
 
-def spread(s) -> str:
-    """One value, or ``mean (min to max)`` of several ("n/a" when there are none)."""
+def spread(s: Iterable[float]) -> str:
+    """One value, or ``mean (min to max)`` of several ("n/a" when there are none).
+
+    Parameters
+    ----------
+    s : iterable of float
+        NaN left out.
+
+    Returns
+    -------
+    str
+    """
     v = pd.Series(s, dtype=float).dropna()
     if v.empty:
         return "n/a"

@@ -41,7 +41,20 @@ DROP_FROM = (0.70, 0.80)
 def rate_claim(claim: Claim, g: pd.DataFrame, method: str, ref: str) -> dict:
     """Verdict of one :class:`Claim` on the correlation rows ``g`` of one unit (one or
     several seeds: columns ``unit, seed, source`` from :func:`units`), for one method
-    and reference. Returns a row of :data:`VERDICT_COLUMNS` as a dict."""
+    and reference.
+
+    Parameters
+    ----------
+    claim : Claim
+    g : pandas.DataFrame
+    method, ref : str
+        The method and the reference judged.
+
+    Returns
+    -------
+    dict
+        A row of :data:`VERDICT_COLUMNS`.
+    """
     m = g[(g["measure"] == claim.measure) & (g["rate"] >= claim.rates[0] - 1e-9)
           & (g["rate"] <= claim.rates[1] + 1e-9)]
     pts = pd.DataFrame({"point": m["rate"], "value": m["pearson"], "low": m["ci_low"], "high": m["ci_high"],
@@ -62,6 +75,19 @@ def drop_claim(g: pd.DataFrame, method: str, ref: str, gestures: pd.DataFrame | 
     with its conservative interval from the two bootstrap intervals, against
     :data:`MIN_DROP`; the first rate below 0.8 and the largest drop anywhere are
     given in the detail.
+
+    Parameters
+    ----------
+    g : pandas.DataFrame
+        The correlation rows of one unit (as in :func:`rate_claim`).
+    method, ref : str
+    gestures : pandas.DataFrame or None
+        ``gesture, n_samples, fs, stroke_s`` (:func:`dppla_bench.breakpoints.breakpoints`).
+
+    Returns
+    -------
+    dict
+        A row of :data:`VERDICT_COLUMNS`.
     """
     a = g[g["measure"] == "acceleration"]
     win = a[(a["rate"] >= DROP_FROM[0] - 1e-9) & (a["rate"] <= DROP_FROM[1] + 0.05 + 1e-9)]

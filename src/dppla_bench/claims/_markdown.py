@@ -27,6 +27,16 @@ def verdicts_markdown(verdicts: pd.DataFrame, title: str = "Paper claims: verdic
     Each claim gets its tolerance and a table: unit, source, seeds, reference,
     verdict (and side), the value at the worst rate with its interval, Spearman's
     verdict, and the detail.
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+    title : str
+        The top heading.
+
+    Returns
+    -------
+    str
     """
     lines = [f"# {title}", "",
              "Verdicts from the interval (bootstrap 95% for one gesture; the envelope over seeds for a",

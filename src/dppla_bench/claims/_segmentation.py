@@ -12,6 +12,8 @@ example used, so this is generous to it), on the point value for a single gestur
 and on the range over seeds for a synthetic family.
 """
 
+from collections.abc import Mapping
+
 import numpy as np
 import pandas as pd
 
@@ -31,7 +33,8 @@ def _at(g, rate, value):
     return pd.DataFrame({"point": rate, "value": value(r), "low": value(r), "high": value(r)})
 
 
-def segmentation_claims(seg: pd.DataFrame, *, method: str = "dppla", sources=None) -> pd.DataFrame:
+def segmentation_claims(seg: pd.DataFrame, *, method: str = "dppla",
+                        sources: Mapping[str, str] | None = None) -> pd.DataFrame:
     """Verdicts of the agreement and boundary claims per unit (gesture or family).
 
     Parameters

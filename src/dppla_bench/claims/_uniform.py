@@ -28,6 +28,17 @@ def versus_uniform(corr: pd.DataFrame, *, measures: tuple = ("curvature", "curva
     interval for a single gesture; ``diff_*`` are over seeds of the paired
     difference ``r(method) - r(baseline)``; ``winner`` is ``method``, ``baseline`` or
     "overlap".
+
+    Parameters
+    ----------
+    corr : pandas.DataFrame
+        Correlation rows (optional ``family``, ``seed``, ``source``: see :func:`units`).
+    measures, references : tuple of str
+    method, baseline : str
+
+    Returns
+    -------
+    pandas.DataFrame
     """
     t = units(corr)
     t = t[t["measure"].isin(measures) & t["reference"].isin(references)
@@ -53,7 +64,17 @@ def versus_uniform(corr: pd.DataFrame, *, measures: tuple = ("curvature", "curva
 
 def beats_uniform_claims(versus: pd.DataFrame, *, method: str = "dppla",
                          baseline: str = "uniform") -> pd.DataFrame:
-    """Verdict rows (:data:`VERDICT_COLUMNS`) from a :func:`versus_uniform` table."""
+    """Verdict rows (:data:`VERDICT_COLUMNS`) from a :func:`versus_uniform` table.
+
+    Parameters
+    ----------
+    versus : pandas.DataFrame
+    method, baseline : str
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
     v = versus[(versus["rate"] >= RATES[0] - 1e-9) & (versus["rate"] <= RATES[1] + 1e-9)]
     rows = []
     for (unit, measure, ref), g in v.groupby(["unit", "measure", "reference"], sort=False):
