@@ -1,9 +1,10 @@
 """Every public function of the package is typed and documented (issue #12).
 
 Walks the source with ``ast`` (no import, so nothing runs): each module-level function
-whose name and module are public has an annotation on every argument and on its return,
-and a numpydoc docstring with a ``Parameters`` section when it takes arguments and a
-``Returns`` section when it returns something.
+whose name and module are public (or that a public package re-exports from a private
+module) has an annotation on every argument and on its return, and a numpydoc docstring
+with a ``Parameters`` section when it takes arguments and a ``Returns`` section when it
+returns something.
 """
 
 import ast
@@ -58,6 +59,18 @@ def _problems(fn):
 MODULES = list(_public_modules())
 
 
+def _reexported():
+    """Functions of private modules that a public package re-exports (``from ._x import f``)."""
+    for rel in MODULES:
+        if rel.name != "__init__.py":
+            continue
+        for node in ast.parse((PACKAGE / rel).read_text()).body:
+            if isinstance(node, ast.ImportFrom) and node.level == 1 and (node.module or "").startswith("_"):
+                source = rel.parent / (node.module.replace(".", "/") + ".py")
+                names = {a.name for a in node.names}
+                yield from ((source, fn) for fn in _public_functions(source) if fn.name in names)
+
+
 def test_the_walk_sees_the_package():
     names = {str(m) for m in MODULES}
     assert {"cli.py", "reconstruct.py", "gestures/synthetic.py", "study/sweeps.py"} <= names
@@ -71,9 +84,17 @@ def test_public_functions_typed_and_documented(rel):
     assert not bad, "\n".join(bad)
 
 
+def test_reexported_functions_typed_and_documented():
+    found = list(_reexported())
+    assert {"fig3_summary", "save", "judge", "units"} <= {fn.name for _, fn in found}
+    bad = [f"{rel}:{fn.lineno} {fn.name}: {p}" for rel, fn in found for p in _problems(fn)]
+    assert not bad, "\n".join(bad)
+
+
 def test_the_check_finds_a_bare_function():
     fn = ast.parse("def f(x, *a, k=1, **kw):\n    return x\n").body[0]
     assert _problems(fn) == [f"argument {n!r} has no annotation" for n in ("x", "k", "a", "kw")] + [
         "no return annotation", "no docstring"]
-    ok = ast.parse('def g(x: int) -> None:\n    """G.\n\n    Parameters\n    ----------\n    x : int\n    """\n')
+    doc = '"""G.\n\n    Parameters\n    ----------\n    x : int\n    """'
+    ok = ast.parse(f"def g(x: int) -> None:\n    {doc}\n")
     assert _problems(ok.body[0]) == []

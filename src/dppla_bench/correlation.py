@@ -151,7 +151,8 @@ def _partial_rows(A, B, C):
 
 
 def partial_correlation(x: npt.ArrayLike, y: npt.ArrayLike, z: npt.ArrayLike, *, log: bool = True,
-                        n_resamples: int = 200, block: int = 10, level: float = 0.95, seed: int = 0) -> dict[str, Any]:
+                        n_resamples: int = 200, block: int = 10, level: float = 0.95,
+                        seed: int = 0) -> dict[str, Any]:
     """Correlation of ``x`` with ``y`` given ``z``, with a moving-block bootstrap interval.
 
     ``r_xy.z = (r_xy - r_xz r_yz) / sqrt((1 - r_xz^2)(1 - r_yz^2))`` on the values

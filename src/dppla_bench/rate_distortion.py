@@ -104,8 +104,8 @@ def rate_distortion(X: npt.ArrayLike, fs: float = 120.0, *, gesture: str = "",
                     shares: Sequence[float] = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5),
                     schemes: Sequence[str] = tuple(SCHEMES),
                     blender_ratios: Sequence[float] = (0.9, 0.95, 0.98, 0.99, 0.995),
-                    blender_errors: Sequence[float] = (), blender: bool = True, blender_python: str | None = None,
-                    V: npt.ArrayLike | None = None) -> pd.DataFrame:
+                    blender_errors: Sequence[float] = (), blender: bool = True,
+                    blender_python: str | None = None, V: npt.ArrayLike | None = None) -> pd.DataFrame:
     """The rate-distortion table of one trajectory.
 
     Parameters

@@ -5,7 +5,7 @@ from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
 from ..errors import InputError
-from ._space import WORKSPACE_CENTRE, check_timing
+from ._space import WORKSPACE_CENTRE, Generated, Range, check_timing
 
 
 def _shape(name, a, b, phases):
@@ -37,8 +37,9 @@ def _shape(name, a, b, phases):
     return f
 
 
-def draw(n, fs, rng, *, shape="ellipse", beta=1.0 / 3.0, period_s=1.2, size=(0.08, 0.16),
-         aspect=(0.3, 0.7), kappa_floor=0.0, timing="natural"):
+def draw(n: int, fs: float, rng: np.random.Generator, *, shape: str = "ellipse", beta: float = 1.0 / 3.0,
+         period_s: float = 1.2, size: Range = (0.08, 0.16), aspect: Range = (0.3, 0.7),
+         kappa_floor: float = 0.0, timing: str = "natural") -> Generated:
     """Drawing movement obeying the power law ``v = K kappa^(-beta)`` in a tilted plane.
 
     ``beta = 1/3`` is the 2/3 power law; ``beta = 0`` switches it off (constant
@@ -48,6 +49,35 @@ def draw(n, fs, rng, *, shape="ellipse", beta=1.0 / 3.0, period_s=1.2, size=(0.0
     to 1e-12; ``K`` is set for a mean cycle of ``period_s`` seconds. Where the
     curve has inflections (figure8, blob) the law uses ``sqrt(kappa^2 + floor^2)``
     with ``kappa_floor`` defaulting to a fifth of the curve's mean curvature.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    fs : float
+        Sampling rate in Hz.
+    rng : numpy.random.Generator
+    shape : {"ellipse", "figure8", "blob"}
+    beta : float
+        Power-law exponent.
+    period_s : float
+        Mean time per cycle (s).
+    size, aspect : (float, float)
+        Ranges of the major semi-axis (m) and of the minor/major ratio.
+    kappa_floor : float
+        Curvature floor of the law (1/m); 0 takes the default above.
+    timing : {"natural", "constant_speed"}
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 3)
+    boundaries : None
+        A repeated drawing has no stroke boundaries.
+
+    Raises
+    ------
+    InputError
+        If ``shape`` or ``timing`` is unknown.
     """
     if check_timing(timing) == "constant_speed":
         beta = 0.0

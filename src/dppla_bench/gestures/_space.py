@@ -1,6 +1,7 @@
 """What the synthetic generators share: the arm's workspace and the timing options."""
 
 import numpy as np
+import numpy.typing as npt
 
 from ..errors import InputError
 
@@ -11,9 +12,31 @@ WORKSPACE_HALF = np.array([0.15, 0.20, 0.20])
 #: how a path is traversed: as generated, or at constant speed within each stroke
 TIMINGS = ("natural", "constant_speed")
 
+_F = npt.NDArray[np.float64]
+#: what a generator returns: ``X, dX, ddX`` (n, d) and the stroke boundaries (sample indices, or None)
+Generated = tuple[_F, _F, _F, npt.NDArray[np.int64] | None]
+#: a ``(low, high)`` range of a random draw
+Range = tuple[float, float]
+
 
 def check_timing(timing: str) -> str:
-    """The timing option, or an InputError naming the known ones."""
+    """Check a timing option.
+
+    Parameters
+    ----------
+    timing : str
+        One of :data:`TIMINGS`.
+
+    Returns
+    -------
+    str
+        ``timing``.
+
+    Raises
+    ------
+    InputError
+        Naming the known ones.
+    """
     if timing not in TIMINGS:
         raise InputError(f"timing must be one of {TIMINGS}; got {timing!r}")
     return timing

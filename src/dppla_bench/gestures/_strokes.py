@@ -14,7 +14,9 @@ tempo) and blended between strokes. Time as a function of phase is an integral,
 inverted at the sample times by :func:`._clock.invert_cumulative`.
 """
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -22,7 +24,7 @@ from scipy.spatial.transform import Rotation
 from ..errors import InputError
 from ._clock import integrate, invert_cumulative, panel_edges, smooth_step
 from ._curves import fourier, signed_curvature, unit_curve
-from ._space import WORKSPACE_CENTRE, check_timing
+from ._space import WORKSPACE_CENTRE, Generated, Range, check_timing
 
 #: shapes of the varied drawing family
 SHAPES = ("ellipse", "limacon", "figure8", "free")
@@ -123,8 +125,9 @@ def _place(rng, name, size, aspect, end, size_range):
     return W, phases[best]
 
 
-def plan_drawing(duration: float, rng: np.random.Generator, *, shapes=SHAPES, beta: float = 1.0 / 3.0,
-                 period_s=(0.8, 1.6), size=(0.05, 0.12), aspect=(0.35, 0.9), cycles=(0.75, 1.25),
+def plan_drawing(duration: float, rng: np.random.Generator, *, shapes: Sequence[str] = SHAPES,
+                 beta: float = 1.0 / 3.0, period_s: Range = (0.8, 1.6), size: Range = (0.05, 0.12),
+                 aspect: Range = (0.35, 0.9), cycles: Range = (0.75, 1.25),
                  blend: float = 0.15, kappa_floor: float | None = None) -> tuple[_Plan, np.ndarray]:
     """Draw the strokes of a varied drawing lasting at least ``duration`` seconds.
 
@@ -152,6 +155,12 @@ def plan_drawing(duration: float, rng: np.random.Generator, *, shapes=SHAPES, be
     plan : _Plan
     tilt : array (3, 3)
         Rotation of the drawing plane.
+
+    Raises
+    ------
+    InputError
+        If a shape is unknown, a range is not ``0 < low <= high``, ``beta < 0`` or
+        ``blend`` is out of range.
 
     Every random draw is independent of ``beta``, so the constant-speed control
     (``beta = 0``) traverses the same path.
@@ -202,13 +211,25 @@ def plan_drawing(duration: float, rng: np.random.Generator, *, shapes=SHAPES, be
 
 
 def draw_varied(n: int, fs: float, rng: np.random.Generator, *, timing: str = "natural",
-                beta: float = 1.0 / 3.0, **params):
+                beta: float = 1.0 / 3.0, **params: Any) -> Generated:
     """A drawing whose strokes vary shape, size and tempo, under ``v = K kappa^(-beta)``.
 
-    Parameters (besides ``n, fs, rng``) are those of :func:`plan_drawing`, and
-    ``timing``: ``"natural"`` (the power law with exponent ``beta``; 0 switches it
-    off) or ``"constant_speed"`` (the same path, each stroke at its mean speed:
-    ``beta = 0``). Stroke boundaries are the junctions.
+    Parameters
+    ----------
+    n, fs, rng
+        Samples, sampling rate (Hz) and the random generator.
+    timing : {"natural", "constant_speed"}
+        The power law with exponent ``beta`` (0 switches it off), or the same path
+        with each stroke at its mean speed (``beta = 0``).
+    beta : float
+    **params
+        Those of :func:`plan_drawing`.
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 3)
+    boundaries : int array
+        The junctions of the strokes.
     """
     beta = 0.0 if check_timing(timing) == "constant_speed" else beta
     t = np.arange(n) / fs

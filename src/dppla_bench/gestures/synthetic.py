@@ -10,7 +10,6 @@ same paths, with speed carrying no geometry.
 from typing import Any
 
 import numpy as np
-import numpy.typing as npt
 
 from .._validation import check_positive
 from ..synthesis.arm import Arm
@@ -18,16 +17,11 @@ from ..errors import InputError
 from ._clock import invert_cumulative, panel_edges
 from ._drawing import draw
 from ._minjerk import _boundaries, _reach_parts, _superpose, _timeline
-from ._space import WORKSPACE_CENTRE, WORKSPACE_HALF, check_timing
+from ._space import WORKSPACE_CENTRE, WORKSPACE_HALF, Generated, Range, check_timing
 from ._strokes import draw_varied
 from .base import Gesture
 
 __all__ = ["GENERATORS", "WORKSPACE_CENTRE", "WORKSPACE_HALF", "make_gesture"]
-
-_F = npt.NDArray[np.float64]
-#: what a generator returns: ``X, dX, ddX`` (n, d) and the stroke boundaries (sample indices)
-Generated = tuple[_F, _F, _F, npt.NDArray[np.int64]]
-Range = tuple[float, float]
 
 
 def _constant_speed(t, subs, deltas, lat, start, onsets, ends):
@@ -190,8 +184,8 @@ def joints(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5,
 GENERATORS = {"reach": reach, "draw": draw, "draw_varied": draw_varied, "pose6d": pose6d, "joints": joints}
 
 
-def make_gesture(kind: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: float = 0.0, fs: float = 120.0,
-                 **params: Any) -> Gesture:
+def make_gesture(kind: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: float = 0.0,
+                 fs: float = 120.0, **params: Any) -> Gesture:
     """A seeded synthetic gesture with its exact ground truth.
 
     Parameters
