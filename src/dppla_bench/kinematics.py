@@ -70,6 +70,7 @@ def derivatives(X: npt.ArrayLike, fs: float, method: str = DEFAULT_DIFFERENTIATI
     Returns
     -------
     dX, ddX : arrays (n_samples, n_dims)
+        Units of ``X`` per second and per second squared.
 
     Raises
     ------

@@ -109,16 +109,15 @@ def lowpass(X: npt.ArrayLike, fs: float, *, cutoff_hz: float = 10.0, order: int 
     Parameters
     ----------
     X : array (n_samples, n_dims)
-    fs : float
-        Sampling rate in Hz.
-    cutoff_hz : float
-        Cut-off frequency, below ``fs / 2``.
+    fs, cutoff_hz : float
+        Sampling rate and cut-off frequency (Hz); the cut-off below ``fs / 2``.
     order : int
         Filter order.
 
     Returns
     -------
     array (n_samples, n_dims)
+        The filtered ``X``.
 
     Raises
     ------

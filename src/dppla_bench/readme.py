@@ -30,12 +30,12 @@ def run_times(runs: pd.DataFrame) -> list[str]:
     Parameters
     ----------
     runs : pandas.DataFrame
-        The table ``runs.csv``.
+        The table ``runs.csv`` (successful runs count; the last of each name).
 
     Returns
     -------
     list of str
-        Markdown lines.
+        Markdown bullets: the reproduce run, then one for all the sweeps.
     """
     last = runs[runs["returncode"] == 0].groupby("name", sort=False).last()
     out = []
@@ -88,12 +88,12 @@ def slurm(table: pd.DataFrame) -> list[str]:
     Parameters
     ----------
     table : pandas.DataFrame
-        The table ``slurm.csv``.
+        The table ``slurm.csv`` (``metric, value``).
 
     Returns
     -------
     list of str
-        Markdown lines.
+        Markdown bullets; none when the table has no SLURM wall time.
     """
     v = dict(zip(table["metric"], table["value"]))
     if "slurm_wall_s" not in v:

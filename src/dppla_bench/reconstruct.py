@@ -1,11 +1,10 @@
 """Reconstructions from key samples: linear, cubic Bezier (free handles), cubic Hermite.
 
 Between consecutive keys ``a < b`` (``L = b - a``, ``s = (t - a) / L``) the curve is
-``(1-s)^3 X_a + 3 (1-s)^2 s P1 + 3 (1-s) s^2 P2 + s^3 X_b``. Linear: the chord
-(``P1, P2`` at a third and two thirds of it). Bezier: ``P1, P2`` minimise the squared
-error over the samples of the segment (a 2x2 normal system per segment). Hermite:
-``P1 = X_a + L V_a / (3 fs)``, ``P2 = X_b - L V_b / (3 fs)`` from the derivative ``V``
-(units of X per second) at the keys. The keys are reproduced exactly.
+``(1-s)^3 X_a + 3 (1-s)^2 s P1 + 3 (1-s) s^2 P2 + s^3 X_b``. Linear: the chord (``P1, P2`` at a third and
+two thirds of it). Bezier: ``P1, P2`` minimise the squared error over the samples of the segment (a 2x2
+normal system per segment). Hermite: ``P1 = X_a + L V_a / (3 fs)``, ``P2 = X_b - L V_b / (3 fs)`` from the
+derivative ``V`` (units of X per second) at the keys. The keys are reproduced exactly.
 """
 
 from dataclasses import dataclass
@@ -52,11 +51,12 @@ def check_kind(kind: str) -> str:
 
     Parameters
     ----------
-    kind : str
+    kind : {"linear", "bezier", "hermite"}
 
     Returns
     -------
     str
+        ``kind`` itself.
 
     Raises
     ------
@@ -69,8 +69,7 @@ def check_kind(kind: str) -> str:
 
 
 def stored_floats(kind: str, n_targets: int, n_dims: int, uniform_times: bool = False) -> int:
-    """Numbers a reconstruction stores: ``M (1 + d)`` linear, ``M (1 + 2 d)`` Hermite,
-    ``M (1 + d) + 2 d (M - 1)`` Bezier.
+    """How many numbers a reconstruction stores.
 
     Parameters
     ----------
@@ -83,6 +82,7 @@ def stored_floats(kind: str, n_targets: int, n_dims: int, uniform_times: bool = 
     Returns
     -------
     int
+        ``M (1 + d)`` linear, ``M (1 + 2 d)`` Hermite, ``M (1 + d) + 2 d (M - 1)`` Bezier.
 
     Raises
     ------
@@ -180,6 +180,7 @@ def derivative(X: npt.NDArray[np.float64], V: npt.ArrayLike | None, fs: float) -
     Returns
     -------
     array (n_samples, n_dims)
+        ``V``, or the estimate.
 
     Raises
     ------

@@ -142,6 +142,7 @@ def measured_section(summary: str) -> str:
     Returns
     -------
     str
+        The block, markers included.
 
     Raises
     ------
@@ -172,6 +173,7 @@ def update_readme(readme: str, summary: str) -> str:
     Returns
     -------
     str
+        The new README text.
 
     Raises
     ------

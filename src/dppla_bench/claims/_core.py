@@ -185,12 +185,13 @@ def spread(s: Iterable[float]) -> str:
 
     Parameters
     ----------
-    s : iterable of float
-        NaN left out.
+    s
+        As in :func:`listed`.
 
     Returns
     -------
     str
+        Three decimals.
     """
     v = pd.Series(s, dtype=float).dropna()
     if v.empty:

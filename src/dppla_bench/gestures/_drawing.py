@@ -52,11 +52,8 @@ def draw(n: int, fs: float, rng: np.random.Generator, *, shape: str = "ellipse",
 
     Parameters
     ----------
-    n : int
-        Number of samples.
-    fs : float
-        Sampling rate in Hz.
-    rng : numpy.random.Generator
+    n, fs, rng
+        Samples, sampling rate (Hz) and the random generator, as for every generator.
     shape : {"ellipse", "figure8", "blob"}
     beta : float
         Power-law exponent.

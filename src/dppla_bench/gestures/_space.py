@@ -24,13 +24,12 @@ def check_timing(timing: str) -> str:
 
     Parameters
     ----------
-    timing : str
-        One of :data:`TIMINGS`.
+    timing : {"natural", "constant_speed"}
 
     Returns
     -------
     str
-        ``timing``.
+        ``timing``, one of :data:`TIMINGS`.
 
     Raises
     ------

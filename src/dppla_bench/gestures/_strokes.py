@@ -217,7 +217,7 @@ def draw_varied(n: int, fs: float, rng: np.random.Generator, *, timing: str = "n
     Parameters
     ----------
     n, fs, rng
-        Samples, sampling rate (Hz) and the random generator.
+        As in :func:`dppla_bench.gestures._drawing.draw`.
     timing : {"natural", "constant_speed"}
         The power law with exponent ``beta`` (0 switches it off), or the same path
         with each stroke at its mean speed (``beta = 0``).

@@ -76,6 +76,7 @@ def load_gesture(path: str | os.PathLike[str]) -> Gesture:
     Returns
     -------
     Gesture
+        As it was saved.
 
     Raises
     ------

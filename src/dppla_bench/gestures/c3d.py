@@ -31,6 +31,7 @@ def read_c3d(path: str, units: str | None, timeout_s: float = 120) -> Markers:
     Returns
     -------
     Markers
+        Positions by marker label.
 
     Raises
     ------

@@ -43,6 +43,7 @@ def unit_scale(units: str | None, path: str, declared: str | None = None) -> flo
     Returns
     -------
     float
+        Metres per unit.
 
     Raises
     ------

@@ -37,6 +37,7 @@ def read_markers(path: str | os.PathLike, *, units: str | None = None) -> Marker
     Returns
     -------
     Markers
+        Positions by name, and for BVH the joints' rotations.
 
     Raises
     ------

@@ -85,6 +85,7 @@ def reach(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 
     -------
     X, dX, ddX : array (n, 3)
     boundaries : int array
+        Onsets and ends of the reaches.
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     if check_timing(timing) == "constant_speed":
@@ -105,24 +106,20 @@ def pose6d(n: int, fs: float, rng: np.random.Generator, *, length_scale: float =
 
     Parameters
     ----------
-    n : int
-        Number of samples.
-    fs : float
-        Sampling rate in Hz.
-    rng : numpy.random.Generator
-    move_s, pause_s, overlap : (float, float)
-        Ranges of the movement and pause durations (s) and of the submovements' overlap.
+    n, fs, rng, move_s, pause_s, overlap
+        As in :func:`reach`.
     length_scale : float
         Metres per radian of the orientation columns.
     max_turn : float
         Largest turn per submovement and axis (rad).
     bow : (float, float)
-        As in :func:`reach`.
+        As ``move_s``: the sideways bump of :func:`reach`.
 
     Returns
     -------
     X, dX, ddX : array (n, 6)
     boundaries : int array
+        Those of the reaches.
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     P, dP, ddP = _superpose(t, subs, deltas, start, lat)
@@ -142,18 +139,14 @@ def joints(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5,
 
     Parameters
     ----------
-    n : int
-        Number of samples.
-    fs : float
-        Sampling rate in Hz.
-    rng : numpy.random.Generator
-    move_s, pause_s, overlap : (float, float)
-        Ranges of the movement and pause durations (s) and of the submovements' overlap.
+    n, fs, rng, move_s, pause_s, overlap
+        As in :func:`reach`.
 
     Returns
     -------
     X, dX, ddX : array (n, 9)
     boundaries : int array
+        Onsets and ends of the joint movements.
     """
     arm = Arm()
     duration = (n - 1) / fs

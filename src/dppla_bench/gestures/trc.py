@@ -20,6 +20,7 @@ def read_trc(path: str, units: str | None) -> Markers:
     Returns
     -------
     Markers
+        Positions by marker name.
 
     Raises
     ------

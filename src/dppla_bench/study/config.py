@@ -91,6 +91,7 @@ def subschema(schema: Mapping[str, Any], key: str) -> Mapping[str, Any]:
     Returns
     -------
     mapping
+        The property's schema.
 
     Raises
     ------

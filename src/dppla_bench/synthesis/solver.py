@@ -135,6 +135,7 @@ def interpolate(values: npt.ArrayLike, targets: npt.ArrayLike, n: int, kind: str
     Returns
     -------
     array (n, k)
+        Equal to ``values`` at the targets.
 
     Raises
     ------
