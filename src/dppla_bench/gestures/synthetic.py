@@ -7,6 +7,8 @@ traversed at constant speed within each stroke (``timing="constant_speed"``): th
 same paths, with speed carrying no geometry.
 """
 
+from typing import Any
+
 import numpy as np
 
 from .._validation import check_positive
@@ -15,7 +17,7 @@ from ..errors import InputError
 from ._clock import invert_cumulative, panel_edges
 from ._drawing import draw
 from ._minjerk import _boundaries, _reach_parts, _superpose, _timeline
-from ._space import WORKSPACE_CENTRE, WORKSPACE_HALF, check_timing
+from ._space import WORKSPACE_CENTRE, WORKSPACE_HALF, Generated, Range, check_timing
 from ._strokes import draw_varied
 from .base import Gesture
 
@@ -55,8 +57,9 @@ def _constant_speed(t, subs, deltas, lat, start, onsets, ends):
     return X, dX, ddX
 
 
-def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0.7), bow=(0.1, 0.3),
-          timing="natural"):
+def reach(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 1.1),
+          pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7), bow: Range = (0.1, 0.3),
+          timing: str = "natural") -> Generated:
     """Minimum-jerk reaches through a random via point, with pauses (3-D).
 
     Each reach is two overlapping minimum-jerk submovements (start -> via,
@@ -64,6 +67,25 @@ def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0
     bump of ``bow`` times its length, so the path is curved everywhere. Stroke
     boundaries are the onsets and ends of the reaches. ``timing="constant_speed"``
     traverses the same paths at constant speed within each reach.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    fs : float
+        Sampling rate in Hz.
+    rng : numpy.random.Generator
+    move_s, pause_s, overlap : (float, float)
+        Ranges of the movement and pause durations (s) and of the submovements' overlap.
+    bow : (float, float)
+        Range of the sideways bump, as a share of the submovement's length.
+    timing : {"natural", "constant_speed"}
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 3)
+    boundaries : int array
+        Onsets and ends of the reaches.
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     if check_timing(timing) == "constant_speed":
@@ -73,13 +95,31 @@ def reach(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0
     return X, dX, ddX, _boundaries(onsets, ends, n, fs)
 
 
-def pose6d(n, fs, rng, *, length_scale=0.1, max_turn=0.5, move_s=(0.5, 1.1), pause_s=(0.15, 0.6),
-           overlap=(0.3, 0.7), bow=(0.1, 0.3)):
+def pose6d(n: int, fs: float, rng: np.random.Generator, *, length_scale: float = 0.1, max_turn: float = 0.5,
+           move_s: Range = (0.5, 1.1), pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7),
+           bow: Range = (0.1, 0.3)) -> Generated:
     """End-point position plus orientation (6-D), with the reach timing.
 
     The orientation is a rotation vector that moves with the same submovements
     (each turns it by up to ``max_turn`` rad per axis), scaled by
     ``length_scale`` m/rad (docs/design.md 1).
+
+    Parameters
+    ----------
+    n, fs, rng, move_s, pause_s, overlap
+        As in :func:`reach`.
+    length_scale : float
+        Metres per radian of the orientation columns.
+    max_turn : float
+        Largest turn per submovement and axis (rad).
+    bow : (float, float)
+        As ``move_s``: the sideways bump of :func:`reach`.
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 6)
+    boundaries : int array
+        Those of the reaches.
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     P, dP, ddP = _superpose(t, subs, deltas, start, lat)
@@ -89,12 +129,24 @@ def pose6d(n, fs, rng, *, length_scale=0.1, max_turn=0.5, move_s=(0.5, 1.1), pau
     return np.hstack([P, R]), np.hstack([dP, dR]), np.hstack([ddP, ddR]), bounds
 
 
-def joints(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 0.7)):
+def joints(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 1.1),
+           pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7)) -> Generated:
     """Elbow, wrist and hand positions (9-D) from smooth joint-space movements.
 
     Shoulder and elbow angles move by minimum-jerk submovements within the arm's
     limits; positions from the arm's forward kinematics, derivatives from the
     generator evaluated at ``t +- h`` (fourth-order, h = 1 ms).
+
+    Parameters
+    ----------
+    n, fs, rng, move_s, pause_s, overlap
+        As in :func:`reach`.
+
+    Returns
+    -------
+    X, dX, ddX : array (n, 9)
+    boundaries : int array
+        Onsets and ends of the joint movements.
     """
     arm = Arm()
     duration = (n - 1) / fs
@@ -125,7 +177,8 @@ def joints(n, fs, rng, *, move_s=(0.5, 1.1), pause_s=(0.15, 0.6), overlap=(0.3, 
 GENERATORS = {"reach": reach, "draw": draw, "draw_varied": draw_varied, "pose6d": pose6d, "joints": joints}
 
 
-def make_gesture(kind, *, n_samples=10000, seed=0, noise_mm=0.0, fs=120.0, **params):
+def make_gesture(kind: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: float = 0.0,
+                 fs: float = 120.0, **params: Any) -> Gesture:
     """A seeded synthetic gesture with its exact ground truth.
 
     Parameters
@@ -146,6 +199,12 @@ def make_gesture(kind, *, n_samples=10000, seed=0, noise_mm=0.0, fs=120.0, **par
     -------
     Gesture
         ``X`` with noise; ``dX``, ``ddX`` exact and noise-free; ``boundaries``.
+
+    Raises
+    ------
+    InputError
+        If ``kind`` is unknown, ``n_samples < 16``, ``fs <= 0``, ``noise_mm < 0`` or
+        ``params`` does not fit the generator.
     """
     if kind not in GENERATORS:
         raise InputError(f"unknown gesture kind {kind!r}; known: {sorted(GENERATORS)}")
