@@ -1,49 +1,59 @@
-"""Optimal keys for the smooth reconstructions (exact DP over the Bezier/Hermite costs).
+"""Optimal keys for the smooth reconstructions: the DPPLA engines over the Bezier/Hermite costs.
 
-Interim: the DP engine will take these costs through its dispatch point; until then a
-compact exact layered DP (:mod:`._kernels.smooth_dp`) chooses the keys, pruned exactly by
-the cubic-fit lower bound against the error of a known solution.
+The segment costs of ``docs/design.md`` section 7 go through the engine's one cost
+dispatch (:mod:`._kernels.costs`, kinds ``BEZIER`` and ``HERMITE``), so every DPPLA
+method chooses smooth keys as it chooses linear ones: ``"dppla"`` is the exact
+optimum of the smooth objective (Lagrangian reduced-cost pruning and the sparse
+layered DP, or the plain banded DP on small problems), the relaxed variants
+(``"dppla_window"``, ``"dppla_reduced"``, ``"dppla_nested"``) are near-optimal.
 """
 
 import numpy as np
 import numpy.typing as npt
 
-from ._kernels.smooth import smooth_prefix
-from ._kernels.smooth_dp import BEZIER, HERMITE, smooth_dp, smooth_total
-from ._validation import check_n_targets, check_positive, check_trajectory
+from ._kernels.costs import BEZIER, HERMITE, total_error
+from ._validation import check_n_targets, check_positive, check_targets, check_trajectory
 from .errors import InputError
+from .methods import _common, dppla, dppla_nested, dppla_reduced, dppla_window
 from .reconstruct import derivative
 
-#: relative slack on the pruning bound, far above the rounding of the costs
-SLACK = 1e-6
-#: the interim DP keeps an (n, M) table: refuse what would not fit (bytes)
-MAX_TABLE_BYTES = 4e9
 _CODES = {"bezier": BEZIER, "hermite": HERMITE}
+#: the methods that choose keys for a segment-cost kind: name -> ``select``
+SMOOTH_METHODS = {
+    "dppla": dppla.select,
+    "dppla_window": dppla_window.select,
+    "dppla_reduced": dppla_reduced.select,
+    "dppla_nested": dppla_nested.select,
+}
 
 
-def smooth_problem(X, kind, V=None, fs=120.0):
-    """Centred data, prefix sums and per-sample derivative of one smooth objective."""
+def _inputs(X, kind, V, fs):
+    """``(code, Xc, V)``: ``Xc`` centred, ``V`` the derivative per sample (per second
+    divided by ``fs``; Hermite only, else None)."""
     if kind not in _CODES:
         raise InputError(f"kind must be 'bezier' or 'hermite' here; got {kind!r}")
     X = check_trajectory(X)
     fs = check_positive(fs, "fs")
     Xc = np.ascontiguousarray(X - X.mean(axis=0))
-    if kind == "hermite":
-        Vs = np.ascontiguousarray(derivative(X, V, fs) / fs)
-    else:
-        Vs = np.zeros((0, X.shape[1]))
-    return _CODES[kind], Xc, smooth_prefix(Xc), Vs
+    Vs = np.ascontiguousarray(derivative(X, V, fs) / fs) if kind == "hermite" else None
+    return _CODES[kind], Xc, Vs
+
+
+def smooth_problem(X, kind, V=None, fs=120.0):
+    """The cost arguments ``(code, Xc, S, V)`` of one smooth objective (see ``_kernels.costs``)."""
+    code, Xc, Vs = _inputs(X, kind, V, fs)
+    return _common.cost_args(Xc, code, Vs)
 
 
 def smooth_error(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str, *,
                  V: npt.ArrayLike | None = None, fs: float = 120.0) -> float:
     """Total segment cost of ``targets`` under ``kind`` (equals the SSE of the reconstruction)."""
-    code, Xc, S, Vs = smooth_problem(X, kind, V, fs)
-    return float(smooth_total(code, Xc, S, Vs, np.ascontiguousarray(targets, np.int64)))
+    args = smooth_problem(X, kind, V, fs)
+    return float(total_error(*args, check_targets(targets, args[1].shape[0])))
 
 
-def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *,
-                  V: npt.ArrayLike | None = None, fs: float = 120.0) -> np.ndarray:
+def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *, method: str = "dppla",
+                  V: npt.ArrayLike | None = None, fs: float = 120.0, **options) -> np.ndarray:
     """The ``n_targets`` keys of least Bezier (or Hermite) reconstruction error.
 
     Parameters
@@ -51,36 +61,36 @@ def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *,
     X : array (n_samples, n_dims)
     n_targets : int
     kind : {"bezier", "hermite"}
+    method : str
+        A name from :data:`SMOOTH_METHODS`: ``"dppla"`` (default) gives the optimum of
+        the ``kind``'s own objective; the relaxed variants are near-optimal.
     V : array (n_samples, n_dims), optional
         Hermite derivative (units per second); default the study's estimate.
     fs : float
         Sampling rate in Hz.
+    **options
+        Options of the method (as for :func:`dppla_bench.select_targets`).
 
     Returns
     -------
     int64 array of sorted key indices (first 0, last ``n_samples - 1``).
-    Time O(M n W) with ``W`` the longest segment the pruning allows, memory O(M n).
+    Exact at ``n = 100000`` in seconds at rates 0.80-0.95 on the benchmark gesture
+    (``benchmarks/smooth_keys.py``).
     """
-    code, Xc, S, Vs = smooth_problem(X, kind, V, fs)
+    if method not in SMOOTH_METHODS:
+        raise InputError(f"method must be one of {', '.join(SMOOTH_METHODS)} for smooth keys; got {method!r}")
+    code, Xc, Vs = _inputs(X, kind, V, fs)
     n = Xc.shape[0]
     M = check_n_targets(n_targets, n)
-    if M == n:
-        return np.arange(n, dtype=np.int64)
-    if 8.0 * n * M > MAX_TABLE_BYTES:
-        raise InputError(
-            f"the smooth DP for n_samples={n}, n_targets={M} needs {8e-9 * n * M:.1f} GB; "
-            "use fewer samples (e.g. frames=) or fewer targets"
-        )
-    from .selection import select_targets
-
-    # an upper bound: the linear optimum's keys (near-optimal, O(n)) under this cost
-    ref = select_targets(Xc, M, "dppla_nested")
-    ub = smooth_total(code, Xc, S, Vs, ref)
-    bound = ub * (1.0 + SLACK) + 1e-12 * float(S[-1, 0]) + 1e-300
-    targets, err = smooth_dp(code, Xc, S, Vs, M, bound)
-    if not np.isfinite(err):  # rounding beat the slack: no pruning
-        targets, err = smooth_dp(code, Xc, S, Vs, M, np.inf)
-    return targets
+    if M == n or M == 2:
+        return np.arange(n, dtype=np.int64) if M == n else np.array([0, n - 1], dtype=np.int64)
+    try:
+        targets = SMOOTH_METHODS[method](Xc, M, kind=code, V=Vs, **options)
+    except TypeError as exc:
+        if "unexpected keyword" in str(exc):
+            raise InputError(f"method {method!r}: {exc}") from None
+        raise
+    return np.asarray(targets, dtype=np.int64)
 
 
 def choose_keys(X, *, n_targets=None, max_error=None, method="dppla", kind="linear", V=None, fs=120.0):

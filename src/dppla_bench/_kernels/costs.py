@@ -3,27 +3,34 @@
 Contract
 --------
 A *kind* is an integer constant of this module: ``LINEAR = 0`` (time-linear
-interpolation between the keys, the paper's cost). ``BEZIER = 1`` and
-``HERMITE = 2`` are reserved for the smooth reconstructions. Each kind defines
-three numba functions, and each dispatcher below has one branch per kind:
+interpolation between the keys, the paper's cost), ``BEZIER = 1`` (a cubic Bezier
+with its two inner control points fitted by least squares) and ``HERMITE = 2`` (a
+cubic Hermite with the tangents ``V`` at the keys), see ``docs/design.md`` section 7
+and :mod:`.smooth`. Each kind defines three numba functions, and each dispatcher
+below has one branch per kind:
 
 ``prefix(kind, Xc) -> S``
     ONE 2-D float64 array with ``n + 1`` rows (row ``k`` summarises the samples
     ``< k``) whose columns the kind lays out as it needs. LINEAR: ``[S1 | ST | S2 | E]``,
     the prefix sums of ``X`` (``d`` columns), ``t * X`` (``d``) and ``|X|^2`` (1), then
     the directly summed costs of the segments ``[k, k + L]``, ``L = 2 .. 4`` (3).
-``seg_cost(kind, Xc, S, V, a, b)``
+    BEZIER and HERMITE share one layout (:func:`.smooth.smooth_prefix`): compensated
+    (double-double) prefix sums of ``|X|^2`` and ``t^p X``, ``p <= 3``, and a table of
+    per-length constants.
+``seg_cost(kind, Xc, S, V, a, b)`` (and ``row_costs``, many ends at once)
     The error of the segment ``[a, b]`` (``a < b``): the sum over the samples
     strictly inside of the squared distance to the reconstruction, which
     reproduces the end samples exactly. O(d), non-negative.
 ``fit_bound(kind, Xc, S, V, a, b)``
     A lower bound on ``seg_cost(kind, ..., a, b)`` that never decreases when the
     interval grows at either end (this is what makes every pruning exact).
-    LINEAR: the least squared error of the best affine-in-time fit to ``X[a..b]``.
+    LINEAR: the least squared error of the best affine-in-time fit to ``X[a..b]``;
+    BEZIER and HERMITE: that of the best cubic-in-time fit (both curves are cubics
+    through the end samples).
 
 ``Xc`` is the mean-centred ``(n, d)`` trajectory; ``V`` an ``(n, d)`` float64
-array of per-sample derivatives (HERMITE only; pass ``empty_derivatives(d)``
-otherwise). The kernels take ``(kind, Xc, S, V)`` and never look inside ``S``;
+array of per-sample derivatives, in units of X per *sample* (the derivative per
+second divided by ``fs``; HERMITE only, pass ``empty_derivatives(d)`` otherwise). The kernels take ``(kind, Xc, S, V)`` and never look inside ``S``;
 the Python helpers take ``kind`` (default LINEAR) and pass it through
 (``methods._common.cost_args`` checks it against :data:`KINDS` and builds ``S``),
 so adding a kind means adding its three functions here (and the kind to
@@ -31,44 +38,30 @@ so adding a kind means adding its three functions here (and the kind to
 
 Speed: ``seg_cost`` is inlined into the DP loops and called 1e7-1e8 times; a loop
 inside it (even on a branch rarely taken) stops the compiler from optimising the
-callers' loops, about 3x slower (hence LINEAR's table of short-segment costs).
+callers' loops, about 3x slower (hence LINEAR's table of short-segment costs). The
+smooth costs are separate (not inlined) functions behind their branches, which
+costs the LINEAR loops little where a cost is used once per several operations (the
+layered DPs); the loops that only compute costs call :func:`row_costs`, whose branch
+is outside the loop.
 
-Numba caches each compiled kernel by the time stamp of its own file only, so an
-edit of this file (or of a cost module) would leave the callers' caches stale:
-importing this module clears the package's kernel caches whenever the source of
-``_kernels`` changed since they were written.
+The compile flags of every kernel are in :mod:`.config` (which also clears the
+kernel caches when a source of ``_kernels`` changed: the costs are inlined into the
+callers, whose caches numba would not know to be stale).
 """
-
-import hashlib
-from pathlib import Path
 
 import numpy as np
 from numba import njit
 
+from .config import CACHE, INLINE
 from .segment import linear_cost, linear_fit, linear_prefix
+from .smooth import bezier_cost, cubic_fit_cost, hermite_cost, smooth_prefix
 
-
-def _clear_stale_caches():
-    here = Path(__file__).parent
-    digest = hashlib.sha256(b"".join(p.read_bytes() for p in sorted(here.glob("*.py")))).hexdigest()
-    cache = here / "__pycache__"
-    stamp = cache / "kernels.sha256"
-    try:
-        if stamp.exists() and stamp.read_text() == digest:
-            return
-        for f in [*cache.glob("*.nbi"), *cache.glob("*.nbc")]:
-            f.unlink(missing_ok=True)
-        cache.mkdir(exist_ok=True)
-        stamp.write_text(digest)
-    except OSError:  # a read-only install: numba keeps its caches elsewhere
-        pass
-
-
-_clear_stale_caches()
 
 LINEAR = 0
-#: the kinds implemented so far (the Python helpers check against this)
-KINDS = (LINEAR,)
+BEZIER = 1
+HERMITE = 2
+#: the kinds implemented (the Python helpers check against this)
+KINDS = (LINEAR, BEZIER, HERMITE)
 
 
 def empty_derivatives(d):
@@ -76,26 +69,52 @@ def empty_derivatives(d):
     return np.empty((0, d))
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def prefix(kind, Xc):
     """The prefix array ``S`` of a kind (see the module docstring)."""
-    # one branch per kind: ``if kind == BEZIER: return bezier_prefix(Xc)``
-    return linear_prefix(Xc)
+    if kind == LINEAR:
+        return linear_prefix(Xc)
+    return smooth_prefix(Xc)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def seg_cost(kind, Xc, S, V, a, b):
     """Error of the segment ``[a, b]`` (``a < b``), end samples reproduced exactly."""
-    return linear_cost(Xc, S, a, b)
+    if kind == LINEAR:
+        return linear_cost(Xc, S, a, b)
+    if kind == BEZIER:
+        return bezier_cost(Xc, S, a, b)
+    return hermite_cost(Xc, S, V, a, b)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
+def row_costs(kind, Xc, S, V, cand, last, count, b, out):
+    """``out[q] = seg_cost(kind, ..., cand[last - q], b)`` for ``q < count``.
+
+    The costs of a row of segments ending at ``b``, with the branch on the kind
+    taken once per row: each kind's loop is then compiled on its own, as fast as a
+    kernel with one kind only (a branch per segment makes the LINEAR rows 5x slower).
+    """
+    if kind == LINEAR:
+        for q in range(count):
+            out[q] = linear_cost(Xc, S, cand[last - q], b)
+    elif kind == BEZIER:
+        for q in range(count):
+            out[q] = bezier_cost(Xc, S, cand[last - q], b)
+    else:
+        for q in range(count):
+            out[q] = hermite_cost(Xc, S, V, cand[last - q], b)
+
+
+@njit(cache=CACHE, inline=INLINE)
 def fit_bound(kind, Xc, S, V, a, b):
     """Lower bound on ``seg_cost`` of ``[a, b]``, non-decreasing as the interval grows."""
-    return linear_fit(Xc, S, a, b)
+    if kind == LINEAR:
+        return linear_fit(Xc, S, a, b)
+    return cubic_fit_cost(Xc, S, a, b)
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def total_error(kind, Xc, S, V, targets):
     """Sum of the segment costs of consecutive targets."""
     e = 0.0

@@ -8,24 +8,26 @@ last float64 digit after the subtraction of two rows and a Taylor shift of origi
 
 from numba import njit
 
+from .config import CACHE, INLINE
+
 SPLIT = 134217729.0  # 2^27 + 1, Dekker's splitter
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def two_sum(x, y):
     s = x + y
     z = s - x
     return s, (x - (s - z)) + (y - z)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def split(x):
     c = SPLIT * x
     h = c - (c - x)
     return h, x - h
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def dd_mul(hi, lo, c, ch, cl):
     """``(hi + lo) * c`` as a double-double; ``ch, cl`` is the split of ``c``."""
     p = hi * c
@@ -34,13 +36,13 @@ def dd_mul(hi, lo, c, ch, cl):
     return two_sum(p, e + lo * c)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def dd_add(ah, al, bh, bl):
     s, e = two_sum(ah, bh)
     return two_sum(s, e + al + bl)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def moments(S, r0, r1, j, a, ah, al):
     """``sum (t - a)^p X[t, j]`` over rows ``r0 <= t < r1``, ``p = 0..3`` (float64).
 

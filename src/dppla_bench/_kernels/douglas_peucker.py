@@ -3,8 +3,10 @@
 import numpy as np
 from numba import njit
 
+from .config import CACHE, NOGIL
 
-@njit(cache=True)
+
+@njit(cache=CACHE)
 def _farthest(X, a, b):
     """Sample strictly inside ``(a, b)`` farthest from the segment ``X[a] X[b]``."""
     d = X.shape[1]
@@ -33,7 +35,7 @@ def _farthest(X, a, b):
     return bp, np.sqrt(best)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def split_thresholds(X):
     """For each sample, the largest tolerance at which Douglas-Peucker keeps it.
 

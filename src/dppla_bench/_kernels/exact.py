@@ -13,12 +13,13 @@ The layers of a row are split in chunks run on the available threads.
 import numpy as np
 from numba import njit, prange
 
+from .config import CACHE, FASTMATH, INLINE, NOGIL, PARALLEL
 from .costs import seg_cost
 
 INF = np.inf
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def _band(n, M):
     lo = np.empty(n, np.int64)
     hi = np.empty(n, np.int64)
@@ -35,7 +36,7 @@ def _band(n, M):
     return lo, hi, off
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def _relax(D, kind, Xc, S, V, lo, hi, off, j, i, m0, m1):
     """Min-plus update of row ``i`` (layers ``m0..m1``) from row ``j``."""
     a = max(m0, lo[i], lo[j] + 1)
@@ -48,13 +49,13 @@ def _relax(D, kind, Xc, S, V, lo, hi, off, j, i, m0, m1):
     _minplus(D[dst : dst + b - a + 1], D[src : src + b - a + 1], e)
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=CACHE, fastmath=FASTMATH)
 def _minplus(dst, src, e):
     for k in range(dst.shape[0]):
         dst[k] = min(dst[k], src[k] + e)
 
 
-@njit(cache=True, parallel=True, nogil=True)
+@njit(cache=CACHE, parallel=PARALLEL, nogil=NOGIL)
 def layered_dp(kind, Xc, S, V, M, max_len, n_chunks, block):
     """Exact DP for ``M`` targets with segments of at most ``max_len`` samples.
 

@@ -17,12 +17,13 @@ better one. Ties in ``F`` and ``G`` go to fewer segments.
 import numpy as np
 from numba import njit
 
-from .costs import fit_bound, seg_cost
+from .config import CACHE, NOGIL
+from .costs import fit_bound, row_costs
 
 INF = np.inf
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def fit_starts(kind, Xc, S, V, cand, max_span, bound):
     """For each candidate ``i``, the first candidate ``jlow[i]`` a segment may start at.
 
@@ -41,7 +42,7 @@ def fit_starts(kind, Xc, S, V, cand, max_span, bound):
     return jlow
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def build_set(kind, Xc, S, V, cand, jlow):
     """The dense segment set ``{(j, i) : jlow[i] <= j < i}`` with its costs."""
     N = cand.shape[0]
@@ -58,13 +59,12 @@ def build_set(kind, Xc, S, V, cand, jlow):
     for i in range(1, N):
         ci = cand[i]
         L = i - jlow[i]
-        for q in range(L):
-            buf[q] = seg_cost(kind, Xc, S, V, cand[i - 1 - q], ci)
+        row_costs(kind, Xc, S, V, cand, i - 1, L, ci, buf)
         cost[ptr[i] : ptr[i] + L] = buf[:L]
     return ptr, np.empty(0, np.int64), cost
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def _start(ptr, pred, i, p):
     """The start of the segment stored at ``p`` (ending at ``i``)."""
     if pred.shape[0] > 0:
@@ -72,7 +72,7 @@ def _start(ptr, pred, i, p):
     return i - 1 - (p - ptr[i])
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def forward(ptr, pred, cost, lam):
     """``F_lam`` with the segment count and the best predecessor of each candidate."""
     N = ptr.shape[0] - 1
@@ -97,7 +97,7 @@ def forward(ptr, pred, cost, lam):
     return F, cnt, arg
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def backward(ptr, pred, cost, lam):
     """``G_lam`` and its segment count (pushed from each end to its starts)."""
     N = ptr.shape[0] - 1
@@ -118,7 +118,7 @@ def backward(ptr, pred, cost, lam):
     return G, cnt
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def chain(arg):
     """The candidate positions of the chain ending at the last candidate."""
     N = arg.shape[0]
@@ -135,7 +135,7 @@ def chain(arg):
     return out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def reduced_filter(ptr, pred, cost, F, G, lam, thr):
     """Keep the segments with ``F[j] + e + lam + G[i] <= thr`` (a new explicit set).
 
@@ -164,7 +164,7 @@ def reduced_filter(ptr, pred, cost, F, G, lam, thr):
     return nptr, npred, ncost
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def count_ranges(ptr, pred):
     """Least and most segments of the chains from the first candidate to each one,
     and from each one to the last (-1 / a huge number where there is none)."""

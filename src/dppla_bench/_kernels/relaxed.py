@@ -8,17 +8,18 @@ import heapq
 import numpy as np
 from numba import njit
 
-from .costs import seg_cost
+from .config import CACHE, INLINE, NOGIL
+from .costs import row_costs, seg_cost
 
 INF = np.inf
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=CACHE, nogil=NOGIL, inline=INLINE)
 def _removal_cost(kind, Xc, S, V, a, k, b):
     return seg_cost(kind, Xc, S, V, a, b) - seg_cost(kind, Xc, S, V, a, k) - seg_cost(kind, Xc, S, V, k, b)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def _best_split(kind, Xc, S, V, a, b, allowed):
     """The sample of ``(a, b)`` whose insertion lowers the error most, and that gain
     (only samples with ``allowed[p]``, or any if ``allowed`` is empty; -1 if none)."""
@@ -35,7 +36,7 @@ def _best_split(kind, Xc, S, V, a, b, allowed):
     return best, bp
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def adjust_count(kind, Xc, S, V, targets, M, allowed):
     """Greedily remove or insert targets until there are exactly ``M``.
 
@@ -111,7 +112,7 @@ def adjust_count(kind, Xc, S, V, targets, M, allowed):
     return out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def corridor_dp(kind, Xc, S, V, lo, hi):
     """Exact DP for ``M = len(lo)`` targets, target ``k`` restricted to samples
     ``lo[k]..hi[k]`` (``lo``/``hi`` non-decreasing, first and last fixed).
@@ -130,16 +131,16 @@ def corridor_dp(kind, Xc, S, V, lo, hi):
     for k in range(M):
         width = max(width, hi[k] - lo[k] + 1)
     buf = np.empty(width)  # the costs first, in a loop free of stores the compiler fears
+    idx = np.arange(Xc.shape[0])
     for k in range(1, M):
         for p in range(lo[k], hi[k] + 1):
             q0 = lo[k - 1]
             L = min(hi[k - 1], p - 1) - q0 + 1
-            for r in range(L):
-                buf[r] = seg_cost(kind, Xc, S, V, q0 + r, p)
+            row_costs(kind, Xc, S, V, idx, q0 + L - 1, L, p, buf)  # buf[L - 1 - r]: start q0 + r
             best = INF
             bq = -1
             for r in range(L):
-                v = C[off[k - 1] + r] + buf[r]
+                v = C[off[k - 1] + r] + buf[L - 1 - r]
                 if v < best:
                     best = v
                     bq = q0 + r

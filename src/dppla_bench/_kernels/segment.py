@@ -14,12 +14,14 @@ prefix formula loses digits on them, and a table keeps the cost free of loops
 import numpy as np
 from numba import njit
 
+from .config import CACHE, INLINE
+
 # Segments up to this length are summed directly: it is cheap and avoids the
 # cancellation of the prefix-sum formula on very short segments.
 DIRECT_MAX = 4
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def _direct(Xc, a, b):
     e = 0.0
     inv = 1.0 / (b - a)
@@ -31,7 +33,7 @@ def _direct(Xc, a, b):
     return e
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def linear_prefix(Xc):
     """Columns ``[S1 (d) | ST (d) | S2 | E_2 .. E_DIRECT_MAX]`` (module docstring)."""
     n, d = Xc.shape
@@ -50,7 +52,7 @@ def linear_prefix(Xc):
     return S
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def linear_cost(Xc, S, a, b):
     """Interpolation error of the segment ``[a, b]`` (``a < b``)."""
     L = b - a
@@ -84,7 +86,7 @@ def linear_cost(Xc, S, a, b):
     return e
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def linear_fit(Xc, S, a, b):
     """Least squared error of the best affine-in-time fit to ``X[a..b]`` (inclusive).
 
@@ -109,7 +111,7 @@ def linear_fit(Xc, S, a, b):
     return e if e > 0.0 else 0.0
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def total_error(Xc, targets):
     """Sum of the LINEAR segment costs of consecutive targets."""
     S = linear_prefix(Xc)

@@ -35,6 +35,7 @@ columns of row ``L`` hold the constants of a segment of length ``L`` (``G``, ``G
 import numpy as np
 from numba import njit
 
+from .config import CACHE, INLINE
 from .ddsum import dd_add, dd_mul, moments, split
 
 #: segments up to this length are evaluated directly from the samples
@@ -43,7 +44,7 @@ DIRECT_MAX = 8
 NTAB = 12
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def _power_sums(L):
     """``sum_{u=1}^{L-1} u^k`` for ``k = 0..6`` (Faulhaber, products of factors)."""
     N = L
@@ -58,7 +59,7 @@ def _power_sums(L):
     )
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def _length_table(T, col):
     """Fill ``T[L, col:col + NTAB]`` with the constants of a segment of length ``L``."""
     for L in range(2, T.shape[0]):
@@ -81,7 +82,7 @@ def _length_table(T, col):
         r[col + 10], r[col + 11] = P1, P2
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def smooth_prefix(Xc):
     """Compensated prefix sums of ``|X|^2`` and ``t^p X`` (``p <= 3``), and the length table."""
     n, d = Xc.shape
@@ -104,14 +105,14 @@ def smooth_prefix(Xc):
     return S
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def _energy(S, r0, r1):
     """``sum |X_t|^2`` over rows ``r0 <= t < r1``."""
     h, lo = dd_add(S[r1, 0], S[r1, 1], -S[r0, 0], -S[r0, 1])
     return h + lo
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def _channel(Xc, S, T, a, b, j, af, ah, al):
     """Chord-residual terms of channel ``j`` on ``[a, b]``: ``(rr, r1, r2)``.
 
@@ -141,7 +142,7 @@ def _channel(Xc, S, T, a, b, j, af, ah, al):
     return rr, g1, g2
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def bezier_cost(Xc, S, a, b):
     """Least squared error of a cubic Bezier with free inner control points on ``[a, b]``."""
     L = b - a
@@ -163,7 +164,7 @@ def bezier_cost(Xc, S, a, b):
     return e if e > 0.0 else 0.0
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def hermite_cost(Xc, S, V, a, b):
     """Squared error of the cubic Hermite segment with tangents ``V[a], V[b]`` (per sample)."""
     L = b - a
@@ -183,7 +184,7 @@ def hermite_cost(Xc, S, V, a, b):
     return e if e > 0.0 else 0.0
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def cubic_fit_cost(Xc, S, a, b):
     """Least squared error of the best cubic-in-time fit to ``X[a..b]`` (inclusive).
 

@@ -12,12 +12,13 @@ banded DP, so both return the same targets).
 import numpy as np
 from numba import njit
 
+from .config import CACHE, INLINE, NOGIL
 from .lagrange import _start
 
 INF = np.inf
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def _dual(F, lams, i, c):
     """``max_k F[k, i] - lams[k] * c``: a lower bound on the error of ``c`` segments."""
     best = -INF
@@ -28,12 +29,12 @@ def _dual(F, lams, i, c):
     return best
 
 
-@njit(cache=True, inline="always")
+@njit(cache=CACHE, inline=INLINE)
 def _excess(Fs, Gs, lams, i, m, M):
     return _dual(Fs, lams, i, m - 1) + _dual(Gs, lams, i, M - m)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def layer_ranges(fmin, fmax, gmin, gmax, Fs, Gs, lams, M, thr):
     """The layers each row can hold in a solution whose error is at most ``thr``.
 
@@ -83,7 +84,7 @@ def layer_ranges(fmin, fmax, gmin, gmax, Fs, Gs, lams, M, thr):
     return lo, hi
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def sparse_layered(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
     """Least error of ``M`` targets over the segment set, layers of row ``i`` in
     ``lo[i]..hi[i]`` (both updated in place to the states that stay alive).

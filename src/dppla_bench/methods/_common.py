@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from .._kernels import lagrange as lg
-from .._kernels.costs import KINDS, LINEAR, empty_derivatives, prefix, total_error
+from .._kernels.costs import HERMITE, KINDS, LINEAR, empty_derivatives, prefix, total_error
 from .._kernels.relaxed import adjust_count
 from ..errors import InputError
 
@@ -31,18 +31,22 @@ def check_float_option(value, name, minimum, inclusive=False):
 def cost_args(Xc, kind=LINEAR, V=None):
     """The ``(kind, Xc, S, V)`` arguments of every cost kernel (see ``_kernels.costs``).
 
-    ``V`` (per-sample derivatives, ``(n, d)``) is used by the kinds that need it only.
+    ``V`` (per-sample derivatives, ``(n, d)``, units of X per sample) is required by
+    HERMITE and ignored by the other kinds.
     """
     if isinstance(kind, bool) or not isinstance(kind, (int, np.integer)) or int(kind) not in KINDS:
         raise InputError(f"kind must be one of the segment-cost kinds {KINDS}; got {kind!r}")
+    kind = int(kind)
     n, d = Xc.shape
-    if V is None:
+    if kind != HERMITE:
         V = empty_derivatives(d)
+    elif V is None:
+        raise InputError("V (the derivatives at every sample) is required by the Hermite cost")
     else:
         V = np.ascontiguousarray(V, dtype=np.float64)
         if V.shape != (n, d) or not np.all(np.isfinite(V)):
             raise InputError(f"V must be a finite ({n}, {d}) array of derivatives; got shape {V.shape}")
-    return int(kind), Xc, prefix(int(kind), Xc), V
+    return kind, Xc, prefix(kind, Xc), V
 
 
 def to_exact_count(args, targets, n_targets, allowed=None):

@@ -1,0 +1,147 @@
+"""The engine's smooth kinds (BEZIER, HERMITE) against brute force, the textbook DP
+over directly evaluated costs, the unpruned kernel and the relaxed variants."""
+
+import numpy as np
+import pytest
+
+import dppla_bench as db
+from dppla_bench._kernels.costs import BEZIER, HERMITE, KINDS, total_error
+from dppla_bench.methods import _engine, dppla
+from dppla_bench.methods._common import cost_args
+from dppla_bench.smooth_keys import SMOOTH_METHODS, select_smooth, smooth_error
+from naive_smooth import bezier_segment, brute_force, hermite_segment, naive_dp, total
+from test_engine import KINDS as SIGNALS
+from test_engine import signal
+
+CODES = {"bezier": BEZIER, "hermite": HERMITE}
+
+
+def direct_cost(kind, Xc, V):
+    """The segment cost of ``kind`` evaluated directly from the samples (``V`` per sample)."""
+    if kind == "bezier":
+        return lambda a, b: bezier_segment(Xc, a, b)[0] if b - a > 1 else 0.0
+    return lambda a, b: hermite_segment(Xc, V, a, b)
+
+
+def problem(X, kind, seed):
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    V = np.random.default_rng(seed).normal(size=Xc.shape) * Xc.std() / 5.0
+    return Xc, V, cost_args(Xc, CODES[kind], V)
+
+
+def engine(args, M, max_len=None, cand=None):
+    n = args[1].shape[0]
+    t, err = _engine.solve(args, M, max_len or n, cand)
+    assert t is not None and len(t) == M and t[0] == 0 and t[-1] == n - 1 and np.all(np.diff(t) > 0)
+    assert np.isclose(err, total_error(*args, t), rtol=1e-12, atol=0)
+    return t
+
+
+def test_every_kind_is_dispatched():
+    assert set(KINDS) == {0, BEZIER, HERMITE}
+    Xc = np.ascontiguousarray(np.cumsum(np.ones((20, 2)), axis=0))
+    with pytest.raises(db.InputError, match="V .* is required"):
+        cost_args(Xc, HERMITE)
+    with pytest.raises(db.InputError, match="kind must be one of"):
+        cost_args(Xc, 3)
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+@pytest.mark.parametrize("seed", range(8))
+def test_engine_and_plain_dp_equal_brute_force(kind, seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(6, 13))
+    X = signal(SIGNALS[seed % len(SIGNALS)], n, int(rng.integers(1, 4)), seed)
+    Xc, V, args = problem(X, kind, seed)
+    cost = direct_cost(kind, Xc, V)
+    for M in range(3, n):
+        best, _ = brute_force(cost, n, M)
+        for t in (engine(args, M), dppla.plain(args, M, n)):
+            assert np.isclose(total(cost, t), best, rtol=1e-9, atol=1e-10)
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+@pytest.mark.parametrize("sig", ["walk", "sine", "steps", "offset"])
+def test_engine_equals_the_textbook_dp_over_direct_costs(kind, sig):
+    n = 150
+    X = signal(sig, n, 2, 3)
+    Xc, V, args = problem(X, kind, 3)
+    cost = direct_cost(kind, Xc, V)
+    for M in (4, 19, 60):
+        assert np.isclose(total(cost, engine(args, M)), naive_dp(cost, n, M), rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+@pytest.mark.parametrize("sig", SIGNALS[:5])
+def test_engine_returns_the_targets_of_the_unpruned_kernel(kind, sig):
+    n = 700
+    X = signal(sig, n, 3, 11)
+    _, _, args = problem(X, kind, 11)
+    for M in (8, 70, 300):
+        t = engine(args, M)
+        p = dppla.plain(args, M, n)
+        ep, et = total_error(*args, p), total_error(*args, t)
+        assert np.array_equal(t, p) or np.isclose(et, ep, rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+def test_capped_segments_and_candidate_subsets_equal_brute_force(kind):
+    rng = np.random.default_rng(5)
+    n = 12
+    X = signal("walk", n, 2, 5)
+    Xc, V, args = problem(X, kind, 5)
+    cost = direct_cost(kind, Xc, V)
+    for M in (4, 6):
+        best, _ = brute_force(lambda a, b: cost(a, b) if b - a <= 4 else np.inf, n, M)
+        assert np.isclose(total(cost, engine(args, M, max_len=4)), best, rtol=1e-9, atol=1e-10)
+    cand = np.r_[0, np.sort(rng.choice(np.arange(1, n - 1), 6, replace=False)), n - 1]
+    for M in (3, 5):
+        best, _ = brute_force(lambda a, b: cost(cand[a], cand[b]), len(cand), M)
+        t = engine(args, M, cand=cand)
+        assert set(t) <= set(cand)
+        assert np.isclose(total(cost, t), best, rtol=1e-9, atol=1e-10)
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+def test_select_smooth_methods_are_valid_and_never_beat_the_optimum(kind):
+    g = db.make_gesture("reach", n_samples=600, seed=2, noise_mm=0.5)
+    V = np.gradient(g.X, axis=0) * g.fs
+    for M in (12, 60, 200):
+        best = smooth_error(g.X, select_smooth(g.X, M, kind, V=V, fs=g.fs), kind, V=V, fs=g.fs)
+        for method in SMOOTH_METHODS:
+            t = select_smooth(g.X, M, kind, method=method, V=V, fs=g.fs)
+            assert len(t) == M and t[0] == 0 and t[-1] == len(g.X) - 1 and np.all(np.diff(t) > 0)
+            e = smooth_error(g.X, t, kind, V=V, fs=g.fs)
+            assert e >= best * (1 - 1e-9)
+            assert np.isclose(e, db.interpolation_error(g.X, t, kind, V=V, fs=g.fs), rtol=1e-8)
+            if method == "dppla_window":  # w = 16: within 0.1% on a gesture
+                assert e <= best * 1.001
+    with pytest.raises(db.InputError, match="method must be one of"):
+        select_smooth(g.X, 10, kind, method="uniform")
+    with pytest.raises(db.InputError, match="no_such"):
+        select_smooth(g.X, 10, kind, method="dppla_window", no_such=1)
+
+
+def test_offset_does_not_change_the_optimal_smooth_keys():
+    g = db.make_gesture("draw", n_samples=1500, seed=4, noise_mm=0.2)
+    for kind in ("bezier", "hermite"):
+        V = np.gradient(g.X, axis=0) * g.fs
+        a = select_smooth(g.X, 150, kind, V=V)
+        b = select_smooth(g.X + 1e4, 150, kind, V=V)
+        ea, eb = smooth_error(g.X, a, kind, V=V), smooth_error(g.X, b, kind, V=V)
+        assert np.array_equal(a, b) or np.isclose(ea, eb, rtol=1e-9)
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+@pytest.mark.parametrize("sig", SIGNALS)
+def test_engine_equals_the_interim_smooth_dp(kind, sig):
+    """Before the interim DP (_kernels.smooth_dp) is deleted: same optimum at n = 200."""
+    from dppla_bench._kernels.smooth_dp import smooth_dp
+
+    n = 200
+    X = signal(sig, n, 3, 21)
+    Xc, V, args = problem(X, kind, 21)
+    for M in (5, 40, 120):
+        _, ref = smooth_dp(*args, M, np.inf)
+        for t in (engine(args, M), select_smooth(X, M, kind, V=V * 120.0)):
+            assert np.isclose(total_error(*args, t), ref, rtol=1e-10, atol=1e-14 * float((Xc * Xc).sum()))
