@@ -131,17 +131,3 @@ def test_offset_does_not_change_the_optimal_smooth_keys():
         ea, eb = smooth_error(g.X, a, kind, V=V), smooth_error(g.X, b, kind, V=V)
         assert np.array_equal(a, b) or np.isclose(ea, eb, rtol=1e-9)
 
-
-@pytest.mark.parametrize("kind", ["bezier", "hermite"])
-@pytest.mark.parametrize("sig", SIGNALS)
-def test_engine_equals_the_interim_smooth_dp(kind, sig):
-    """Before the interim DP (_kernels.smooth_dp) is deleted: same optimum at n = 200."""
-    from dppla_bench._kernels.smooth_dp import smooth_dp
-
-    n = 200
-    X = signal(sig, n, 3, 21)
-    Xc, V, args = problem(X, kind, 21)
-    for M in (5, 40, 120):
-        _, ref = smooth_dp(*args, M, np.inf)
-        for t in (engine(args, M), select_smooth(X, M, kind, V=V * 120.0)):
-            assert np.isclose(total_error(*args, t), ref, rtol=1e-10, atol=1e-14 * float((Xc * Xc).sum()))
