@@ -97,8 +97,9 @@ def choose_keys(X, *, n_targets=None, max_error=None, method="dppla", kind="line
     """Keys for a reconstruction ``kind``, by count or by RMS error bound, and what is known.
 
     ``kind="linear"`` uses :func:`select_targets` (and its error-bounded mode);
-    ``"bezier"``/``"hermite"`` with ``method="dppla"`` use the exact smooth DP, with
-    another method its (linear) targets reconstructed in ``kind``; with ``max_error``
+    ``"bezier"``/``"hermite"`` with ``method="dppla"`` use the exact engine over the
+    ``kind``'s own cost (:func:`select_smooth`), with another method its (linear)
+    targets reconstructed in ``kind``; with ``max_error``
     a doubling/bisection search on the count under the ``kind``'s own error (the
     bound is met, one key fewer is above it).
 

@@ -45,6 +45,17 @@ def fit_starts(kind, Xc, S, V, cand, max_span, bound):
 @njit(cache=CACHE, nogil=NOGIL)
 def build_set(kind, Xc, S, V, cand, jlow):
     """The dense segment set ``{(j, i) : jlow[i] <= j < i}`` with its costs."""
+    return extend_set(kind, Xc, S, V, cand, jlow, np.zeros(0, np.int64), np.zeros(0))
+
+
+@njit(cache=CACHE, nogil=NOGIL)
+def extend_set(kind, Xc, S, V, cand, jlow, kptr, kcost):
+    """:func:`build_set`, reusing the costs of a known dense set ``(kptr, kcost)`` on
+    the same candidates (empty: none). Both sets list the starts of a row from
+    ``i - 1`` down, so the known row is a prefix of the new one or the other way
+    round: only the rest is computed (the same values: each cost is a function of
+    its segment alone). It saves the costs of the window set in the engine's
+    segment set, which matters where a cost is dear (the smooth kinds)."""
     N = cand.shape[0]
     ptr = np.zeros(N + 1, np.int64)
     width = 1
@@ -57,10 +68,13 @@ def build_set(kind, Xc, S, V, cand, jlow):
     # loads out of the loop (2.5x slower)
     buf = np.empty(width)
     for i in range(1, N):
-        ci = cand[i]
         L = i - jlow[i]
-        row_costs(kind, Xc, S, V, cand, i - 1, L, ci, buf)
-        cost[ptr[i] : ptr[i] + L] = buf[:L]
+        k = 0
+        if kptr.shape[0] > 0:
+            k = min(L, kptr[i + 1] - kptr[i])
+            cost[ptr[i] : ptr[i] + k] = kcost[kptr[i] : kptr[i] + k]
+        row_costs(kind, Xc, S, V, cand, i - 1 - k, L - k, cand[i], buf)
+        cost[ptr[i] + k : ptr[i] + L] = buf[: L - k]
     return ptr, np.empty(0, np.int64), cost
 
 

@@ -110,13 +110,17 @@ def reduced_set(args, M, max_span, cand):
     # 1. a near-optimal solution from the penalised DP over short segments
     span = min(max_span, max(math.ceil((N - 1) / K), math.ceil(SPAN * N / M)))
     lam = bound.ub / K
+    W = (np.zeros(0, np.int64), None, np.zeros(0))
     if N * span <= MAX_SEGMENTS:
-        lam, _, _ = search(window_set(args, cand, span), K, lam, bound, close=0.01 * K)
-    # 2. every segment that fits under the bound, 3. the dual over them, 4. reduced costs
+        W = window_set(args, cand, span)
+        lam, _, _ = search(W, K, lam, bound, close=0.01 * K)
+    # 2. every segment that fits under the bound (the window's costs reused),
+    # 3. the dual over them, 4. reduced costs
     jlow = lg.fit_starts(*args, cand, max_span, bound.fit_threshold())
     if np.sum(np.arange(N) - jlow) > MAX_SEGMENTS:
         raise TooLarge(f"{N} candidates, {M} targets")
-    R = lg.build_set(*args, cand, jlow)
+    R = lg.extend_set(*args, cand, jlow, W[0], W[2])
+    del W
     lam, dual, hit = search(R, K, lam, bound, close=0.002 * K)
     C = reduce(R, K, lam, bound)
     del R
