@@ -24,7 +24,7 @@ import math
 import numpy as np
 
 from .._kernels import lagrange as lg
-from .._kernels.costs import total_error
+from .._kernels.costs import BEZIER, HERMITE, LINEAR, total_error
 from .._kernels.sparse import layer_ranges, sparse_layered
 from ._common import search, to_exact_count, window_set
 
@@ -205,8 +205,16 @@ def plain_pairs(n, max_len):
 PAIR_SECONDS = 17e-9
 ENGINE_SECONDS = 1.2e-4
 ENGINE_SLOPE = 1.5e-7
+#: what one segment cost adds over a LINEAR one (measured: a long smooth segment
+#: costs 150-180 ns, from compensated moments, against 10-13 ns). The plain DP pays
+#: it per pair, the engine per stored segment: about 3 n^2 / M of them (the window
+#: set, whose costs the segment set reuses)
+EXTRA_COST_SECONDS = {LINEAR: 0.0, BEZIER: 1.6e-7, HERMITE: 1.6e-7}
 
 
-def plain_is_faster(n, M, max_len):
-    """Whether the plain banded DP is expected to beat the engine (small problems)."""
-    return plain_pairs(n, max_len) * PAIR_SECONDS < ENGINE_SECONDS + ENGINE_SLOPE * n * n / M
+def plain_is_faster(n, M, max_len, kind=LINEAR):
+    """Whether the plain banded DP is expected to beat the engine (small problems)
+    for the segment-cost ``kind`` (the smooth costs move the crossover to smaller n)."""
+    c = EXTRA_COST_SECONDS[kind]
+    plain = plain_pairs(n, max_len) * (PAIR_SECONDS + c)
+    return plain < ENGINE_SECONDS + (ENGINE_SLOPE + 3.0 * c) * n * n / M
