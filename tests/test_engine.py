@@ -237,3 +237,31 @@ def test_nested_levels_have_a_constant_ratio_within_the_option():
         steps = np.array(sizes[:-1]) / np.array(sizes[1:])
         assert sizes[-1] == M and np.all(np.diff(sizes) < 0)
         assert np.all(steps <= ratio * 1.01) and np.ptp(steps) <= 0.1 * steps.max()  # rounding at small N
+
+
+def test_every_kernel_takes_its_compile_flags_from_the_config():
+    """No ``@njit`` under ``_kernels`` hard-codes a flag: each names a value of
+    ``_kernels.config`` (and the cost kernels never use fast-math)."""
+    import ast
+    from pathlib import Path
+
+    from dppla_bench._kernels import config
+
+    root = Path(config.__file__).parent
+    seen = 0
+    for path in sorted(root.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if not isinstance(node, ast.FunctionDef):
+                continue
+            for dec in node.decorator_list:
+                name = dec.func.id if isinstance(dec, ast.Call) else getattr(dec, "id", None)
+                if name != "njit":
+                    continue
+                assert isinstance(dec, ast.Call), f"{path.name}:{node.name}: bare @njit"
+                seen += 1
+                for kw in dec.keywords:
+                    assert isinstance(kw.value, ast.Name) and hasattr(config, kw.value.id), (
+                        f"{path.name}:{node.name}: {kw.arg} is not a config value")
+                    if kw.arg == "fastmath":
+                        assert path.name == "exact.py" and node.name == "_minplus", f"{path.name}:{node.name}"
+    assert seen > 30

@@ -30,7 +30,8 @@ below has one branch per kind:
 
 ``Xc`` is the mean-centred ``(n, d)`` trajectory; ``V`` an ``(n, d)`` float64
 array of per-sample derivatives, in units of X per *sample* (the derivative per
-second divided by ``fs``; HERMITE only, pass ``empty_derivatives(d)`` otherwise). The kernels take ``(kind, Xc, S, V)`` and never look inside ``S``;
+second divided by ``fs``; HERMITE only, pass ``empty_derivatives(d)`` otherwise).
+The kernels take ``(kind, Xc, S, V)`` and never look inside ``S``;
 the Python helpers take ``kind`` (default LINEAR) and pass it through
 (``methods._common.cost_args`` checks it against :data:`KINDS` and builds ``S``),
 so adding a kind means adding its three functions here (and the kind to
