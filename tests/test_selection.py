@@ -158,7 +158,7 @@ def test_unknown_method_and_option():
     X = np.random.default_rng(0).normal(size=(50, 2))
     with pytest.raises(ValueError, match="unknown method"):
         db.select_targets(X, 5, "dpla")
-    with pytest.raises(ValueError, match="unexpected keyword"):
+    with pytest.raises(ValueError, match="has no option 'window'; its options: w"):
         db.select_targets(X, 5, "dppla_window", window=3)
     with pytest.raises(ValueError, match="w must be"):
         db.select_targets(X, 5, "dppla_window", w=0.5)

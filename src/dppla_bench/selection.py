@@ -7,28 +7,11 @@ from ._kernels.segment import total_error
 from ._validation import check_n_targets, check_targets, check_trajectory
 from .error_bounded import check_mode, fewest_targets
 from .errors import InputError
-from .methods import (
-    curvature_extrema,
-    douglas_peucker,
-    dppla,
-    dppla_nested,
-    dppla_reduced,
-    dppla_window,
-    uniform,
-)
-from .methods import _engine
+from .methods import SPECS, _engine
 from .methods._common import cost_args
 
-#: registry: method name -> ``select(Xc, n_targets, **options)``
-METHODS = {
-    "dppla": dppla.select,
-    "dppla_window": dppla_window.select,
-    "dppla_reduced": dppla_reduced.select,
-    "dppla_nested": dppla_nested.select,
-    "curvature_extrema": curvature_extrema.select,
-    "douglas_peucker": douglas_peucker.select,
-    "uniform": uniform.select,
-}
+#: registry: method name -> ``select(Xc, n_targets, **options)`` (from :data:`dppla_bench.methods.SPECS`)
+METHODS = {name: spec.select for name, spec in SPECS.items()}
 
 
 def budget(n_samples, rate):
@@ -85,6 +68,7 @@ def select_targets(X, n_targets=None, method="dppla", *, max_error=None, **optio
     if method not in METHODS:
         raise InputError(f"unknown method {method!r}; known methods: {', '.join(METHODS)}")
     check_mode(n_targets, max_error)
+    opts = SPECS[method].check(options)
     if max_error is not None:
         return fewest_targets(X, max_error, method, **options)[0]
     Xc = _centred(X)
@@ -94,12 +78,7 @@ def select_targets(X, n_targets=None, method="dppla", *, max_error=None, **optio
         return np.arange(n, dtype=np.int64)
     if M == 2:
         return np.array([0, n - 1], dtype=np.int64)
-    try:
-        targets = METHODS[method](Xc, M, **options)
-    except TypeError as exc:
-        if "unexpected keyword" in str(exc):
-            raise InputError(f"method {method!r}: {exc}") from None
-        raise
+    targets = METHODS[method](Xc, M, **opts)
     targets = np.asarray(targets, dtype=np.int64)
     if len(targets) != M or targets[0] != 0 or targets[-1] != n - 1 or np.any(np.diff(targets) <= 0):
         raise RuntimeError(f"method {method!r} returned an invalid target set (a bug)")

@@ -4,8 +4,8 @@ Every method module defines ``SPEC = MethodSpec(...)`` beside its ``select``:
 the name, the options (a frozen dataclass whose fields carry a default, a type,
 bounds and a description) and traits. Everything that lists or configures
 methods is derived from the specs: the registry (:mod:`dppla_bench.methods`),
-the config schema's ``methods`` block (:func:`options_schema`), the README's
-methods table, the benchmark's size lists and the report.
+the config schema's ``methods`` block (:meth:`MethodSpec.schema`), the README's
+methods table, the benchmark's size lists, the report and the figures' styles.
 """
 
 from __future__ import annotations
@@ -20,6 +20,8 @@ import numpy as np
 from ..errors import InputError
 
 Kind = Literal["exact", "relaxed", "baseline"]
+#: what a ``smooth`` method's ``select`` takes besides its options
+_SMOOTH_INPUTS = ("kind", "V")
 _JSON = {int: "integer", float: "number", bool: "boolean", str: "string", dict: "object"}
 
 
@@ -60,7 +62,9 @@ class MethodSpec:
     scales_to_100k : bool
         Fast enough to run at n = 100000 in the engine benchmark.
     smooth : bool
-        Chooses keys for a smooth (Bezier or Hermite) reconstruction.
+        Its ``select`` also takes a segment-cost ``kind`` and derivatives ``V``
+        (``dppla_bench._kernels.costs``), so it can choose keys for a smooth
+        (Bezier or Hermite) reconstruction.
     """
 
     name: str
@@ -81,7 +85,7 @@ class MethodSpec:
         known = {f.name: f for f in dataclasses.fields(self.options)}
         out = {}
         for key, value in options.items():
-            if key in self.study_inputs:
+            if key in self.study_inputs or (self.smooth and key in _SMOOTH_INPUTS):
                 out[key] = value
                 continue
             if key not in known:

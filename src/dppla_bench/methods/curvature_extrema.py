@@ -17,8 +17,8 @@ class Options:
     min_separation_s: float = option(0.05, "Least time between two maxima kept as peaks (s).", minimum=0)
 
 
-def select(Xc: np.ndarray, n_targets: int, *, fs: float = 120.0, min_separation_s: float = 0.05,
-           differentiation: dict | None = None) -> np.ndarray:
+def select(Xc: np.ndarray, n_targets: int, *, fs: float = 120.0,
+           min_separation_s: float = Options.min_separation_s, differentiation: dict | None = None) -> np.ndarray:
     """The ``M - 2`` largest local curvature maxima plus both end-points.
 
     A smooth gesture has fewer maxima than the budget at low compression; the
@@ -36,7 +36,7 @@ def select(Xc: np.ndarray, n_targets: int, *, fs: float = 120.0, min_separation_
         ``{"method": ..., **params}`` of :func:`dppla_bench.kinematics.derivatives`.
     """
     fs = check_float_option(fs, "fs", 0.0)
-    sep = check_float_option(min_separation_s, "min_separation_s", 0.0, inclusive=True)
+    sep = float(min_separation_s)
     opts = dict(differentiation or {})
     method = opts.pop("method", DEFAULT_DIFFERENTIATION)
     n = Xc.shape[0]

@@ -1,11 +1,14 @@
 """Exact DPPLA: the least interpolation error for exactly ``M`` targets."""
 
+from dataclasses import dataclass
+
 import numba
 
 from .._kernels.costs import LINEAR
 from .._kernels.exact import layered_dp
 from . import _engine
 from ._common import cost_args
+from .base import MethodSpec, option
 
 #: rows per cache block of the plain layered DP (measured best on this machine)
 BLOCK = 16
@@ -29,7 +32,22 @@ def solve(args, n_targets, max_len):
     return targets
 
 
-def select(Xc, n_targets, *, prune=True, kind=LINEAR, V=None):
+@dataclass(frozen=True)
+class Options:
+    """Options of :func:`select` the config may set.
+
+    Attributes
+    ----------
+    prune : bool
+        Exact pruning of the segments that cannot be optimal (the same targets);
+        ``False`` runs the plain banded DP, the benchmark's reference.
+    """
+
+    prune: bool = option(True, "Prune, exactly, the segments that cannot be optimal (the same targets); "
+                               "false runs the plain banded DP.")
+
+
+def select(Xc, n_targets, *, prune=Options.prune, kind=LINEAR, V=None):
     """Globally optimal targets.
 
     Parameters
@@ -46,3 +64,7 @@ def select(Xc, n_targets, *, prune=True, kind=LINEAR, V=None):
     args = cost_args(Xc, kind, V)
     n = Xc.shape[0]
     return solve(args, n_targets, n) if prune else plain(args, n_targets, n)
+
+
+SPEC = MethodSpec(name="dppla", select=select, kind="exact", options=Options, smooth=True,
+                  summary="exact DPPLA: the least interpolation error for exactly M targets")

@@ -16,13 +16,40 @@ the levels alone are 10-17% above the optimum, and the polish brings them within
 """
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from .._kernels.costs import LINEAR
 from . import _engine
-from ._common import check_float_option, check_int_option, cost_args
+from ._common import cost_args
+from .base import MethodSpec, option
 from .dppla_reduced import corridor_refine
+
+
+@dataclass(frozen=True)
+class Options:
+    """Options of :func:`select` the config may set.
+
+    Attributes
+    ----------
+    ratio : float
+        Largest reduction factor between two levels (> 1).
+    w : float
+        Window factor of the intermediate levels, in kept points over ``ratio``.
+    width : int
+        Corridor half-width of the final polish, in targets.
+    max_iter : int
+        Polish iterations (0 skips the polish).
+    tol : float
+        The polish stops when an iteration lowers the error by less than this fraction.
+    """
+
+    ratio: float = option(4.0, "Largest reduction factor between two levels.", exclusive_minimum=1)
+    w: float = option(4.0, "Window factor: a segment may skip up to w ratio kept points.", exclusive_minimum=1)
+    width: int = option(2, "Corridor half-width of the polish (targets).", minimum=1)
+    max_iter: int = option(10, "Polish iterations (0 skips the polish).", minimum=0)
+    tol: float = option(1e-4, "Least relative gain of a polish iteration.", minimum=0)
 
 
 def level_sizes(n, n_targets, ratio):
@@ -32,7 +59,8 @@ def level_sizes(n, n_targets, ratio):
     return [int(round(n_targets * r ** (L - k))) for k in range(1, L)] + [n_targets]
 
 
-def select(Xc, n_targets, *, ratio=4.0, w=4.0, width=2, max_iter=10, tol=1e-4, kind=LINEAR, V=None):
+def select(Xc, n_targets, *, ratio=Options.ratio, w=Options.w, width=Options.width,
+           max_iter=Options.max_iter, tol=Options.tol, kind=LINEAR, V=None):
     """Near-optimal targets in O(n) (plus the polish).
 
     Exact DPPLA is about as fast on the benchmark gestures (and optimal): this
@@ -53,11 +81,6 @@ def select(Xc, n_targets, *, ratio=4.0, w=4.0, width=2, max_iter=10, tol=1e-4, k
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
-    ratio = check_float_option(ratio, "ratio", 1.0)
-    w = check_float_option(w, "w", 1.0)
-    width = check_int_option(width, "width", 1)
-    max_iter = check_int_option(max_iter, "max_iter", 0)
-    tol = check_float_option(tol, "tol", 0.0, inclusive=True)
     args = cost_args(Xc, kind, V)
     n = Xc.shape[0]
     cand = np.arange(n, dtype=np.int64)
@@ -72,3 +95,7 @@ def select(Xc, n_targets, *, ratio=4.0, w=4.0, width=2, max_iter=10, tol=1e-4, k
     if max_iter:
         cand = corridor_refine(args, cand, width, max_iter, tol)
     return cand
+
+
+SPEC = MethodSpec(name="dppla_nested", select=select, kind="relaxed", options=Options, smooth=True,
+                  summary="nested-approximation DPPLA: levels of kept points, O(n) (Marteau & Menier)")

@@ -1,6 +1,7 @@
 """Reduced-search DPPLA (Kolesnikov & Franti): DP in a corridor, iterated."""
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -8,14 +9,35 @@ from .._kernels.costs import LINEAR, total_error
 from .._kernels.relaxed import corridor_dp
 from ._common import (
     Closest,
-    check_float_option,
-    check_int_option,
     cost_args,
     search,
     start_penalty,
     to_exact_count,
     window_set,
 )
+from .base import MethodSpec, option
+
+
+@dataclass(frozen=True)
+class Options:
+    """Options of :func:`select` the config may set.
+
+    Attributes
+    ----------
+    width : int
+        Half-width of the corridor, in targets.
+    max_iter : int
+        Most corridor iterations.
+    tol : float
+        The iterations stop when one lowers the error by less than this fraction.
+    w : float
+        Window factor of the Lagrangian DP that builds the reference.
+    """
+
+    width: int = option(2, "Corridor half-width (targets).", minimum=1)
+    max_iter: int = option(20, "Most corridor iterations.", minimum=1)
+    tol: float = option(1e-5, "Least relative gain of an iteration.", minimum=0)
+    w: float = option(4.0, "Window factor of the reference's Lagrangian DP.", exclusive_minimum=1)
 
 
 def corridor_refine(args, targets, width, max_iter, tol=1e-4):
@@ -56,7 +78,8 @@ def reference(args, n_targets, w):
     return to_exact_count(args, keep.chain, n_targets)
 
 
-def select(Xc, n_targets, *, width=2, max_iter=20, tol=1e-5, w=4.0, kind=LINEAR, V=None):
+def select(Xc, n_targets, *, width=Options.width, max_iter=Options.max_iter, tol=Options.tol, w=Options.w,
+           kind=LINEAR, V=None):
     """Targets from reduced-search DP around a reference solution.
 
     Exact DPPLA is faster than this variant on the benchmark gestures at every
@@ -76,9 +99,10 @@ def select(Xc, n_targets, *, width=2, max_iter=20, tol=1e-5, w=4.0, kind=LINEAR,
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
-    width = check_int_option(width, "width", 1)
-    max_iter = check_int_option(max_iter, "max_iter", 1)
-    w = check_float_option(w, "w", 1.0)
-    tol = check_float_option(tol, "tol", 0.0, inclusive=True)
     args = cost_args(Xc, kind, V)
     return corridor_refine(args, reference(args, n_targets, w), width, max_iter, tol)
+
+
+SPEC = MethodSpec(name="dppla_reduced", select=select, kind="relaxed", options=Options, smooth=True,
+                  summary="reduced-search DPPLA: a DP in a corridor around a reference, iterated "
+                          "(Kolesnikov & Franti)")

@@ -1,13 +1,28 @@
 """DPPLA with an adjustment window (Perez & Vidal): segments capped in length."""
 
 import math
+from dataclasses import dataclass
 
 from .._kernels.costs import LINEAR
-from ._common import check_float_option, cost_args
+from ._common import cost_args
+from .base import MethodSpec, option
 from .dppla import solve
 
 
-def select(Xc, n_targets, *, w=16.0, kind=LINEAR, V=None):
+@dataclass(frozen=True)
+class Options:
+    """Options of :func:`select` the config may set.
+
+    Attributes
+    ----------
+    w : float
+        Window factor (> 1): segments are at most ``ceil(w * n / M)`` samples long.
+    """
+
+    w: float = option(16.0, "Window factor: segments at most ceil(w n / M) samples long.", exclusive_minimum=1)
+
+
+def select(Xc, n_targets, *, w=Options.w, kind=LINEAR, V=None):
     """Optimal targets among those whose segments are at most ``w * n / M`` long.
 
     The same engine as exact DPPLA with the cap added, so it is never faster than
@@ -24,8 +39,11 @@ def select(Xc, n_targets, *, w=16.0, kind=LINEAR, V=None):
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
-    w = check_float_option(w, "w", 1.0)
     n = Xc.shape[0]
     feasible = math.ceil((n - 1) / (n_targets - 1))
     cap = max(feasible, math.ceil(w * n / n_targets))
     return solve(cost_args(Xc, kind, V), n_targets, min(cap, n))
+
+
+SPEC = MethodSpec(name="dppla_window", select=select, kind="relaxed", options=Options, smooth=True,
+                  summary="DPPLA with segments capped at w n / M samples (Perez & Vidal's window)")

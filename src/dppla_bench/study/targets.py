@@ -11,6 +11,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..gestures import Gesture
+from ..methods import SPECS
 from ..selection import budget, interpolation_error, select_targets
 from ..utils import atomic_write, time_call
 
@@ -74,12 +75,12 @@ def load_sweeps(paths: Iterable[str | os.PathLike]) -> dict[str, TargetSweep]:
 
 def method_options(name: str, options: Mapping[str, Any] | None, *, fs: float,
                    differentiation: Mapping[str, Any]) -> dict[str, Any]:
-    """Keyword options of a method: its config block, plus the study's ``fs`` and
-    differentiation for the methods that differentiate (curvature extrema)."""
+    """Keyword options of a method: its config block, plus the study's values its
+    spec asks for (``study_inputs``: ``fs``, the differentiation)."""
     opts = dict(options or {})
-    if name == "curvature_extrema":
-        opts.setdefault("fs", float(fs))
-        opts.setdefault("differentiation", differentiation_options(differentiation))
+    study = {"fs": lambda: float(fs), "differentiation": lambda: differentiation_options(differentiation)}
+    for key in SPECS[name].study_inputs:
+        opts.setdefault(key, study[key]())
     return opts
 
 
