@@ -10,15 +10,13 @@ from dppla_bench.errors import InputError
 from dppla_bench.study import config as cfgs
 from dppla_bench.study.sweeps import load_sweep, owner, summary
 
-SCHEMA = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
+SCHEMA = cfgs.load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 
 @pytest.fixture(scope="module")
 def base():
-    from snakemake.utils import validate
-
     conf = yaml.safe_load((ROOT / "config" / "test.yaml").read_text())
-    validate(conf, str(ROOT / "workflow" / "schemas" / "config.schema.yaml"))  # fills defaults, as the workflow does
+    cfgs.validate(conf, SCHEMA)  # fills defaults, as the workflow does
     return conf
 
 

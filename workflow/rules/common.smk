@@ -3,18 +3,18 @@
 # functions the rules use come from dppla_bench.study.runs.Runs.
 import os
 
-import yaml
 from snakemake.utils import validate
 
 from dppla_bench.study import config as cfgs
 from dppla_bench.study.runs import Runs
 
-with open(
+# the schema file completed with the methods' blocks, derived from their specs
+SCHEMA = cfgs.load_schema(
     os.path.join(workflow.basedir, "workflow", "schemas", "config.schema.yaml")
-) as fh:
-    SCHEMA = yaml.safe_load(fh)
+)
 config.update(cfgs.coerce(dict(config), SCHEMA))
 validate(config, schema="../schemas/config.schema.yaml")
+cfgs.validate(config, SCHEMA)
 cfgs.check_study(config)
 RUNS = Runs(config, SCHEMA)
 

@@ -220,49 +220,9 @@ properties:
           default: null
   methods:
     type: object
-    description: Target-selection methods and their options (names from dppla_bench.METHODS).
+    description: "Target-selection methods and their options, each method's block generated from its spec (dppla_bench.methods.SPECS) by dppla_bench.study.config.load_schema; only the methods listed run."
     default: {dppla: {}}
     minProperties: 1
-    additionalProperties: false
-    properties:
-      dppla: {type: object, description: Exact DPPLA (no options)., default: {}, additionalProperties: false}
-      dppla_window:
-        type: object
-        description: Windowed DPPLA.
-        default: {w: 16.0}
-        additionalProperties: false
-        properties:
-          w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 16.0}
-      dppla_reduced:
-        type: object
-        description: Reduced-search DPPLA.
-        default: {}
-        additionalProperties: false
-        properties:
-          width: {type: integer, minimum: 1, description: Corridor half-width (targets)., default: 2}
-          max_iter: {type: integer, minimum: 1, description: Most iterations., default: 20}
-          tol: {type: number, minimum: 0, description: Least relative gain of an iteration., default: 1.0e-5}
-          w: {type: number, exclusiveMinimum: 1, description: Window of the reference., default: 4.0}
-      dppla_nested:
-        type: object
-        description: Nested-approximation DPPLA.
-        default: {}
-        additionalProperties: false
-        properties:
-          ratio: {type: number, exclusiveMinimum: 1, description: Ratio between levels., default: 4.0}
-          w: {type: number, exclusiveMinimum: 1, description: Window factor., default: 4.0}
-          width: {type: integer, minimum: 1, description: Corridor half-width of the polish (targets)., default: 2}
-          max_iter: {type: integer, minimum: 0, description: Polish iterations., default: 10}
-          tol: {type: number, minimum: 0, description: Least relative gain of a polish iteration., default: 1.0e-6}
-      curvature_extrema:
-        type: object
-        description: Curvature-extrema baseline.
-        default: {}
-        additionalProperties: false
-        properties:
-          min_separation_s: {type: number, minimum: 0, description: Least time between maxima (s)., default: 0.05}
-      douglas_peucker: {type: object, description: Douglas-Peucker baseline., default: {}, additionalProperties: false}
-      uniform: {type: object, description: Uniform sub-sampling., default: {}, additionalProperties: false}
   segmentation:
     type: object
     description: Segmentation by the coded product of velocity and curvature.
@@ -285,7 +245,7 @@ properties:
         description: Methods whose targets drive the arm (each must be in methods).
         default: [dppla]
         minItems: 1
-        items: {type: string, enum: [dppla, dppla_window, dppla_reduced, dppla_nested, curvature_extrema, douglas_peucker, uniform]}
+        items: {type: string}  # enum: the registered methods (load_schema)
       rates:
         type: array
         description: Compression rates synthesised (each must be in rates).

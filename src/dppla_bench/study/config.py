@@ -1,7 +1,8 @@
 """The study's configuration: values from the command line, dotted keys, checks.
 
 The workflow validates its config against ``workflow/schemas/config.schema.yaml``
-(a JSON Schema); these helpers work on that schema as a plain dict, so they are
+(a JSON Schema) completed by :func:`load_schema` with the blocks derived from the
+method specs; these helpers work on that schema as a plain dict, so they are
 tested without Snakemake.
 """
 
@@ -9,14 +10,51 @@ from __future__ import annotations
 
 import copy
 import difflib
+import os
 from collections.abc import Iterator, Mapping
 from typing import Any
 
+import jsonschema
 import yaml
 
+from .. import methods
 from ..errors import InputError
 
 _SCALARS = {"integer", "number", "boolean", "null"}
+
+
+def load_schema(path: str | os.PathLike) -> dict[str, Any]:
+    """The config's JSON Schema: the file, with the ``methods`` block's properties
+    (one per registered method, :meth:`~dppla_bench.methods.base.MethodSpec.schema`)
+    and the method names of ``synthesis.methods`` filled in from the specs."""
+    with open(path) as fh:
+        schema = yaml.safe_load(fh)
+    props = schema["properties"]
+    props["methods"].update(additionalProperties=False, properties=methods.schema())
+    props["synthesis"]["properties"]["methods"]["items"]["enum"] = list(methods.SPECS)
+    return schema
+
+
+def validate(config: dict[str, Any], schema: Mapping[str, Any]) -> None:
+    """Validate ``config`` in place, filling in the schema's defaults (as
+    ``snakemake.utils.validate`` does); a violation raises :class:`InputError`
+    naming the key."""
+    base = jsonschema.validators.validator_for(schema)
+    check_properties = base.VALIDATORS["properties"]
+
+    def properties(validator, props, instance, sub):
+        if isinstance(instance, dict):
+            for key, p in props.items():
+                if "default" in p:
+                    instance.setdefault(key, copy.deepcopy(p["default"]))
+        yield from check_properties(validator, props, instance, sub)
+
+    filling = jsonschema.validators.extend(base, {"properties": properties})
+    try:
+        filling(schema).validate(config)
+    except jsonschema.ValidationError as exc:
+        where = ".".join(map(str, exc.absolute_path)) or "the config"
+        raise InputError(f"config: {where}: {exc.message}") from None
 
 
 def _types(schema: Mapping[str, Any]) -> set[str]:
