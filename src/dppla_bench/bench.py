@@ -1,31 +1,40 @@
 """Engine benchmark: time, peak memory and optimality of every method.
 
-``python -m dppla_bench.bench --config config/config.yaml --out results/benchmarks/engine.csv``
-
-Times are medians of at least ``repeats`` runs (more for short runs) after a
-warm-up (JIT compile excluded). Peak memory is the largest resident-set growth
-seen during a run of its own (sampled every millisecond from another thread). Exact DPPLA runs
-at every size; the plain banded DP (``dppla_unpruned``, the reference of the
-engine's speed) at the ``sizes`` only, in the first dimension; ``lower_bound`` at
-every size. The error ratio is to the exact optimum.
+Run by the workflow's ``benchmark_engine`` rule (``make bench``) from the
+``benchmark`` section of the config. Times are medians of at least ``repeats``
+runs (more for short runs) after a warm-up (JIT compile excluded). Peak memory is
+the largest resident-set growth seen during a run of its own (sampled every
+millisecond from another thread). Exact DPPLA runs at every size; the plain banded
+DP (``dppla_unpruned``, the reference of the engine's speed) at the ``sizes`` only,
+in the first dimension; ``lower_bound`` at every size; the other methods at the
+``sizes``, and at the ``large_sizes`` those whose spec says they scale
+(``scales_to_100k``). The error ratio is to the exact optimum.
 """
 
-import argparse
+from __future__ import annotations
+
 import os
 import sys
 import threading
 import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from functools import partial
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from . import methods
 from .gestures import make_gesture
-from .preprocess import lowpass
 from .methods import _engine
 from .methods._common import cost_args
+from .preprocess import lowpass
 from .selection import METHODS, budget, interpolation_error, lower_bound, select_targets
+from .utils import atomic_write
 
+#: the exact method: every error ratio's denominator
+REFERENCE = "dppla"
 
 
 def _rss():
@@ -106,31 +115,54 @@ def warm_up():
     np.ones(2**27).sum()
 
 
-def run(cfg, log=sys.stderr):
-    """All rows of the engine benchmark for the ``benchmark`` section of a config."""
-    warm_up()
-    rows = []
+@dataclass(frozen=True)
+class Run:
+    """One timed run of the benchmark: ``label`` is its row's method, ``method``
+    what is called (a name of :data:`METHODS`, or ``"lower_bound"``)."""
+
+    n: int
+    d: int
+    rate: float
+    label: str
+    method: str
+    repeats: int
+    options: Mapping[str, Any] = field(default_factory=dict)
+
+
+def plan(cfg: Mapping[str, Any]) -> list[Run]:
+    """Every run of the ``benchmark`` config section, in order; within each size,
+    dimension and rate the exact reference comes first."""
+    out = []
     sizes = [(n, False) for n in cfg["sizes"]] + [(n, True) for n in cfg.get("large_sizes", [])]
     for n, large in sizes:
+        others = [m for m in methods.names(scales_to_100k=True if large else None) if m != REFERENCE]
+        repeats = 1 if large else cfg["repeats"]
         for d in cfg["dims"]:
-            X = gesture(n, d)
-            repeats = 1 if large else cfg["repeats"]
             for rate in cfg["rates"]:
-                M = budget(n, rate)
-                t, sec, mb = timed(X, M, "dppla", repeats)
-                ref = interpolation_error(X, t)
-                rows.append(_row("dppla", n, d, rate, M, sec, mb, ref, ref))
+                runs = [Run(n, d, rate, REFERENCE, REFERENCE, repeats)]
                 if not large and d == cfg["dims"][0]:
-                    t, sec, mb = timed(X, M, "dppla", 1, prune=False)
-                    err = interpolation_error(X, t)
-                    rows.append(_row("dppla_unpruned", n, d, rate, M, sec, mb, err, ref))
-                bound, sec, mb = timed(X, M, "lower_bound", repeats)
-                rows.append(_row("lower_bound", n, d, rate, M, sec, mb, bound, ref))
-                for method in METHODS:
-                    if method != "dppla":
-                        t, sec, mb = timed(X, M, method, repeats)
-                        rows.append(_row(method, n, d, rate, M, sec, mb, interpolation_error(X, t), ref))
-                print(f"n={n} d={d} rate={rate}: done", file=log, flush=True)
+                    runs.append(Run(n, d, rate, "dppla_unpruned", REFERENCE, 1, {"prune": False}))
+                runs.append(Run(n, d, rate, "lower_bound", "lower_bound", repeats))
+                out += runs + [Run(n, d, rate, m, m, repeats) for m in others]
+    return out
+
+
+def run(cfg: Mapping[str, Any], log=sys.stderr) -> pd.DataFrame:
+    """All rows of the engine benchmark for the ``benchmark`` section of a config."""
+    warm_up()
+    rows, X, ref = [], None, np.nan
+    runs = plan(cfg)
+    for k, r in enumerate(runs):
+        if k == 0 or (r.n, r.d) != (runs[k - 1].n, runs[k - 1].d):
+            X = gesture(r.n, r.d)
+        M = budget(r.n, r.rate)
+        out, sec, mb = timed(X, M, r.method, r.repeats, **r.options)
+        err = out if r.method == "lower_bound" else interpolation_error(X, out)
+        if r.label == REFERENCE:
+            ref = err
+        rows.append(_row(r.label, r.n, r.d, r.rate, M, sec, mb, err, ref))
+        if k == len(runs) - 1 or runs[k + 1].label == REFERENCE:
+            print(f"n={r.n} d={r.d} rate={r.rate}: done", file=log, flush=True)
     return pd.DataFrame(rows)
 
 
@@ -203,28 +235,8 @@ def benchmark(cfg, out, log=sys.stderr):
         ours = max(5, cfg["repeats"])  # ours is cheap: a steadier median
         rup = ruptures_comparison(cfg["ruptures_sizes"], cfg.get("ruptures_rate", 0.9), ours, log=log)
         df = pd.concat([df, rup], ignore_index=True)
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    df.to_csv(out + ".tmp", index=False, float_format="%.6g")
-    os.replace(out + ".tmp", out)
+    with atomic_write(out, suffix=".csv") as tmp:
+        df.to_csv(tmp, index=False, float_format="%.6g")
     time_figure(df, os.path.splitext(out)[0] + "_time")
     print(f"wrote {out} ({len(df)} rows)", file=log)
     return df
-
-
-def main(argv=None):
-    import yaml
-
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--config", default="config/config.yaml")
-    p.add_argument("--out", default="results/benchmarks/engine.csv")
-    p.add_argument("--threads", type=int, default=1, help="numba threads (default 1: one core)")
-    a = p.parse_args(argv)
-    import numba
-
-    numba.set_num_threads(max(1, min(a.threads, numba.config.NUMBA_NUM_THREADS)))
-    with open(a.config) as fh:
-        benchmark(yaml.safe_load(fh)["benchmark"], a.out)
-
-
-if __name__ == "__main__":
-    main()

@@ -3,6 +3,8 @@
 import numpy as np
 import pandas as pd
 
+from . import methods
+
 
 def _table(df, floatfmt="{:.4g}"):
     cols = list(df.columns)
@@ -40,7 +42,7 @@ def engine_markdown(engine):
                             aggfunc="first")
         piv.columns = [f"{a} @{b:.2f}" for a, b in piv.columns]
         out += [f"### n = {n}, d = {int(d['d'].iloc[0])}", "", _table(piv.reset_index()), ""]
-    worst = e[e["method"].isin(["dppla_window", "dppla_reduced", "dppla_nested"])]
+    worst = e[e["method"].isin(methods.names("relaxed"))]  # the relaxed variants, from the specs
     if not worst.empty:
         w = worst.groupby("method")["error_ratio"].max()
         out += ["Worst error ratio of the relaxed variants over every size, rate and dimension: "

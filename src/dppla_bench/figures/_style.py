@@ -3,6 +3,8 @@ levels, method styles, data-driven axis limits and atomic saving."""
 
 import numpy as np
 
+from .. import methods
+
 #: width of one column and of the whole page, inches
 COLUMN_IN = 3.4
 PAGE_IN = 7.0
@@ -21,7 +23,8 @@ MEASURE_ORDER = ("velocity", "acceleration", "curvature", "curvature_given_speed
 #: the paper's levels (its figure 3): r, over rates from .. to
 PAPER_LEVELS = {"velocity": (1.0, 0.50, 0.95), "acceleration": (0.90, 0.50, 0.70),
                 "curvature": (0.85, 0.50, 0.80)}
-VARIANTS = ("dppla_window", "dppla_reduced", "dppla_nested")
+#: the relaxed DPPLA variants (drawn dashed, in blues), from the method specs
+VARIANTS = tuple(methods.names("relaxed"))
 
 
 def plt_sns():
@@ -67,7 +70,7 @@ def method_palette(methods, sns):
     """Colours: greys-blues for the variants, a colour-blind palette for the others."""
     others = [m for m in methods if m not in VARIANTS and m != "dppla"]
     pal = dict(zip(others, sns.color_palette("colorblind", max(3, len(others)))[: len(others)]))
-    pal.update(dict(zip(VARIANTS, sns.color_palette("Blues_d", 3))))
+    pal.update(dict(zip(VARIANTS, sns.color_palette("Blues_d", len(VARIANTS)))))
     return pal
 
 
