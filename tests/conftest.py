@@ -20,18 +20,6 @@ def data_dir():
     return DATA_DIR
 
 
-def direct_error(X, targets):
-    """Obvious reference of the DPPLA objective: interpolate each segment with numpy."""
-    X = np.asarray(X, float)
-    e = 0.0
-    for a, b in zip(targets[:-1], targets[1:]):
-        t = np.arange(a, b + 1)
-        s = (t - a) / (b - a)
-        approx = X[a] + s[:, None] * (X[b] - X[a])
-        e += float(((X[a : b + 1] - approx) ** 2).sum())
-    return e
-
-
 @pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory):
     """A complete run of the tiny study (config/test.yaml) in a temporary copy."""

@@ -1,12 +1,16 @@
-"""Slow, obvious references for the selection engine (import them in any test).
+"""Slow, obvious references (import them in any test; no test keeps a local copy).
 
 Everything here is written for clarity, not speed: numpy interpolation for the
-error, every subset for the brute force, a dense O(M n^2) table for the DP.
+error, every subset for the brute force, a dense O(M n^2) table for the DP, the
+recursive Douglas-Peucker, least squares for the smooth segments and for the
+partial correlation.
 """
 
 import itertools
 
 import numpy as np
+
+# ---- the DPPLA objective and its optimum ------------------------------------------------
 
 
 def direct_error(X, targets):
@@ -30,29 +34,45 @@ def segment_costs(X, max_len=None):
     return cost
 
 
-def brute_force(X, M, max_len=None):
-    """Least error over every set of ``M`` targets (and one set reaching it)."""
-    n = len(X)
-    cost = segment_costs(X, max_len)
-    best, best_t = np.inf, None
-    for inner in itertools.combinations(range(1, n - 1), M - 2):
+def total(cost, targets):
+    """Sum of ``cost(a, b)`` over the segments of ``targets``."""
+    return sum(cost(a, b) for a, b in zip(targets[:-1], targets[1:]))
+
+
+def cost_brute_force(cost, n, M, candidates=None):
+    """Least total ``cost(a, b)`` over every key set of size ``M`` (and one optimal
+    set); with ``candidates`` (sorted, both ends included), over its subsets only."""
+    best, arg = np.inf, None
+    inner_points = range(1, n - 1) if candidates is None else [int(c) for c in candidates[1:-1]]
+    for inner in itertools.combinations(inner_points, M - 2):
         t = (0, *inner, n - 1)
-        e = sum(cost[a, b] for a, b in zip(t[:-1], t[1:]))
+        e = total(cost, t)
         if e < best:
-            best, best_t = e, np.array(t)
-    return best, best_t
+            best, arg = e, np.array(t)
+    return best, arg
+
+
+def cost_dp(cost, n, M):
+    """O(M n^2) DP over directly evaluated costs: one more segment per pass."""
+    C = np.array([[cost(a, b) if a < b else np.inf for b in range(n)] for a in range(n)])
+    D = np.full(n, np.inf)
+    D[0] = 0.0
+    for _ in range(M - 1):
+        D = np.min(D[:, None] + C, axis=0)  # least cost of one more segment, ending at each b
+    return D[n - 1]
+
+
+def brute_force(X, M, max_len=None, candidates=None):
+    """Least DPPLA error over every set of ``M`` targets (of ``candidates``, when
+    given), and one set reaching it."""
+    cost = segment_costs(X, max_len)
+    return cost_brute_force(lambda a, b: cost[a, b], len(X), M, candidates)
 
 
 def slow_dp(X, M, max_len=None):
     """The textbook O(M n^2) DP on directly evaluated segment costs: least error."""
-    n = len(X)
     cost = segment_costs(X, max_len)
-    D = np.full((M + 1, n), np.inf)
-    D[1, 0] = 0.0
-    for m in range(2, M + 1):
-        for i in range(1, n):
-            D[m, i] = np.min(D[m - 1, :i] + cost[:i, i])
-    return D[M, n - 1]
+    return cost_dp(lambda a, b: cost[a, b], len(X), M)
 
 
 def penalised_optimum(X, lam):
@@ -81,3 +101,81 @@ def greedy_count(X, targets, M):
         _, a, p = max(moves)
         t.insert(t.index(-a) + 1, -p)
     return np.array(t)
+
+
+# ---- baselines -----------------------------------------------------------------------------
+
+
+def douglas_peucker(X, tol):
+    """The recursive Douglas-Peucker: the sorted indices it keeps at tolerance ``tol``
+    (distance to the chord's segment, in ``X``'s dimensions)."""
+    X = np.asarray(X, float)
+    keep = {0, len(X) - 1}
+
+    def split(a, b):
+        if b - a < 2:
+            return
+        P, Q = X[a], X[b]
+        L2 = ((Q - P) ** 2).sum()
+        best, bp = -1.0, a + 1
+        for t in range(a + 1, b):
+            u = 0.0 if L2 == 0 else np.clip((X[t] - P) @ (Q - P) / L2, 0, 1)
+            r = np.linalg.norm(X[t] - P - u * (Q - P))
+            if r > best:
+                best, bp = r, t
+        if best > tol:
+            keep.add(bp)
+            split(a, bp)
+            split(bp, b)
+
+    split(0, len(X) - 1)
+    return sorted(keep)
+
+
+# ---- smooth reconstructions (docs/design.md 7) ------------------------------------------
+
+
+def bernstein(s):
+    u = 1.0 - s
+    return np.c_[u**3, 3 * u * u * s, 3 * u * s * s, s**3]
+
+
+def bezier_segment(X, a, b):
+    """Least-squares Bezier of ``X[a..b]`` with the end points fixed: (cost, P1, P2)."""
+    X = np.asarray(X, float)
+    t = np.arange(a + 1, b)
+    B = bernstein((t - a) / (b - a))
+    Y = X[t] - np.outer(B[:, 0], X[a]) - np.outer(B[:, 3], X[b])
+    P, *_ = np.linalg.lstsq(B[:, 1:3], Y, rcond=None)
+    return float(((Y - B[:, 1:3] @ P) ** 2).sum()), P[0], P[1]
+
+
+def hermite_segment(X, V, a, b):
+    """Squared error of the Hermite segment, ``V`` in units of X per sample."""
+    X = np.asarray(X, float)
+    L = b - a
+    t = np.arange(a + 1, b)
+    P = np.stack([X[a], X[a] + L * V[a] / 3, X[b] - L * V[b] / 3, X[b]])
+    return float(((X[t] - bernstein((t - a) / L) @ P) ** 2).sum())
+
+
+def cubic_fit(X, a, b):
+    """Least squared error of a free cubic in time over ``X[a..b]`` inclusive."""
+    X = np.asarray(X, float)
+    t = np.arange(a, b + 1)
+    u = (t - t.mean()) / max(1, b - a)
+    A = np.vander(u, 4)
+    c, *_ = np.linalg.lstsq(A, X[t], rcond=None)
+    return float(((X[t] - A @ c) ** 2).sum())
+
+
+# ---- statistics -------------------------------------------------------------------------
+
+
+def residual_correlation(x, y, z):
+    """Partial correlation by its definition: Pearson r of the residuals of ``x`` and
+    ``y`` regressed on ``[1, z]``."""
+    A = np.c_[np.ones_like(z), z]
+    rx = x - A @ np.linalg.lstsq(A, x, rcond=None)[0]
+    ry = y - A @ np.linalg.lstsq(A, y, rcond=None)[0]
+    return np.corrcoef(rx, ry)[0, 1]

@@ -56,14 +56,7 @@ def test_mismatched_inputs():
 # ---- partial correlation (docs/design.md 8) ------------------------------------------------
 
 from dppla_bench.correlation import PARTIAL_MEASURE, partial_correlation, partial_curvature_rows  # noqa: E402
-
-
-def _residual_r(x, y, z):
-    """Obvious reference: Pearson r of the residuals of x and y regressed on [1, z]."""
-    A = np.c_[np.ones_like(z), z]
-    rx = x - A @ np.linalg.lstsq(A, x, rcond=None)[0]
-    ry = y - A @ np.linalg.lstsq(A, y, rcond=None)[0]
-    return np.corrcoef(rx, ry)[0, 1]
+from naive import residual_correlation  # noqa: E402
 
 
 def test_partial_correlation_equals_the_residual_correlation(rng):
@@ -74,8 +67,8 @@ def test_partial_correlation_equals_the_residual_correlation(rng):
         x = 0.8 * z + rng.normal(size=300)
         y = -0.5 * z + 0.4 * x + rng.normal(size=300)
         c = partial_correlation(x, y, z, log=False, n_resamples=0)
-        assert np.isclose(c["pearson"], _residual_r(x, y, z), atol=1e-12)
-        assert np.isclose(c["spearman"], _residual_r(*(rankdata(v) for v in (x, y, z))), atol=1e-12)
+        assert np.isclose(c["pearson"], residual_correlation(x, y, z), atol=1e-12)
+        assert np.isclose(c["spearman"], residual_correlation(*(rankdata(v) for v in (x, y, z))), atol=1e-12)
         assert c["n_used"] == 300 and c["n_excluded"] == 0
 
 

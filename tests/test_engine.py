@@ -209,12 +209,10 @@ def test_engine_on_a_candidate_subset_equals_brute_force_over_it(seed):
     X = signal(("walk", "sine", "steps", "repeated")[seed], n, 2, seed)
     cand = np.unique(np.r_[0, rng.choice(np.arange(1, n - 1), 9, replace=False), n - 1])
     Xc = np.ascontiguousarray(X - X.mean(axis=0))
-    cost = segment_costs(X)
     for M in (3, 5, 8):
         t, err = _engine.solve(cost_args(Xc), M, len(cand), cand)
         assert np.all(np.isin(t, cand)) and len(t) == M
-        best = min(sum(cost[a, b] for a, b in zip(s[:-1], s[1:]))
-                   for s in ((0, *c, n - 1) for c in itertools.combinations(cand[1:-1], M - 2)))
+        best, _ = brute_force(X, M, candidates=cand)
         assert np.isclose(direct_error(X, t), best, rtol=1e-9, atol=1e-12)
 
 

@@ -1,18 +1,11 @@
 """Error-bounded mode: what the search and the certified search guarantee."""
 
-import itertools
-
 import numpy as np
 import pytest
 
 import dppla_bench as db
 from dppla_bench.error_bounded import fewest_targets, least_passing
-from conftest import direct_error
-
-
-def brute_min_error(X, M):
-    n = len(X)
-    return min(direct_error(X, (0, *c, n - 1)) for c in itertools.combinations(range(1, n - 1), M - 2))
+from naive import brute_force, direct_error
 
 
 def test_least_passing_on_a_non_monotone_predicate():
@@ -26,7 +19,7 @@ def test_least_passing_on_a_non_monotone_predicate():
 def test_non_monotone_case_needs_the_certificate():
     X = np.array([-0.455, 1.083, -0.518, 0.893, -1.092, 0.36])[:, None]
     n = len(X)
-    errors = [brute_min_error(X, M) for M in range(2, n + 1)]
+    errors = [brute_force(X, M)[0] for M in range(2, n + 1)]
     assert errors[2] < errors[1] and errors[2] < errors[3]  # M = 4 beats M = 3 and M = 5
     e = np.sqrt(errors[2] * (1 + 1e-9) / n)
     t, info = fewest_targets(X, e, certify=False)
@@ -42,7 +35,7 @@ def test_certified_count_is_the_global_fewest(seed):
     rng = np.random.default_rng(seed)
     n = int(rng.integers(6, 10))
     X = rng.normal(size=(n, int(rng.integers(1, 3))))
-    errors = {M: brute_min_error(X, M) for M in range(2, n + 1)}
+    errors = {M: brute_force(X, M)[0] for M in range(2, n + 1)}
     for level in rng.uniform(0, max(errors.values()), size=4):
         e = np.sqrt(level / n)
         t, info = fewest_targets(X, e)

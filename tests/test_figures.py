@@ -5,10 +5,10 @@ import pandas as pd
 import pytest
 
 from dppla_bench import figures
+from dppla_bench.methods import SPECS
 
 RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
-METHODS = ["dppla", "dppla_window", "dppla_reduced", "dppla_nested", "curvature_extrema", "douglas_peucker",
-           "uniform"]
+METHODS = list(SPECS)
 
 
 def _corr(rng):

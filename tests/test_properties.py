@@ -6,7 +6,8 @@ from hypothesis import strategies as st
 
 import dppla_bench as db
 from dppla_bench.correlation import correlate
-from conftest import direct_error
+from dppla_bench.methods import names
+from naive import brute_force, direct_error
 
 
 def test_constant_signal_is_left_out_of_log_correlations_and_counted():
@@ -33,13 +34,11 @@ def _X(n, d, seed):
 @SETTINGS
 @given(arrays)
 def test_property_exact_is_optimal(args):
-    import itertools
-
     n, d, seed = args
     X = _X(n, d, seed)
     for M in range(2, n + 1):
         e = direct_error(X, db.select_targets(X, M))
-        brute = min(direct_error(X, (0, *c, n - 1)) for c in itertools.combinations(range(1, n - 1), M - 2))
+        brute = brute_force(X, M)[0]
         assert np.isclose(e, brute, rtol=1e-9, atol=1e-12)
 
 
@@ -58,7 +57,7 @@ def test_optimal_error_is_not_monotone_in_M_in_general():
 
 
 @SETTINGS
-@given(arrays, st.sampled_from(["dppla_window", "dppla_reduced", "dppla_nested"]))
+@given(arrays, st.sampled_from(names("relaxed")))
 def test_property_relaxed_above_exact_and_bound_below(args, method):
     n, d, seed = args
     X = np.cumsum(_X(n * 4, d, seed), axis=0)

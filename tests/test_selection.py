@@ -5,9 +5,10 @@ import pytest
 
 import dppla_bench as db
 from dppla_bench.errors import DpplaError
-from naive import brute_force, direct_error, slow_dp
+from dppla_bench.methods import REGISTRY, names
+from naive import brute_force, direct_error, douglas_peucker, slow_dp
 
-RELAXED = ["dppla_window", "dppla_reduced", "dppla_nested"]
+RELAXED = names("relaxed")
 
 
 @pytest.mark.parametrize("seed", range(12))
@@ -167,31 +168,12 @@ def test_unknown_method_and_option():
 def test_douglas_peucker_matches_recursive_reference(rng):
     """At the tolerance that yields M points, the recursive algorithm keeps our points."""
     X = np.cumsum(rng.normal(size=(300, 3)), axis=0)
-
-    def dp(a, b, tol, keep):
-        if b - a < 2:
-            return
-        P, Q = X[a], X[b]
-        L2 = ((Q - P) ** 2).sum()
-        best, bp = -1.0, a + 1
-        for t in range(a + 1, b):
-            u = 0.0 if L2 == 0 else np.clip((X[t] - P) @ (Q - P) / L2, 0, 1)
-            r = np.linalg.norm(X[t] - P - u * (Q - P))
-            if r > best:
-                best, bp = r, t
-        if best > tol:
-            keep.add(bp)
-            dp(a, bp, tol, keep)
-            dp(bp, b, tol, keep)
-
     from dppla_bench._kernels.douglas_peucker import split_thresholds
 
     thr = np.sort(split_thresholds(X)[1:-1])[::-1]
     for M in (5, 20, 60):
         tol = 0.5 * (thr[M - 3] + thr[M - 2])  # between the (M-2)-th and (M-1)-th thresholds
-        keep = {0, len(X) - 1}
-        dp(0, len(X) - 1, tol, keep)
-        assert sorted(keep) == list(db.select_targets(X, M, "douglas_peucker"))
+        assert douglas_peucker(X, tol) == list(db.select_targets(X, M, "douglas_peucker"))
 
 
 def test_public_api_of_the_readme():
@@ -202,5 +184,4 @@ def test_public_api_of_the_readme():
     M = db.budget(len(X), 0.8)
     t = db.select_targets(X, M)
     assert db.lower_bound(X, M) <= db.interpolation_error(X, t) * (1 + 1e-9)
-    assert set(db.METHODS) == {"dppla", "dppla_window", "dppla_reduced", "dppla_nested",
-                               "curvature_extrema", "douglas_peucker", "uniform"}
+    assert list(db.METHODS) == list(REGISTRY)

@@ -7,7 +7,7 @@ import dppla_bench as db
 from dppla_bench._kernels.smooth import bezier_cost, cubic_fit_cost, hermite_cost, smooth_prefix
 from dppla_bench.reconstruct import make_keys, reconstruct, stored_floats
 from dppla_bench.smooth_keys import select_smooth, smooth_error
-from naive_smooth import bezier_segment, brute_force, cubic_fit, hermite_segment, naive_dp, total
+from naive import bezier_segment, cost_brute_force, cost_dp, cubic_fit, hermite_segment, total
 
 
 def _walk(n, d, seed):
@@ -119,8 +119,8 @@ def test_smooth_keys_are_optimal_brute_force(kind, seed):
     else:
         cost = lambda a, b: hermite_segment(X, V / 120.0, a, b)  # noqa: E731
     for M in range(3, n):
-        best, _ = brute_force(cost, n, M)
-        assert np.isclose(naive_dp(cost, n, M), best, rtol=1e-9, atol=1e-12)
+        best, _ = cost_brute_force(cost, n, M)
+        assert np.isclose(cost_dp(cost, n, M), best, rtol=1e-9, atol=1e-12)
         t = select_smooth(X, M, kind, V=V)
         assert len(t) == M and t[0] == 0 and t[-1] == n - 1
         assert np.isclose(total(cost, t), best, rtol=1e-9, atol=1e-10)
@@ -131,7 +131,7 @@ def test_smooth_keys_equal_naive_dp_on_a_longer_gesture():
     cost = lambda a, b: bezier_segment(g.X, a, b)[0] if b - a > 1 else 0.0  # noqa: E731
     for M in (5, 12, 30):
         t = select_smooth(g.X, M, "bezier")
-        assert np.isclose(total(cost, t), naive_dp(cost, 90, M), rtol=1e-9, atol=1e-16)
+        assert np.isclose(total(cost, t), cost_dp(cost, 90, M), rtol=1e-9, atol=1e-16)
 
 
 def test_stored_floats_and_keys():

@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT
+from dppla_bench.methods import SPECS
 from workflow_support import STUDY_TABLES, copy_workflow, planned_jobs, run_snakemake
 
 pytestmark = pytest.mark.slow
@@ -19,15 +20,14 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
     for col in ["gesture", "method", "rate", "n_targets", "measure", "pearson", "spearman", "n_used",
                 "ci_low", "ci_high", "n_excluded", "reference"]:
         assert col in corr.columns
-    assert set(corr["method"]) == {"dppla", "dppla_window", "dppla_reduced", "dppla_nested",
-                                   "curvature_extrema", "douglas_peucker", "uniform"}
+    assert set(corr["method"]) == set(SPECS)  # config/test.yaml runs every registered method
     assert set(corr["measure"]) == {"velocity", "acceleration", "curvature", "curvature_given_speed"}
     assert sorted(corr["rate"].unique()) == [0.5, 0.8, 0.95]
     assert set(corr["gesture"]) == {"reach_s1-0.5mm", "reach_s2-0.5mm", "shoulder_abduction"}
     assert set(corr["family"]) == {"reach-0.5mm", "shoulder_abduction"} and set(corr["seed"]) == {0, 1, 2}
     # one row per gesture x method x rate x measure x reference
     assert not corr.duplicated(["gesture", "method", "rate", "measure", "reference"]).any()
-    assert len(corr) == 7 * 3 * (3 + 1) * (2 + 2 + 1)  # reach seeds: estimated + exact; the recording: estimated
+    assert len(corr) == len(SPECS) * 3 * (3 + 1) * (2 + 2 + 1)  # reach seeds: estimated + exact; the recording: estimated
     v = corr[(corr.method == "dppla") & (corr.measure == "velocity") & (corr.rate == 0.8)]
     assert (v["pearson"] > 0.9).all()
     err = pd.read_csv(res / "tables" / "errors.csv")

@@ -1,4 +1,7 @@
-"""The README's measured numbers, generated from the results (never typed by hand).
+"""The README's generated blocks: the measured numbers and the methods table.
+
+The methods table is built from the method specs (:func:`methods_table`, between
+:data:`METHODS_BEGIN` and :data:`METHODS_END`).
 
 ``python -m dppla_bench.readme`` (``make readme``) builds ``docs/summary.md`` from
 ``results/summary.md`` (the study's headline, written by the workflow) and the
@@ -16,8 +19,11 @@ from collections.abc import Callable
 
 import pandas as pd
 
-from . import summary
+from . import methods, summary
 from .utils import write_text
+
+METHODS_BEGIN = "<!-- methods:begin (generated from the method specs by `make readme`; do not edit) -->"
+METHODS_END = "<!-- methods:end -->"
 
 
 def _csv(path: str) -> pd.DataFrame | None:
@@ -76,6 +82,24 @@ SOURCES: list[tuple[str, Callable[[pd.DataFrame], list[str]]]] = [
 ]
 
 
+def methods_table() -> str:
+    """The README's methods table, one row per registered method, from its spec."""
+    yes = {True: "yes", False: "no"}
+    rows = [METHODS_BEGIN, "| method | kind | options (default) | needs `fs` | n = 100000 | smooth keys "
+            "| what it is |", "|---|---|---|---|---|---|---|"]
+    for name, s in methods.SPECS.items():
+        opts = ", ".join(f"`{k}={v!r}`" for k, v in s.defaults().items()) or "none"
+        rows.append(f"| `{name}` | {s.kind} | {opts} | {yes['fs' in s.study_inputs]} | {yes[s.scales_to_100k]} "
+                    f"| {yes[s.smooth]} | {s.summary} |")
+    return "\n".join(rows + [METHODS_END])
+
+
+def update_methods(readme: str) -> str:
+    """``readme`` with its methods table regenerated from the specs."""
+    head, tail = summary.split_block(readme, METHODS_BEGIN, METHODS_END)
+    return head + methods_table() + tail
+
+
 def build(results: str = "results") -> str:
     """``docs/summary.md``'s text: the study's summary with the measured lines appended
     to its headline."""
@@ -98,8 +122,9 @@ def main(argv: list[str] | None = None) -> int:
     write_text("docs/summary.md", text)
     with open("README.md") as fh:
         readme = fh.read()
-    write_text("README.md", summary.update_readme(readme, text))
-    print("README.md and docs/summary.md regenerated from", results, file=sys.stderr)
+    write_text("README.md", update_methods(summary.update_readme(readme, text)))
+    print("README.md (measured block, methods table) and docs/summary.md regenerated from", results,
+          file=sys.stderr)
     return 0
 
 

@@ -118,22 +118,24 @@ def measured_section(summary: str) -> str:
     return f"{BEGIN}\n{body}\n{END}"
 
 
-def _split(readme):
-    if readme.count(BEGIN) != 1 or readme.count(END) != 1 or readme.index(BEGIN) > readme.index(END):
-        raise InputError(f"README needs exactly one {BEGIN!r} ... {END!r} block")
-    head, rest = readme.split(BEGIN, 1)
-    return head, rest.split(END, 1)[1]
+def split_block(readme: str, begin: str = BEGIN, end: str = END) -> tuple[str, str]:
+    """The text before ``begin`` and after ``end`` (exactly one such block, or
+    :class:`InputError`)."""
+    if readme.count(begin) != 1 or readme.count(end) != 1 or readme.index(begin) > readme.index(end):
+        raise InputError(f"README needs exactly one {begin!r} ... {end!r} block")
+    head, rest = readme.split(begin, 1)
+    return head, rest.split(end, 1)[1]
 
 
 def update_readme(readme: str, summary: str) -> str:
     """``readme`` with its measured block replaced by :func:`measured_section` of ``summary``."""
-    head, tail = _split(readme)
+    head, tail = split_block(readme)
     return head + measured_section(summary) + tail
 
 
 def check_readme(readme: str, summary: str) -> list[str]:
     """Differences between the README's measured block and the summary ([] when in sync)."""
-    head, tail = _split(readme)
+    head, tail = split_block(readme)
     current = readme[len(head): len(readme) - len(tail)]
     wanted = measured_section(summary)
     if current == wanted:
