@@ -27,7 +27,7 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
     assert set(corr["family"]) == {"reach-0.5mm", "shoulder_abduction"} and set(corr["seed"]) == {0, 1, 2}
     # one row per gesture x method x rate x measure x reference
     assert not corr.duplicated(["gesture", "method", "rate", "measure", "reference"]).any()
-    assert len(corr) == len(SPECS) * 3 * (3 + 1) * (2 + 2 + 1)  # reach seeds: estimated + exact; the recording: estimated
+    assert len(corr) == len(SPECS) * 3 * (3 + 1) * (2 + 2 + 1)  # seeds: estimated + exact; recording: estimated
     v = corr[(corr.method == "dppla") & (corr.measure == "velocity") & (corr.rate == 0.8)]
     assert (v["pearson"] > 0.9).all()
     err = pd.read_csv(res / "tables" / "errors.csv")

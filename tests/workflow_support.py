@@ -24,11 +24,12 @@ def copy_workflow(dest):
     return dest
 
 
-def run_snakemake(workdir, *extra, config=(), check=True, timeout=900):
-    """Snakemake on the tiny config in ``workdir``; ``config`` adds ``--config`` entries."""
+def run_snakemake(workdir, *extra, config=(), check=True, timeout=900, env=None):
+    """Snakemake on the tiny config in ``workdir``; ``config`` adds ``--config`` entries,
+    ``env`` replaces the environment (e.g. a ``PYTHONPATH`` to a copy of the package)."""
     cmd = [SNAKEMAKE, "--cores", "all", "--configfile", "config/test.yaml",
            "--config", f"data_dir={DATA_DIR}", *config, *extra]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
     if check and proc.returncode != 0:
         pytest.fail(f"snakemake failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
     return proc

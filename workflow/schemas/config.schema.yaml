@@ -220,7 +220,7 @@ properties:
           default: null
   methods:
     type: object
-    description: "Target-selection methods and their options, each method's block generated from its spec (dppla_bench.methods.SPECS) by dppla_bench.study.config.load_schema; only the methods listed run."
+    description: "Options of the target-selection methods: one block per registered method, generated from its spec (dppla_bench.methods.SPECS) by dppla_bench.study.config.load_schema; every registered method runs, with its defaults where the config sets none."
     default: {dppla: {}}
     minProperties: 1
   segmentation:

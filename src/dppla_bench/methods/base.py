@@ -97,8 +97,8 @@ class MethodSpec:
     def schema(self) -> dict[str, Any]:
         """The JSON Schema of the method's block in the config.
 
-        The block has no default of its own: a method runs only when the config
-        lists it (its options' defaults are filled in then)."""
+        The block defaults to ``{}`` (its options' defaults filled in): every
+        registered method runs in the study, the config only sets options."""
         props = {}
         for f in dataclasses.fields(self.options):
             m = f.metadata
@@ -111,7 +111,7 @@ class MethodSpec:
             if m["choices"]:
                 p["enum"] = list(m["choices"])
             props[f.name] = p
-        return {"type": "object", "description": self.summary, "additionalProperties": False,
+        return {"type": "object", "description": self.summary, "default": {}, "additionalProperties": False,
                 "properties": props}
 
 

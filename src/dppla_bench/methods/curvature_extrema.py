@@ -12,7 +12,13 @@ from .base import MethodSpec, option
 
 @dataclass(frozen=True)
 class Options:
-    """Options of :func:`select` the config may set."""
+    """Options of :func:`select` the config may set.
+
+    Attributes
+    ----------
+    min_separation_s : float
+        Least time between two maxima kept as peaks, in seconds.
+    """
 
     min_separation_s: float = option(0.05, "Least time between two maxima kept as peaks (s).", minimum=0)
 
