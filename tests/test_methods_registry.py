@@ -196,7 +196,9 @@ def test_a_toy_method_is_one_module_and_one_registry_line(tmp_path):
     assert init.count('    "uniform",\n') == 1
     (pkg / "__init__.py").write_text(init.replace('    "uniform",\n', '    "uniform",\n    "every_kth",\n'))
     env = {**os.environ, "PYTHONPATH": str(work / "src")}
-    run_snakemake(work, env=env)  # the configs unchanged: every registered method runs
+    # the configs unchanged (every registered method runs); only the stages that compare methods
+    run_snakemake(work, "--printshellcmds", "results/tables/correlations.csv",
+                  "results/figures/methods_comparison.png", env=env)
     corr = pd.read_csv(work / "results" / "tables" / "correlations.csv")
     assert set(corr["method"]) == set(SPECS) | {"every_kth"}
     toy = corr[corr["method"] == "every_kth"]
