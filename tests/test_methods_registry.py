@@ -102,7 +102,8 @@ def test_the_config_schema_blocks_are_the_specs():
     cfgs.validate(conf, schema)  # every registered method runs, with its defaults
     assert conf["methods"] == {**{m: s.defaults() for m, s in SPECS.items()},
                                "dppla_nested": {**SPECS["dppla_nested"].defaults(), "tol": 1e-6}}
-    for bad, match in (({"dppla_windw": {}}, "dppla_windw"), ({"dppla_window": {"w": 0.5}}, "methods.dppla_window.w"),
+    for bad, match in (({"dppla_windw": {}}, "dppla_windw"),
+                       ({"dppla_window": {"w": 0.5}}, "methods.dppla_window.w"),
                        ({"uniform": {"w": 2.0}}, "methods.uniform")):
         conf["methods"] = bad
         with pytest.raises(InputError, match=match):
@@ -173,7 +174,8 @@ import pandas as pd
 from dppla_bench import bench, figures, methods, readme
 from dppla_bench.study import config
 res = sys.argv[1]
-fig, axes = figures.fig_methods(pd.read_csv(res + "/tables/errors.csv"), pd.read_csv(res + "/tables/correlations.csv"))
+tables = {k: pd.read_csv(f"{res}/tables/{k}.csv") for k in ("errors", "correlations")}
+fig, axes = figures.fig_methods(tables["errors"], tables["correlations"])
 labels = [t.get_text() for leg in fig.legends for t in leg.get_texts()]
 runs = bench.plan({"sizes": [300], "large_sizes": [3000], "rates": [0.5], "dims": [3], "repeats": 1})
 print(json.dumps({"file": methods.__file__, "legend": labels, "table": readme.methods_table(),
