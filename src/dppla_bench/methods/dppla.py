@@ -39,8 +39,11 @@ class Options:
     Attributes
     ----------
     prune : bool
-        Exact pruning of the segments that cannot be optimal (the same targets);
-        ``False`` runs the plain banded DP, the benchmark's reference.
+        Prune, exactly, the segments and layer counts that cannot be in the optimum
+        (Lagrangian reduced costs against a near-optimal solution, see
+        ``methods._engine``): the same targets, seconds instead of hours at
+        ``n = 100000``. ``False`` runs the plain banded DP (O(M n^2) time,
+        O(M n) memory), the reference of the benchmark.
     """
 
     prune: bool = option(True, "Prune, exactly, the segments that cannot be optimal (the same targets); "
@@ -53,11 +56,7 @@ def select(Xc, n_targets, *, prune=Options.prune, kind=LINEAR, V=None):
     Parameters
     ----------
     prune : bool
-        Prune, exactly, the segments and layer counts that cannot be in the optimum
-        (Lagrangian reduced costs against a near-optimal solution, see
-        ``methods._engine``): the same targets, seconds instead of hours at
-        ``n = 100000``. ``False`` runs the plain banded DP (O(M n^2) time,
-        O(M n) memory), the reference of the benchmark.
+        The option (see :class:`Options`).
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """

@@ -36,7 +36,8 @@ class Options:
     ratio : float
         Largest reduction factor between two levels (> 1).
     w : float
-        Window factor of the intermediate levels, in kept points over ``ratio``.
+        Window factor: a segment of an intermediate level may skip up to
+        ``w * ratio`` kept points (the last level has no window).
     width : int
         Corridor half-width of the final polish, in targets.
     max_iter : int
@@ -68,16 +69,8 @@ def select(Xc, n_targets, *, ratio=Options.ratio, w=Options.w, width=Options.wid
 
     Parameters
     ----------
-    ratio : float
-        Largest reduction factor between two levels (> 1).
-    w : float
-        Window factor: a segment of an intermediate level may skip up to
-        ``w * ratio`` kept points (the last level has no window).
-    width, max_iter : int
-        Corridor half-width (in targets) and iterations of the final polish
-        (``max_iter=0`` skips it).
-    tol : float
-        The polish stops when an iteration lowers the error by less than this fraction.
+    ratio, w, width, max_iter, tol
+        The options (see :class:`Options`).
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """

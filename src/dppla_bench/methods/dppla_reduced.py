@@ -25,7 +25,8 @@ class Options:
     Attributes
     ----------
     width : int
-        Half-width of the corridor, in targets.
+        Half-width of the corridor, in targets: target ``k`` may move between the
+        reference targets ``k - width`` and ``k + width``.
     max_iter : int
         Most corridor iterations.
     tol : float
@@ -87,15 +88,8 @@ def select(Xc, n_targets, *, width=Options.width, max_iter=Options.max_iter, tol
 
     Parameters
     ----------
-    width : int
-        Half-width of the corridor, in targets: target ``k`` may move between the
-        reference targets ``k - width`` and ``k + width``.
-    max_iter : int
-        Most corridor iterations.
-    tol : float
-        The iterations stop when one lowers the error by less than this fraction.
-    w : float
-        Window factor of the Lagrangian DP that builds the reference.
+    width, max_iter, tol, w
+        The options (see :class:`Options`).
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """

@@ -16,7 +16,10 @@ class Options:
     Attributes
     ----------
     w : float
-        Window factor (> 1): segments are at most ``ceil(w * n / M)`` samples long.
+        Window factor (> 1): the cap is ``ceil(w * n / M)`` samples, never less
+        than the shortest cap that still allows ``M`` targets. ``w = 8`` is up to
+        2.5% off the optimum on gestures with pauses (long optimal segments),
+        ``w = 16`` within 0.01% on the study's gestures.
     """
 
     w: float = option(16.0, "Window factor: segments at most ceil(w n / M) samples long.", exclusive_minimum=1)
@@ -32,10 +35,7 @@ def select(Xc, n_targets, *, w=Options.w, kind=LINEAR, V=None):
     Parameters
     ----------
     w : float
-        Window factor (> 1): the cap is ``ceil(w * n / M)`` samples, never less
-        than the shortest cap that still allows ``M`` targets. ``w = 8`` is up to
-        2.5% off the optimum on gestures with pauses (long optimal segments),
-        ``w = 16`` within 0.01% on the study's gestures.
+        The window factor (see :class:`Options`).
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
