@@ -68,6 +68,10 @@ def test_a_config_error_is_reported_before_any_job(tmp_path):
     path.write_text(good.replace("target_curvature:", "target_curvatur:"))
     proc = run_snakemake(work, check=False)
     assert proc.returncode != 0 and "target_curvatur" in proc.stderr
+    path.write_text(good)  # a method's option out of its spec's bounds: the schema derived from the specs
+    proc = run_snakemake(work, check=False, config=['methods={"dppla_window": {"w": 0.5}}'])
+    assert proc.returncode != 0 and "methods.dppla_window.w: 0.5 is less than or equal to the minimum" in proc.stderr
+    assert not (work / "results").exists()
 
 
 def test_snakefmt_check():
