@@ -17,12 +17,13 @@ better one. Ties in ``F`` and ``G`` go to fewer segments.
 import numpy as np
 from numba import njit
 
-from .costs import fit_bound, seg_cost
+from .config import CACHE, NOGIL
+from .costs import fit_bound, row_costs
 
 INF = np.inf
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def fit_starts(kind, Xc, S, V, cand, max_span, bound):
     """For each candidate ``i``, the first candidate ``jlow[i]`` a segment may start at.
 
@@ -41,9 +42,20 @@ def fit_starts(kind, Xc, S, V, cand, max_span, bound):
     return jlow
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def build_set(kind, Xc, S, V, cand, jlow):
     """The dense segment set ``{(j, i) : jlow[i] <= j < i}`` with its costs."""
+    return extend_set(kind, Xc, S, V, cand, jlow, np.zeros(0, np.int64), np.zeros(0))
+
+
+@njit(cache=CACHE, nogil=NOGIL)
+def extend_set(kind, Xc, S, V, cand, jlow, kptr, kcost):
+    """:func:`build_set`, reusing the costs of a known dense set ``(kptr, kcost)`` on
+    the same candidates (empty: none). Both sets list the starts of a row from
+    ``i - 1`` down, so the known row is a prefix of the new one or the other way
+    round: only the rest is computed (the same values: each cost is a function of
+    its segment alone). It saves the costs of the window set in the engine's
+    segment set, which matters where a cost is dear (the smooth kinds)."""
     N = cand.shape[0]
     ptr = np.zeros(N + 1, np.int64)
     width = 1
@@ -56,15 +68,17 @@ def build_set(kind, Xc, S, V, cand, jlow):
     # loads out of the loop (2.5x slower)
     buf = np.empty(width)
     for i in range(1, N):
-        ci = cand[i]
         L = i - jlow[i]
-        for q in range(L):
-            buf[q] = seg_cost(kind, Xc, S, V, cand[i - 1 - q], ci)
-        cost[ptr[i] : ptr[i] + L] = buf[:L]
+        k = 0
+        if kptr.shape[0] > 0:
+            k = min(L, kptr[i + 1] - kptr[i])
+            cost[ptr[i] : ptr[i] + k] = kcost[kptr[i] : kptr[i] + k]
+        row_costs(kind, Xc, S, V, cand, i - 1 - k, L - k, cand[i], buf)
+        cost[ptr[i] + k : ptr[i] + L] = buf[: L - k]
     return ptr, np.empty(0, np.int64), cost
 
 
-@njit(cache=True)
+@njit(cache=CACHE)
 def _start(ptr, pred, i, p):
     """The start of the segment stored at ``p`` (ending at ``i``)."""
     if pred.shape[0] > 0:
@@ -72,7 +86,7 @@ def _start(ptr, pred, i, p):
     return i - 1 - (p - ptr[i])
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def forward(ptr, pred, cost, lam):
     """``F_lam`` with the segment count and the best predecessor of each candidate."""
     N = ptr.shape[0] - 1
@@ -97,7 +111,7 @@ def forward(ptr, pred, cost, lam):
     return F, cnt, arg
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def backward(ptr, pred, cost, lam):
     """``G_lam`` and its segment count (pushed from each end to its starts)."""
     N = ptr.shape[0] - 1
@@ -118,7 +132,7 @@ def backward(ptr, pred, cost, lam):
     return G, cnt
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def chain(arg):
     """The candidate positions of the chain ending at the last candidate."""
     N = arg.shape[0]
@@ -135,7 +149,7 @@ def chain(arg):
     return out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def reduced_filter(ptr, pred, cost, F, G, lam, thr):
     """Keep the segments with ``F[j] + e + lam + G[i] <= thr`` (a new explicit set).
 
@@ -164,7 +178,7 @@ def reduced_filter(ptr, pred, cost, F, G, lam, thr):
     return nptr, npred, ncost
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=CACHE, nogil=NOGIL)
 def count_ranges(ptr, pred):
     """Least and most segments of the chains from the first candidate to each one,
     and from each one to the last (-1 / a huge number where there is none)."""
