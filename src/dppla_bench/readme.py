@@ -118,7 +118,13 @@ SOURCES: list[tuple[str, Callable[[pd.DataFrame], list[str]]]] = [
 
 
 def methods_table() -> str:
-    """The README's methods table, one row per registered method, from its spec."""
+    """The README's methods table, one row per registered method, from its spec.
+
+    Returns
+    -------
+    str
+        The table between :data:`METHODS_BEGIN` and :data:`METHODS_END` (markers included).
+    """
     yes = {True: "yes", False: "no"}
     rows = [METHODS_BEGIN, "| method | kind | options (default) | needs `fs` | n = 100000 | smooth keys "
             "| what it is |", "|---|---|---|---|---|---|---|"]
@@ -130,7 +136,18 @@ def methods_table() -> str:
 
 
 def update_methods(readme: str) -> str:
-    """``readme`` with its methods table regenerated from the specs."""
+    """``readme`` with its methods table regenerated from the specs.
+
+    Parameters
+    ----------
+    readme : str
+        The README's text, with one methods block.
+
+    Returns
+    -------
+    str
+        The new README text.
+    """
     head, tail = summary.split_block(readme, METHODS_BEGIN, METHODS_END)
     return head + methods_table() + tail
 

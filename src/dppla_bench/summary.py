@@ -157,8 +157,23 @@ def measured_section(summary: str) -> str:
 
 
 def split_block(readme: str, begin: str = BEGIN, end: str = END) -> tuple[str, str]:
-    """The text before ``begin`` and after ``end`` (exactly one such block, or
-    :class:`InputError`)."""
+    """The text before ``begin`` and after ``end``.
+
+    Parameters
+    ----------
+    readme : str
+    begin, end : str
+        The block's markers (default: the measured block's).
+
+    Returns
+    -------
+    head, tail : str
+
+    Raises
+    ------
+    InputError
+        Unless there is exactly one such block.
+    """
     if readme.count(begin) != 1 or readme.count(end) != 1 or readme.index(begin) > readme.index(end):
         raise InputError(f"README needs exactly one {begin!r} ... {end!r} block")
     head, rest = readme.split(begin, 1)

@@ -26,7 +26,18 @@ _SCALARS = {"integer", "number", "boolean", "null"}
 def load_schema(path: str | os.PathLike) -> dict[str, Any]:
     """The config's JSON Schema: the file, with the ``methods`` block's properties
     (one per registered method, :meth:`~dppla_bench.methods.base.MethodSpec.schema`)
-    and the method names of ``synthesis.methods`` filled in from the specs."""
+    and the method names of ``synthesis.methods`` filled in from the specs.
+
+    Parameters
+    ----------
+    path : str or path-like
+        ``workflow/schemas/config.schema.yaml``.
+
+    Returns
+    -------
+    dict
+        The complete JSON Schema.
+    """
     with open(path) as fh:
         schema = yaml.safe_load(fh)
     props = schema["properties"]
@@ -37,8 +48,20 @@ def load_schema(path: str | os.PathLike) -> dict[str, Any]:
 
 def validate(config: dict[str, Any], schema: Mapping[str, Any]) -> None:
     """Validate ``config`` in place, filling in the schema's defaults (as
-    ``snakemake.utils.validate`` does); a violation raises :class:`InputError`
-    naming the key."""
+    ``snakemake.utils.validate`` does).
+
+    Parameters
+    ----------
+    config : dict
+        The config, completed in place.
+    schema : mapping
+        The JSON Schema (from :func:`load_schema`).
+
+    Raises
+    ------
+    InputError
+        On a violation, naming the dotted key.
+    """
     base = jsonschema.validators.validator_for(schema)
     check_properties = base.VALIDATORS["properties"]
 
