@@ -9,7 +9,7 @@ from dppla_bench._kernels.costs import BEZIER, HERMITE, KINDS, total_error
 from dppla_bench.methods import _engine, dppla
 from dppla_bench.methods._common import cost_args
 from dppla_bench.smooth_keys import SMOOTH_METHODS, select_smooth, smooth_error
-from naive_smooth import bezier_segment, brute_force, hermite_segment, naive_dp, total
+from naive import bezier_segment, cost_brute_force, cost_dp, hermite_segment, total
 from test_engine import KINDS as SIGNALS
 from test_engine import signal
 
@@ -55,7 +55,7 @@ def test_engine_and_plain_dp_equal_brute_force(kind, seed):
     Xc, V, args = problem(X, kind, seed)
     cost = direct_cost(kind, Xc, V)
     for M in range(3, n):
-        best, _ = brute_force(cost, n, M)
+        best, _ = cost_brute_force(cost, n, M)
         for t in (engine(args, M), dppla.plain(args, M, n)):
             assert np.isclose(total(cost, t), best, rtol=1e-9, atol=1e-10)
 
@@ -68,7 +68,7 @@ def test_engine_equals_the_textbook_dp_over_direct_costs(kind, sig):
     Xc, V, args = problem(X, kind, 3)
     cost = direct_cost(kind, Xc, V)
     for M in (4, 19, 60):
-        assert np.isclose(total(cost, engine(args, M)), naive_dp(cost, n, M), rtol=1e-9, atol=1e-12)
+        assert np.isclose(total(cost, engine(args, M)), cost_dp(cost, n, M), rtol=1e-9, atol=1e-12)
 
 
 @pytest.mark.parametrize("kind", ["bezier", "hermite"])
@@ -92,11 +92,11 @@ def test_capped_segments_and_candidate_subsets_equal_brute_force(kind):
     Xc, V, args = problem(X, kind, 5)
     cost = direct_cost(kind, Xc, V)
     for M in (4, 6):
-        best, _ = brute_force(lambda a, b: cost(a, b) if b - a <= 4 else np.inf, n, M)
+        best, _ = cost_brute_force(lambda a, b: cost(a, b) if b - a <= 4 else np.inf, n, M)
         assert np.isclose(total(cost, engine(args, M, max_len=4)), best, rtol=1e-9, atol=1e-10)
     cand = np.r_[0, np.sort(rng.choice(np.arange(1, n - 1), 6, replace=False)), n - 1]
     for M in (3, 5):
-        best, _ = brute_force(lambda a, b: cost(cand[a], cand[b]), len(cand), M)
+        best, _ = cost_brute_force(lambda a, b: cost(cand[a], cand[b]), len(cand), M)
         t = engine(args, M, cand=cand)
         assert set(t) <= set(cand)
         assert np.isclose(total(cost, t), best, rtol=1e-9, atol=1e-10)

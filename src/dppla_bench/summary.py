@@ -156,11 +156,28 @@ def measured_section(summary: str) -> str:
     return f"{BEGIN}\n{body}\n{END}"
 
 
-def _split(readme):
-    if readme.count(BEGIN) != 1 or readme.count(END) != 1 or readme.index(BEGIN) > readme.index(END):
-        raise InputError(f"README needs exactly one {BEGIN!r} ... {END!r} block")
-    head, rest = readme.split(BEGIN, 1)
-    return head, rest.split(END, 1)[1]
+def split_block(readme: str, begin: str = BEGIN, end: str = END) -> tuple[str, str]:
+    """The text before ``begin`` and after ``end``.
+
+    Parameters
+    ----------
+    readme : str
+    begin, end : str
+        The block's markers (default: the measured block's).
+
+    Returns
+    -------
+    head, tail : str
+
+    Raises
+    ------
+    InputError
+        Unless there is exactly one such block.
+    """
+    if readme.count(begin) != 1 or readme.count(end) != 1 or readme.index(begin) > readme.index(end):
+        raise InputError(f"README needs exactly one {begin!r} ... {end!r} block")
+    head, rest = readme.split(begin, 1)
+    return head, rest.split(end, 1)[1]
 
 
 def update_readme(readme: str, summary: str) -> str:
@@ -180,7 +197,7 @@ def update_readme(readme: str, summary: str) -> str:
     InputError
         If ``readme`` has not exactly one measured block, or ``summary`` no headline.
     """
-    head, tail = _split(readme)
+    head, tail = split_block(readme)
     return head + measured_section(summary) + tail
 
 
@@ -201,7 +218,7 @@ def check_readme(readme: str, summary: str) -> list[str]:
     InputError
         As :func:`update_readme`.
     """
-    head, tail = _split(readme)
+    head, tail = split_block(readme)
     current = readme[len(head): len(readme) - len(tail)]
     wanted = measured_section(summary)
     if current == wanted:

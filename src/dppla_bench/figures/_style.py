@@ -17,6 +17,8 @@ if TYPE_CHECKING:
 #: what a figure function returns: the figure and its axes (one, a tuple or an array)
 FigAxes = tuple["Figure", Any]
 
+from .. import methods
+
 #: width of one column and of the whole page, inches
 COLUMN_IN = 3.4
 PAGE_IN = 7.0
@@ -35,7 +37,8 @@ MEASURE_ORDER = ("velocity", "acceleration", "curvature", "curvature_given_speed
 #: the paper's levels (its figure 3): r, over rates from .. to
 PAPER_LEVELS = {"velocity": (1.0, 0.50, 0.95), "acceleration": (0.90, 0.50, 0.70),
                 "curvature": (0.85, 0.50, 0.80)}
-VARIANTS = ("dppla_window", "dppla_reduced", "dppla_nested")
+#: the relaxed DPPLA variants (drawn dashed, in blues), from the method specs
+VARIANTS = tuple(methods.names("relaxed"))
 
 
 def plt_sns() -> tuple[ModuleType, ModuleType]:
@@ -121,7 +124,7 @@ def method_palette(methods: Sequence[str], sns: ModuleType) -> dict[str, Any]:
     """
     others = [m for m in methods if m not in VARIANTS and m != "dppla"]
     pal = dict(zip(others, sns.color_palette("colorblind", max(3, len(others)))[: len(others)]))
-    pal.update(dict(zip(VARIANTS, sns.color_palette("Blues_d", 3))))
+    pal.update(dict(zip(VARIANTS, sns.color_palette("Blues_d", len(VARIANTS)))))
     return pal
 
 

@@ -1,11 +1,14 @@
 """Exact DPPLA: the least interpolation error for exactly ``M`` targets."""
 
+from dataclasses import dataclass
+
 import numba
 
 from .._kernels.costs import LINEAR
 from .._kernels.exact import layered_dp
 from . import _engine
 from ._common import cost_args
+from .base import MethodSpec, option
 
 #: rows per cache block of the plain layered DP (measured best on this machine)
 BLOCK = 16
@@ -29,10 +32,11 @@ def solve(args, n_targets, max_len):
     return targets
 
 
-def select(Xc, n_targets, *, prune=True, kind=LINEAR, V=None):
-    """Globally optimal targets.
+@dataclass(frozen=True)
+class Options:
+    """Options of :func:`select` the config may set.
 
-    Parameters
+    Attributes
     ----------
     prune : bool
         Prune, exactly, the segments and layer counts that cannot be in the optimum
@@ -40,9 +44,26 @@ def select(Xc, n_targets, *, prune=True, kind=LINEAR, V=None):
         ``methods._engine``): the same targets, seconds instead of hours at
         ``n = 100000``. ``False`` runs the plain banded DP (O(M n^2) time,
         O(M n) memory), the reference of the benchmark.
+    """
+
+    prune: bool = option(True, "Prune, exactly, the segments that cannot be optimal (the same targets); "
+                               "false runs the plain banded DP.")
+
+
+def select(Xc, n_targets, *, prune=Options.prune, kind=LINEAR, V=None):
+    """Globally optimal targets.
+
+    Parameters
+    ----------
+    prune : bool
+        The option (see :class:`Options`).
     kind : int
         Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
     """
     args = cost_args(Xc, kind, V)
     n = Xc.shape[0]
     return solve(args, n_targets, n) if prune else plain(args, n_targets, n)
+
+
+SPEC = MethodSpec(name="dppla", select=select, kind="exact", options=Options, smooth=True,
+                  summary="exact DPPLA: the least interpolation error for exactly M targets")
