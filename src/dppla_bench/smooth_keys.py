@@ -14,17 +14,12 @@ import numpy.typing as npt
 from ._kernels.costs import BEZIER, HERMITE, total_error
 from ._validation import check_n_targets, check_positive, check_targets, check_trajectory
 from .errors import InputError
-from .methods import _common, dppla, dppla_nested, dppla_reduced, dppla_window
+from .methods import SPECS, _common
 from .reconstruct import derivative
 
 _CODES = {"bezier": BEZIER, "hermite": HERMITE}
 #: the methods that choose keys for a segment-cost kind: name -> ``select``
-SMOOTH_METHODS = {
-    "dppla": dppla.select,
-    "dppla_window": dppla_window.select,
-    "dppla_reduced": dppla_reduced.select,
-    "dppla_nested": dppla_nested.select,
-}
+SMOOTH_METHODS = {name: spec.select for name, spec in SPECS.items() if spec.smooth}
 
 
 def _inputs(X, kind, V, fs):

@@ -24,7 +24,7 @@ def solve(args, n_targets, max_len):
     """Optimal targets with segments of at most ``max_len`` samples: the plain DP
     where it is the faster (small problems), else the pruned engine."""
     n = args[1].shape[0]
-    if _engine.plain_is_faster(n, n_targets, max_len):
+    if _engine.plain_is_faster(n, n_targets, max_len, args[0]):
         return plain(args, n_targets, max_len)
     targets, _ = _engine.solve(args, n_targets, max_len)
     if targets is None:  # rounding beat the slack (never seen): no pruning at all

@@ -13,6 +13,11 @@ A nested level does not keep the points the next one needs (its optimal points
 for ``N_{k+1}`` targets interleave with those for fewer): on the benchmark gesture
 the levels alone are 10-17% above the optimum, and the polish brings them within
 0.05%.
+
+Exact DPPLA is faster than this variant at equal or better quality on the benchmark
+gesture at every size measured (n = 100000: 0.17-1.0 s exact against 0.3-1.2 s
+nested, `results/benchmarks/engine.csv`), and 4-13x faster for the smooth kinds
+(`benchmarks/smooth_keys.py`): prefer ``dppla``; this variant is kept for comparison.
 """
 
 import math
