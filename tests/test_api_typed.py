@@ -14,17 +14,10 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "dppla_bench"
 
-# Temporary exclusion (issue #12): modules other branches are rewriting right now; their
-# owners type and document them, and this list shrinks to nothing when they are merged.
-NOT_YET = {"methods", "_kernels", "selection.py", "bench.py", "report.py", "smooth_keys.py"}
-
-
 def _public_modules():
     for path in sorted(PACKAGE.rglob("*.py")):
         rel = path.relative_to(PACKAGE)
         if any(p.startswith("_") and p != "__init__.py" for p in rel.parts):
-            continue
-        if rel.parts[0] in NOT_YET:
             continue
         yield rel
 
@@ -74,7 +67,7 @@ def _reexported():
 def test_the_walk_sees_the_package():
     names = {str(m) for m in MODULES}
     assert {"cli.py", "reconstruct.py", "gestures/synthetic.py", "study/sweeps.py"} <= names
-    assert not any(n.startswith("methods/") or n == "selection.py" for n in names)
+    assert {"methods/dppla.py", "selection.py", "bench.py", "report.py", "smooth_keys.py"} <= names
     assert sum(1 for m in MODULES for _ in _public_functions(m)) > 100
 
 

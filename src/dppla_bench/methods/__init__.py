@@ -41,12 +41,30 @@ SPECS: dict[str, MethodSpec] = _load(REGISTRY)
 
 
 def names(kind: str | None = None, *, scales_to_100k: bool | None = None) -> list[str]:
-    """Registered method names, in registry order, optionally of one ``kind``
-    (``"exact"``, ``"relaxed"``, ``"baseline"``) or scaling trait."""
+    """Registered method names, in registry order, optionally of one kind or scaling trait.
+
+    Parameters
+    ----------
+    kind : {"exact", "relaxed", "baseline"}, optional
+        Only the methods of this :attr:`~.base.MethodSpec.kind`.
+    scales_to_100k : bool, optional
+        Only the methods with (True) or without (False) this trait.
+
+    Returns
+    -------
+    list of str
+        The names, in the order of :data:`REGISTRY`.
+    """
     return [name for name, s in SPECS.items() if (kind is None or s.kind == kind)
             and (scales_to_100k is None or s.scales_to_100k == scales_to_100k)]
 
 
-def schema() -> dict:
-    """The config schema's ``methods`` properties: one block per method, from its spec."""
+def schema() -> dict[str, dict]:
+    """The config schema's ``methods`` properties: one block per method, from its spec.
+
+    Returns
+    -------
+    dict
+        Method name -> its JSON Schema block (:meth:`~.base.MethodSpec.schema`).
+    """
     return {name: spec.schema() for name, spec in SPECS.items()}

@@ -5,10 +5,15 @@ import math
 
 import numpy as np
 
+import numpy.typing as npt
+
 from .._kernels import lagrange as lg
 from .._kernels.costs import HERMITE, KINDS, LINEAR, empty_derivatives, prefix, total_error
 from .._kernels.relaxed import adjust_count
 from ..errors import InputError
+
+#: the ``(kind, Xc, S, V)`` arguments of every cost kernel (see :func:`cost_args`)
+CostArgs = tuple[int, npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]
 
 
 def check_int_option(value, name, minimum):

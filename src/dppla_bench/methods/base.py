@@ -27,7 +27,24 @@ _JSON = {int: "integer", float: "number", bool: "boolean", str: "string", dict: 
 
 def option(default: Any, description: str, *, minimum: float | None = None, exclusive_minimum: float | None = None,
            maximum: float | None = None, choices: tuple | None = None) -> Any:
-    """A field of a method's options dataclass: default, description and bounds."""
+    """A field of a method's options dataclass: default, description and bounds.
+
+    Parameters
+    ----------
+    default : int, float, bool, str or dict
+        The default; its type is the option's type (a dict default is copied per instance).
+    description : str
+        One line for the config schema.
+    minimum, exclusive_minimum, maximum : float, optional
+        Bounds of a numeric option.
+    choices : tuple, optional
+        The allowed values of a string option.
+
+    Returns
+    -------
+    dataclasses.Field
+        The field, its description and bounds in its ``metadata``.
+    """
     meta = {"description": description, "minimum": minimum, "exclusive_minimum": exclusive_minimum,
             "maximum": maximum, "choices": choices}
     if isinstance(default, dict):

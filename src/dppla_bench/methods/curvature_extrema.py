@@ -3,6 +3,7 @@
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 from scipy.signal import find_peaks
 
 from ..kinematics import DEFAULT_DIFFERENTIATION, derivatives, kinematic_measures
@@ -23,8 +24,8 @@ class Options:
     min_separation_s: float = option(0.05, "Least time between two maxima kept as peaks (s).", minimum=0)
 
 
-def select(Xc: np.ndarray, n_targets: int, *, fs: float = 120.0,
-           min_separation_s: float = Options.min_separation_s, differentiation: dict | None = None) -> np.ndarray:
+def select(Xc: npt.NDArray[np.float64], n_targets: int, *, fs: float = 120.0,
+           min_separation_s: float = Options.min_separation_s, differentiation: dict | None = None) -> npt.NDArray[np.int64]:
     """The ``M - 2`` largest local curvature maxima plus both end-points.
 
     A smooth gesture has fewer maxima than the budget at low compression; the
@@ -34,12 +35,19 @@ def select(Xc: np.ndarray, n_targets: int, *, fs: float = 120.0,
 
     Parameters
     ----------
+    Xc, n_targets
+        The centred samples and the budget ``M`` (see :mod:`dppla_bench.methods`).
     fs : float
         Sampling rate, for the differentiation.
     min_separation_s : float
         Least time between two maxima kept as peaks, in seconds.
     differentiation : dict, optional
         ``{"method": ..., **params}`` of :func:`dppla_bench.kinematics.derivatives`.
+
+    Returns
+    -------
+    ndarray of int64
+        The sorted targets: end-points, curvature peaks, then the highest curvature left.
     """
     fs = check_float_option(fs, "fs", 0.0)
     sep = float(min_separation_s)

@@ -3,26 +3,56 @@
 from dataclasses import dataclass
 
 import numba
+import numpy as np
+import numpy.typing as npt
 
 from .._kernels.costs import LINEAR
 from .._kernels.exact import layered_dp
 from . import _engine
-from ._common import cost_args
+from ._common import CostArgs, cost_args
 from .base import MethodSpec, option
 
 #: rows per cache block of the plain layered DP (measured best on this machine)
 BLOCK = 16
 
 
-def plain(args, n_targets, max_len):
-    """The plain banded layered DP: every segment cost once, min-plus over the layers."""
+def plain(args: CostArgs, n_targets: int, max_len: int) -> npt.NDArray[np.int64]:
+    """The plain banded layered DP: every segment cost once, min-plus over the layers.
+
+    Parameters
+    ----------
+    args : tuple
+        The cost arguments ``(kind, Xc, S, V)`` (``methods._common.cost_args``).
+    n_targets : int
+        The budget ``M``.
+    max_len : int
+        Longest segment, in samples (``n`` for no cap).
+
+    Returns
+    -------
+    ndarray of int64
+        The optimal targets under the cap, sorted.
+    """
     targets, _ = layered_dp(*args, n_targets, max_len, numba.get_num_threads(), BLOCK)
     return targets
 
 
-def solve(args, n_targets, max_len):
-    """Optimal targets with segments of at most ``max_len`` samples: the plain DP
-    where it is the faster (small problems), else the pruned engine."""
+def solve(args: CostArgs, n_targets: int, max_len: int) -> npt.NDArray[np.int64]:
+    """Optimal targets with segments of at most ``max_len`` samples.
+
+    The plain DP where it is the faster (small problems), else the pruned engine.
+    Arguments and result as in :func:`plain`.
+
+    Parameters
+    ----------
+    args, n_targets, max_len
+        As in :func:`plain`.
+
+    Returns
+    -------
+    ndarray of int64
+        The same targets as :func:`plain`.
+    """
     n = args[1].shape[0]
     if _engine.plain_is_faster(n, n_targets, max_len, args[0]):
         return plain(args, n_targets, max_len)
@@ -50,15 +80,25 @@ class Options:
                                "false runs the plain banded DP.")
 
 
-def select(Xc, n_targets, *, prune=Options.prune, kind=LINEAR, V=None):
+def select(Xc: npt.NDArray[np.float64], n_targets: int, *, prune: bool = Options.prune, kind: int = LINEAR,
+           V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Globally optimal targets.
 
     Parameters
     ----------
+    Xc, n_targets
+        The centred samples and the budget ``M`` (see :mod:`dppla_bench.methods`).
     prune : bool
         The option (see :class:`Options`).
     kind : int
-        Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
+        Segment-cost kind (``dppla_bench._kernels.costs``).
+    V : array (n, d), optional
+        Per-sample derivatives, required by the Hermite kind.
+
+    Returns
+    -------
+    ndarray of int64
+        The ``M`` targets of least error (the same whether pruned or not).
     """
     args = cost_args(Xc, kind, V)
     n = Xc.shape[0]

@@ -24,6 +24,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from .._kernels.costs import LINEAR
 from . import _engine
@@ -58,15 +59,31 @@ class Options:
     tol: float = option(1e-4, "Least relative gain of a polish iteration.", minimum=0)
 
 
-def level_sizes(n, n_targets, ratio):
-    """``N_1 > ... > N_L = M``: a constant ratio, the fewest levels within ``ratio``."""
+def level_sizes(n: int, n_targets: int, ratio: float) -> list[int]:
+    """``N_1 > ... > N_L = M``: a constant ratio, the fewest levels within ``ratio``.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples ``N_0``.
+    n_targets : int
+        The budget ``M``.
+    ratio : float
+        Largest reduction factor between two levels (> 1).
+
+    Returns
+    -------
+    list of int
+        The level sizes, decreasing, the last ``M``.
+    """
     L = max(1, math.ceil(math.log(n / n_targets) / math.log(ratio) - 1e-9))
     r = (n / n_targets) ** (1.0 / L)
     return [int(round(n_targets * r ** (L - k))) for k in range(1, L)] + [n_targets]
 
 
-def select(Xc, n_targets, *, ratio=Options.ratio, w=Options.w, width=Options.width,
-           max_iter=Options.max_iter, tol=Options.tol, kind=LINEAR, V=None):
+def select(Xc: npt.NDArray[np.float64], n_targets: int, *, ratio: float = Options.ratio, w: float = Options.w,
+           width: int = Options.width, max_iter: int = Options.max_iter, tol: float = Options.tol,
+           kind: int = LINEAR, V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Near-optimal targets in O(n) (plus the polish).
 
     Exact DPPLA is about as fast on the benchmark gestures (and optimal): this
@@ -74,10 +91,15 @@ def select(Xc, n_targets, *, ratio=Options.ratio, w=Options.w, width=Options.wid
 
     Parameters
     ----------
+    Xc, n_targets, kind, V
+        As in :func:`dppla_bench.methods.dppla.select`.
     ratio, w, width, max_iter, tol
         The options (see :class:`Options`).
-    kind : int
-        Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
+
+    Returns
+    -------
+    ndarray of int64
+        The last level's ``M`` targets, polished, sorted.
     """
     args = cost_args(Xc, kind, V)
     n = Xc.shape[0]

@@ -4,11 +4,13 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from .._kernels.costs import LINEAR, total_error
 from .._kernels.relaxed import corridor_dp
 from ._common import (
     Closest,
+    CostArgs,
     cost_args,
     search,
     start_penalty,
@@ -41,13 +43,28 @@ class Options:
     w: float = option(4.0, "Window factor of the reference's Lagrangian DP.", exclusive_minimum=1)
 
 
-def corridor_refine(args, targets, width, max_iter, tol=1e-4):
+def corridor_refine(args: CostArgs, targets: npt.NDArray[np.int64], width: int, max_iter: int,
+                    tol: float = 1e-4) -> npt.NDArray[np.int64]:
     """Iterate the corridor DP around ``targets`` until the error falls by less
     than a fraction ``tol`` in one iteration (or ``max_iter`` iterations).
 
     Target ``k`` may move anywhere between the current targets ``k - width`` and
     ``k + width``: the corridor follows the solution's own spacing, so targets can
     migrate from one part of the gesture to another over the iterations.
+
+    Parameters
+    ----------
+    args : tuple
+        The cost arguments ``(kind, Xc, S, V)`` (``methods._common.cost_args``).
+    targets : ndarray of int64
+        The starting targets, sorted, both end-points included.
+    width, max_iter, tol
+        Corridor half-width (targets), most iterations, least relative gain.
+
+    Returns
+    -------
+    ndarray of int64
+        As many targets, of error no higher than ``targets``'.
     """
     n = args[1].shape[0]
     M = len(targets)
@@ -69,8 +86,23 @@ def corridor_refine(args, targets, width, max_iter, tol=1e-4):
     return targets
 
 
-def reference(args, n_targets, w):
-    """A fast near-optimal reference: the windowed Lagrangian DP, count made exact."""
+def reference(args: CostArgs, n_targets: int, w: float) -> npt.NDArray[np.int64]:
+    """A fast near-optimal reference: the windowed Lagrangian DP, count made exact.
+
+    Parameters
+    ----------
+    args : tuple
+        As in :func:`corridor_refine`.
+    n_targets : int
+        The budget ``M``.
+    w : float
+        Window factor: segments at most ``ceil(w n / M)`` samples.
+
+    Returns
+    -------
+    ndarray of int64
+        Exactly ``M`` targets, sorted.
+    """
     n = args[1].shape[0]
     span = max(2, math.ceil(w * n / n_targets))
     keep = Closest(n_targets - 1)
@@ -79,8 +111,9 @@ def reference(args, n_targets, w):
     return to_exact_count(args, keep.chain, n_targets)
 
 
-def select(Xc, n_targets, *, width=Options.width, max_iter=Options.max_iter, tol=Options.tol, w=Options.w,
-           kind=LINEAR, V=None):
+def select(Xc: npt.NDArray[np.float64], n_targets: int, *, width: int = Options.width,
+           max_iter: int = Options.max_iter, tol: float = Options.tol, w: float = Options.w, kind: int = LINEAR,
+           V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Targets from reduced-search DP around a reference solution.
 
     Exact DPPLA is faster than this variant on the benchmark gestures at every
@@ -88,10 +121,15 @@ def select(Xc, n_targets, *, width=Options.width, max_iter=Options.max_iter, tol
 
     Parameters
     ----------
+    Xc, n_targets, kind, V
+        As in :func:`dppla_bench.methods.dppla.select`.
     width, max_iter, tol, w
         The options (see :class:`Options`).
-    kind : int
-        Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
+
+    Returns
+    -------
+    ndarray of int64
+        The refined reference's ``M`` targets, sorted.
     """
     args = cost_args(Xc, kind, V)
     return corridor_refine(args, reference(args, n_targets, w), width, max_iter, tol)

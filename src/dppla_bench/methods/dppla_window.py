@@ -3,6 +3,9 @@
 import math
 from dataclasses import dataclass
 
+import numpy as np
+import numpy.typing as npt
+
 from .._kernels.costs import LINEAR
 from ._common import cost_args
 from .base import MethodSpec, option
@@ -25,7 +28,8 @@ class Options:
     w: float = option(16.0, "Window factor: segments at most ceil(w n / M) samples long.", exclusive_minimum=1)
 
 
-def select(Xc, n_targets, *, w=Options.w, kind=LINEAR, V=None):
+def select(Xc: npt.NDArray[np.float64], n_targets: int, *, w: float = Options.w, kind: int = LINEAR,
+           V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Optimal targets among those whose segments are at most ``w * n / M`` long.
 
     The same engine as exact DPPLA with the cap added, so it is never faster than
@@ -34,10 +38,15 @@ def select(Xc, n_targets, *, w=Options.w, kind=LINEAR, V=None):
 
     Parameters
     ----------
+    Xc, n_targets, kind, V
+        As in :func:`dppla_bench.methods.dppla.select`.
     w : float
         The window factor (see :class:`Options`).
-    kind : int
-        Segment-cost kind (``dppla_bench._kernels.costs``); ``V`` its derivatives.
+
+    Returns
+    -------
+    ndarray of int64
+        The optimal targets under the cap, sorted.
     """
     n = Xc.shape[0]
     feasible = math.ceil((n - 1) / (n_targets - 1))
