@@ -25,7 +25,8 @@ class Options:
 
 
 def select(Xc: npt.NDArray[np.float64], n_targets: int, *, fs: float = 120.0,
-           min_separation_s: float = Options.min_separation_s, differentiation: dict | None = None) -> npt.NDArray[np.int64]:
+           min_separation_s: float = Options.min_separation_s,
+           differentiation: dict | None = None) -> npt.NDArray[np.int64]:
     """The ``M - 2`` largest local curvature maxima plus both end-points.
 
     A smooth gesture has fewer maxima than the budget at low compression; the

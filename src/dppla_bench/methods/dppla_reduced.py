@@ -112,8 +112,8 @@ def reference(args: CostArgs, n_targets: int, w: float) -> npt.NDArray[np.int64]
 
 
 def select(Xc: npt.NDArray[np.float64], n_targets: int, *, width: int = Options.width,
-           max_iter: int = Options.max_iter, tol: float = Options.tol, w: float = Options.w, kind: int = LINEAR,
-           V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
+           max_iter: int = Options.max_iter, tol: float = Options.tol, w: float = Options.w,
+           kind: int = LINEAR, V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Targets from reduced-search DP around a reference solution.
 
     Exact DPPLA is faster than this variant on the benchmark gestures at every
