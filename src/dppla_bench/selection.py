@@ -1,5 +1,7 @@
 """The selection API: one entry point for every target-selection method."""
 
+from typing import Any
+
 import numpy as np
 import numpy.typing as npt
 
@@ -14,14 +16,20 @@ from .methods._common import cost_args
 METHODS = {name: spec.select for name, spec in SPECS.items()}
 
 
-def budget(n_samples, rate):
+def budget(n_samples: int, rate: float) -> int:
     """Number of targets for a compression rate: ``max(3, round((1 - rate) * n))``.
 
     Parameters
     ----------
     n_samples : int
+        Length of the trajectory (>= 3).
     rate : float
         Compression rate in ``[0, 1)``.
+
+    Returns
+    -------
+    int
+        The budget ``M``.
     """
     if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)) or n_samples < 3:
         raise InputError(f"n_samples must be an integer >= 3; got {n_samples!r}")
@@ -39,7 +47,8 @@ def _centred(X):
     return np.ascontiguousarray(X - X.mean(axis=0))
 
 
-def select_targets(X, n_targets=None, method="dppla", *, max_error=None, **options):
+def select_targets(X: npt.ArrayLike, n_targets: int | None = None, method: str = "dppla", *,
+                   max_error: float | None = None, **options: Any) -> npt.NDArray[np.int64]:
     """Select key samples ("targets") of a trajectory: a given number, or the fewest
     within an error bound.
 
@@ -85,18 +94,27 @@ def select_targets(X, n_targets=None, method="dppla", *, max_error=None, **optio
     return targets
 
 
-def interpolation_error(X, targets, kind="linear", *, V=None, fs=120.0):
+def interpolation_error(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
+                        V: npt.ArrayLike | None = None, fs: float = 120.0) -> float:
     """Sum of squared errors of the reconstruction from ``targets``.
 
     Parameters
     ----------
     X : array (n_samples, n_dims)
+        The trajectory.
     targets : int array
         Sorted indices, first 0 and last ``n_samples - 1``.
     kind : {"linear", "bezier", "hermite"}
         ``"linear"`` is the DPPLA objective (time-linear interpolation); the others
         are the smooth reconstructions of :func:`dppla_bench.reconstruct.reconstruct`
         (``V`` and ``fs`` are its Hermite derivative and sampling rate).
+    V : array (n_samples, n_dims), optional
+    fs : float
+
+    Returns
+    -------
+    float
+        The SSE over all samples and dimensions, in squared units of X.
     """
     if kind == "linear":
         Xc = _centred(X)
@@ -118,6 +136,18 @@ def lower_bound(X: npt.ArrayLike, n_targets: int) -> float:
     equals the optimum whenever a penalised optimum has exactly ``M`` targets, which
     is the common case. Any method's error ``E`` is within ``E / bound - 1`` of the
     optimum. O(n) segment costs and a few single-layer DPs (see ``methods._engine``).
+
+    Parameters
+    ----------
+    X : array (n_samples, n_dims)
+        The trajectory.
+    n_targets : int
+        The budget ``M``.
+
+    Returns
+    -------
+    float
+        A value at most the least linear SSE with ``M`` targets (0 when ``M == n``).
     """
     Xc = _centred(X)
     n = Xc.shape[0]

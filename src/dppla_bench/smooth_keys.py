@@ -8,6 +8,8 @@ layered DP, or the plain banded DP on small problems), the relaxed variants
 (``"dppla_window"``, ``"dppla_reduced"``, ``"dppla_nested"``) are near-optimal.
 """
 
+from typing import Any
+
 import numpy as np
 import numpy.typing as npt
 
@@ -34,28 +36,57 @@ def _inputs(X, kind, V, fs):
     return _CODES[kind], Xc, Vs
 
 
-def smooth_problem(X, kind, V=None, fs=120.0):
-    """The cost arguments ``(code, Xc, S, V)`` of one smooth objective (see ``_kernels.costs``)."""
+def smooth_problem(X: npt.ArrayLike, kind: str, V: npt.ArrayLike | None = None,
+                   fs: float = 120.0) -> _common.CostArgs:
+    """The cost arguments ``(code, Xc, S, V)`` of one smooth objective (see ``_kernels.costs``).
+
+    Parameters
+    ----------
+    X, kind, V, fs
+        As in :func:`select_smooth`.
+
+    Returns
+    -------
+    tuple
+        ``(code, Xc, S, V)``: kind code, centred samples, prefix sums, derivatives per sample.
+    """
     code, Xc, Vs = _inputs(X, kind, V, fs)
     return _common.cost_args(Xc, code, Vs)
 
 
 def smooth_error(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str, *,
                  V: npt.ArrayLike | None = None, fs: float = 120.0) -> float:
-    """Total segment cost of ``targets`` under ``kind`` (equals the SSE of the reconstruction)."""
+    """Total segment cost of ``targets`` under ``kind`` (equals the SSE of the reconstruction).
+
+    Parameters
+    ----------
+    X, kind, V, fs
+        As in :func:`select_smooth`.
+    targets : int array
+        Sorted indices, first 0 and last ``n_samples - 1``.
+
+    Returns
+    -------
+    float
+        The SSE of the ``kind`` reconstruction from ``targets``.
+    """
     args = smooth_problem(X, kind, V, fs)
     return float(total_error(*args, check_targets(targets, args[1].shape[0])))
 
 
 def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *, method: str = "dppla",
-                  V: npt.ArrayLike | None = None, fs: float = 120.0, **options) -> np.ndarray:
+                  V: npt.ArrayLike | None = None, fs: float = 120.0,
+                  **options: Any) -> npt.NDArray[np.int64]:
     """The ``n_targets`` keys of least Bezier (or Hermite) reconstruction error.
 
     Parameters
     ----------
     X : array (n_samples, n_dims)
+        The trajectory.
     n_targets : int
+        How many keys, ``2 <= n_targets <= n_samples``.
     kind : {"bezier", "hermite"}
+        The reconstruction whose error is minimised.
     method : str
         A name from :data:`SMOOTH_METHODS`: ``"dppla"`` (default) gives the optimum of
         the ``kind``'s own objective; the relaxed variants are near-optimal.
@@ -68,7 +99,9 @@ def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *, met
 
     Returns
     -------
-    int64 array of sorted key indices (first 0, last ``n_samples - 1``).
+    ndarray of int64
+        Sorted key indices (first 0, last ``n_samples - 1``).
+
     Exact at ``n = 100000`` in seconds at rates 0.80-0.95 on the benchmark gesture
     (``benchmarks/smooth_keys.py``).
     """
@@ -88,7 +121,9 @@ def select_smooth(X: npt.ArrayLike, n_targets: int, kind: str = "bezier", *, met
     return np.asarray(targets, dtype=np.int64)
 
 
-def choose_keys(X, *, n_targets=None, max_error=None, method="dppla", kind="linear", V=None, fs=120.0):
+def choose_keys(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: float | None = None,
+                method: str = "dppla", kind: str = "linear", V: npt.ArrayLike | None = None,
+                fs: float = 120.0) -> tuple[npt.NDArray[np.int64], dict[str, Any]]:
     """Keys for a reconstruction ``kind``, by count or by RMS error bound, and what is known.
 
     ``kind="linear"`` uses :func:`select_targets` (and its error-bounded mode);
@@ -98,10 +133,25 @@ def choose_keys(X, *, n_targets=None, max_error=None, method="dppla", kind="line
     a doubling/bisection search on the count under the ``kind``'s own error (the
     bound is met, one key fewer is above it).
 
-    Returns ``(targets, info)``; ``info`` has ``sse``, ``rms``, ``optimal`` (the keys
-    are exactly optimal for their count), ``certified_gap`` (0 when optimal, else
-    ``E / bound - 1`` from the Lagrangian bound for linear, None when unknown) and
-    the error-bounded mode's fields.
+    Parameters
+    ----------
+    X, V, fs
+        As in :func:`select_smooth`.
+    n_targets, max_error
+        Exactly one: the count, or the RMS error bound per sample (units of X).
+    method : str
+        A name from :data:`dppla_bench.METHODS`.
+    kind : {"linear", "bezier", "hermite"}
+        The reconstruction.
+
+    Returns
+    -------
+    targets : ndarray of int64
+        The keys, sorted.
+    info : dict
+        ``sse``, ``rms``, ``optimal`` (the keys are exactly optimal for their count),
+        ``certified_gap`` (0 when optimal, else ``E / bound - 1`` from the Lagrangian
+        bound for linear, None when unknown) and the error-bounded mode's fields.
     """
     from .error_bounded import check_mode, fewest_targets, least_passing
     from .selection import interpolation_error, lower_bound, select_targets
