@@ -1,5 +1,7 @@
 """The CI benchmark report: a Markdown summary of the engine and of the study."""
 
+import os
+
 import numpy as np
 import pandas as pd
 
@@ -21,9 +23,20 @@ def _pivot(d, values, index="n", columns="rate"):
     return piv.reset_index()
 
 
-def engine_markdown(engine):
+def engine_markdown(engine: pd.DataFrame) -> list[str]:
     """The engine part of the report: exact against the plain DP, every method at the
-    largest sizes, peak memory, the lower bound and ruptures."""
+    largest sizes, peak memory, the lower bound and ruptures.
+
+    Parameters
+    ----------
+    engine : pandas.DataFrame
+        The engine benchmark's table (``results/benchmarks/engine.csv``).
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     out = ["## Engine", ""]
     e = engine[engine["method"] != "ruptures.Dynp"]
     d0 = e[e["d"] == e["d"].min()]
@@ -64,8 +77,24 @@ def engine_markdown(engine):
     return out
 
 
-def benchmark_markdown(engine, correlations, comparison, rate_distortion=None):
-    """Markdown text from the engine benchmark and the study tables."""
+def benchmark_markdown(engine: pd.DataFrame, correlations: pd.DataFrame, comparison: pd.DataFrame,
+                       rate_distortion: pd.DataFrame | None = None) -> str:
+    """Markdown text from the engine benchmark and the study tables.
+
+    Parameters
+    ----------
+    engine : pandas.DataFrame
+        As in :func:`engine_markdown`.
+    correlations, comparison : pandas.DataFrame
+        The study's correlations and paper-claim verdicts tables.
+    rate_distortion : pandas.DataFrame, optional
+        The compression table; without it, no compression section.
+
+    Returns
+    -------
+    str
+        The whole report, ending in a newline.
+    """
     out = ["# dppla-bench: benchmark report", ""] + engine_markdown(engine)
     c = correlations[(correlations["reference"] == "estimated") & (correlations["method"] == "dppla")]
     piv = c.pivot_table(index="gesture", columns="measure", values="pearson", aggfunc="mean")
@@ -87,8 +116,23 @@ def benchmark_markdown(engine, correlations, comparison, rate_distortion=None):
     return "\n".join(out) + "\n"
 
 
-def write_benchmark_report(engine_csv, correlations_csv, verdicts_csv, path, rate_distortion_csv=None):
-    """Write the report from the tables' paths; returns its text."""
+def write_benchmark_report(engine_csv: str | os.PathLike, correlations_csv: str | os.PathLike,
+                           verdicts_csv: str | os.PathLike, path: str | os.PathLike,
+                           rate_distortion_csv: str | os.PathLike | None = None) -> str:
+    """Write the report from the tables' paths; returns its text.
+
+    Parameters
+    ----------
+    engine_csv, correlations_csv, verdicts_csv, rate_distortion_csv : path
+        The tables of :func:`benchmark_markdown` (the last optional).
+    path : path
+        Where the Markdown goes.
+
+    Returns
+    -------
+    str
+        The report's text.
+    """
     from .utils import write_text
 
     rd = pd.read_csv(rate_distortion_csv) if rate_distortion_csv else None
