@@ -15,110 +15,27 @@ from __future__ import annotations
 
 import os
 import sys
-import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import partial
-from typing import Any
+from typing import Any, TextIO
 
 import numpy as np
 import pandas as pd
 
 from . import methods
-from .gestures import make_gesture
-from .methods import _engine
-from .methods._common import cost_args
-from .preprocess import lowpass
-from .selection import METHODS, budget, interpolation_error, lower_bound, select_targets
+from ._timing import PeakMemory, gesture, timed, warm_up  # noqa: F401 (PeakMemory: re-exported)
+from .selection import budget, interpolation_error
 from .utils import atomic_write
 
 #: the exact method: every error ratio's denominator
 REFERENCE = "dppla"
 
 
-def _rss():
-    with open("/proc/self/statm") as fh:
-        return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
-
-
-class PeakMemory:
-    """Largest RSS growth over the baseline while the context runs (bytes)."""
-
-    def __enter__(self):
-        self.base = _rss()
-        self.peak = self.base
-        self._stop = threading.Event()
-        self._t = threading.Thread(target=self._watch, daemon=True)
-        self._t.start()
-        return self
-
-    def _watch(self):
-        while not self._stop.is_set():
-            self.peak = max(self.peak, _rss())
-            time.sleep(0.001)
-
-    def __exit__(self, *exc):
-        self._stop.set()
-        self._t.join()
-        self.peak = max(self.peak, _rss())
-
-    @property
-    def megabytes(self):
-        return (self.peak - self.base) / 1e6
-
-
-def gesture(n, d, seed=0):
-    kind = {3: "reach", 6: "pose6d"}[d]
-    g = make_gesture(kind, n_samples=n, seed=seed, noise_mm=0.5)
-    return lowpass(g.X, g.fs)
-
-
-def timed(X, M, method, repeats, min_seconds=0.2, **options):
-    """Targets (the bound for ``lower_bound``), median seconds and peak memory
-    growth (MB) of one method.
-
-    Memory is taken on a first run of its own: the sampling thread needs the GIL,
-    which slows short runs of many kernel calls. Then at least ``repeats`` runs,
-    more (up to 1000) until they add up to ``min_seconds``; a single run longer
-    than a second is its own timing.
-    """
-    if method == "lower_bound":
-        run = partial(lower_bound, X, M)
-    else:
-        run = partial(select_targets, X, M, method, **options)
-    with PeakMemory() as mem:
-        t0 = time.perf_counter()
-        t = run()
-        first = time.perf_counter() - t0
-    if repeats == 1 and first > 1.0:
-        return t, first, mem.megabytes
-    times = []
-    while len(times) < repeats or (sum(times) < min_seconds and len(times) < 1000):
-        t0 = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - t0)
-    return t, float(np.median(times)), mem.megabytes
-
-
-def warm_up():
-    """Compile every kernel, and touch fresh memory once (a new virtual machine
-    backs its memory on first touch, about 20 ns per page-sized double: a cost no
-    long-running process pays twice)."""
-    X = gesture(300, 3)
-    for m in METHODS:
-        select_targets(X, 40, m)
-    select_targets(X, 40, "dppla", prune=False)
-    lower_bound(X, 40)
-    Xc = np.ascontiguousarray(X - X.mean(axis=0))
-    _engine.solve(cost_args(Xc), 40, 300)
-    np.ones(2**27).sum()
-
-
 @dataclass(frozen=True)
 class Run:
     """One timed run of the benchmark: ``label`` is its row's method, ``method``
-    what is called (a name of :data:`METHODS`, or ``"lower_bound"``)."""
+    what is called (a name of :data:`dppla_bench.METHODS`, or ``"lower_bound"``)."""
 
     n: int
     d: int
@@ -131,7 +48,18 @@ class Run:
 
 def plan(cfg: Mapping[str, Any]) -> list[Run]:
     """Every run of the ``benchmark`` config section, in order; within each size,
-    dimension and rate the exact reference comes first."""
+    dimension and rate the exact reference comes first.
+
+    Parameters
+    ----------
+    cfg : mapping
+        The section: ``sizes``, ``dims``, ``rates``, ``repeats``, optional ``large_sizes``.
+
+    Returns
+    -------
+    list of Run
+        The runs, in the order of the table's rows.
+    """
     out = []
     sizes = [(n, False) for n in cfg["sizes"]] + [(n, True) for n in cfg.get("large_sizes", [])]
     for n, large in sizes:
@@ -147,8 +75,21 @@ def plan(cfg: Mapping[str, Any]) -> list[Run]:
     return out
 
 
-def run(cfg: Mapping[str, Any], log=sys.stderr) -> pd.DataFrame:
-    """All rows of the engine benchmark for the ``benchmark`` section of a config."""
+def run(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame:
+    """All rows of the engine benchmark for the ``benchmark`` section of a config.
+
+    Parameters
+    ----------
+    cfg : mapping
+        As in :func:`plan`.
+    log : file
+        Where progress goes (a line per size, dimension and rate).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per run: method, n, d, rate, n_targets, seconds, peak_mb, error, error_ratio.
+    """
     warm_up()
     rows, X, ref = [], None, np.nan
     runs = plan(cfg)
@@ -171,8 +112,26 @@ def _row(method, n, d, rate, M, sec, mb, err, ref):
             "error": err, "error_ratio": err / ref if ref > 0 else 1.0, "reference": "exact"}
 
 
-def ruptures_comparison(sizes, rate=0.9, repeats=5, log=sys.stderr):
-    """``ruptures.Dynp`` with a cost class of the same objective, against ours."""
+def ruptures_comparison(sizes: list[int], rate: float = 0.9, repeats: int = 5,
+                        log: TextIO = sys.stderr) -> pd.DataFrame:
+    """``ruptures.Dynp`` with a cost class of the same objective, against ours.
+
+    Parameters
+    ----------
+    sizes : list of int
+        Gesture lengths (3-D).
+    rate : float
+        Compression rate.
+    repeats : int
+        Least number of timed runs of exact DPPLA (ruptures runs once).
+    log : file
+        Where progress goes.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows as in :func:`run`, plus ``speedup_of_dppla`` (ruptures' time over ours).
+    """
     import ruptures as rpt
     from ruptures.base import BaseCost
 
@@ -215,8 +174,16 @@ def ruptures_comparison(sizes, rate=0.9, repeats=5, log=sys.stderr):
     return pd.DataFrame(rows)
 
 
-def time_figure(df, path):
-    """Time against n (log-log), one line per method, one panel per rate."""
+def time_figure(df: pd.DataFrame, path: str | os.PathLike) -> None:
+    """Time against n (log-log), one line per method, one panel per rate.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The benchmark's table (:func:`benchmark`).
+    path : path
+        Figure path without extension (:func:`dppla_bench.figures.save`).
+    """
     from . import figures
 
     plt, sns = figures._style.plt_sns()
@@ -228,8 +195,23 @@ def time_figure(df, path):
     figures.save(g.figure, path)
 
 
-def benchmark(cfg, out, log=sys.stderr):
-    """Run the benchmark of a ``benchmark`` config section; write the table and figure."""
+def benchmark(cfg: Mapping[str, Any], out: str | os.PathLike, log: TextIO = sys.stderr) -> pd.DataFrame:
+    """Run the benchmark of a ``benchmark`` config section; write the table and figure.
+
+    Parameters
+    ----------
+    cfg : mapping
+        As in :func:`plan`, plus optional ``ruptures_sizes`` and ``ruptures_rate``.
+    out : path
+        The CSV table; the figure goes beside it (``<out>_time``).
+    log : file
+        Where progress goes.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The table written.
+    """
     df = run(cfg, log)
     if cfg.get("ruptures_sizes"):
         ours = max(5, cfg["repeats"])  # ours is cheap: a steadier median
