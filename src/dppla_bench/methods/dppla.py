@@ -41,12 +41,13 @@ def solve(args: CostArgs, n_targets: int, max_len: int) -> npt.NDArray[np.int64]
     """Optimal targets with segments of at most ``max_len`` samples.
 
     The plain DP where it is the faster (small problems), else the pruned engine.
-    Arguments and result as in :func:`plain`.
 
     Parameters
     ----------
-    args, n_targets, max_len
-        As in :func:`plain`.
+    args : tuple
+        The cost arguments, as in :func:`plain`.
+    n_targets, max_len : int
+        The budget and the longest segment (samples).
 
     Returns
     -------
