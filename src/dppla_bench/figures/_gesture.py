@@ -193,8 +193,7 @@ def fig5_targets_error(n: int, targets: npt.ArrayLike, error: npt.ArrayLike, fs:
 
     Returns
     -------
-    fig : matplotlib.figure.Figure
-    axes : array (2,) of Axes
+    (fig, axes) : the figure and its two stacked axes (array (2,) of Axes).
     """
     plt, _ = plt_sns()
     fig, axes = plt.subplots(2, 1, figsize=(COLUMN_IN, 2.8), sharex=True,

@@ -146,11 +146,8 @@ def synthesise_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSw
 
     Parameters
     ----------
-    gid : str
-        Gesture id.
-    gesture : Gesture
-    sweeps : mapping
-        ``{method: TargetSweep}``.
+    gid, gesture, sweeps
+        The gesture's id, the gesture and ``{method: TargetSweep}``.
     synthesis : mapping
         The config's synthesis block (``methods``, ``rates``, IK options).
 
