@@ -87,5 +87,5 @@ def test_smooth_kinds_meet_the_bound_and_one_fewer_does_not(kind, method):
     t, info = choose_keys(g.X, max_error=e, kind=kind, method=method)
     assert info["rms"] <= e and len(t) == info["n_targets"]
     M = len(t)
-    fewer = select_smooth(g.X, M - 1, kind) if method == "dppla" else db.select_targets(g.X, M - 1, method)
+    fewer = select_smooth(g.X, M - 1, kind, method=method)  # the method's own keys for the kind's cost
     assert db.interpolation_error(g.X, fewer, kind) > e * e * n

@@ -127,8 +127,8 @@ def choose_keys(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: fl
     """Keys for a reconstruction ``kind``, by count or by RMS error bound, and what is known.
 
     ``kind="linear"`` uses :func:`select_targets` (and its error-bounded mode);
-    ``"bezier"``/``"hermite"`` with ``method="dppla"`` use the exact engine over the
-    ``kind``'s own cost (:func:`select_smooth`), with another method its (linear)
+    ``"bezier"``/``"hermite"`` with a DPPLA method choose keys over the ``kind``'s own
+    cost (:func:`select_smooth`: exact for ``"dppla"``), with a baseline its (linear)
     targets reconstructed in ``kind``; with ``max_error``
     a doubling/bisection search on the count under the ``kind``'s own error (the
     bound is met, one key fewer is above it).
@@ -159,7 +159,7 @@ def choose_keys(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: fl
     check_mode(n_targets, max_error)
     X = check_trajectory(X)
     n = X.shape[0]
-    smooth = kind != "linear" and method == "dppla"
+    smooth = kind != "linear" and method in SMOOTH_METHODS
     if kind == "hermite":
         V = derivative(X, V, fs)  # once, not per evaluation
     info = {}
@@ -169,7 +169,9 @@ def choose_keys(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: fl
         targets = select_targets(X, n_targets, method)
     else:
         def keys(M):
-            return select_smooth(X, M, kind, V=V, fs=fs) if smooth else select_targets(X, M, method)
+            if smooth:
+                return select_smooth(X, M, kind, method=method, V=V, fs=fs)
+            return select_targets(X, M, method)
 
         if max_error is not None:
             limit = float(max_error) ** 2 * n
@@ -182,7 +184,7 @@ def choose_keys(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: fl
         targets = keys(n_targets)
     sse = interpolation_error(X, targets, kind, V=V, fs=fs)
     info.update(sse=sse, rms=float(np.sqrt(sse / n)), n_targets=len(targets), kind=kind, method=method)
-    info["optimal"] = method == "dppla" and (kind == "linear" or smooth)
+    info["optimal"] = method == "dppla"
     gap = 0.0 if info["optimal"] or sse == 0 else None
     if gap is None and kind == "linear":
         bound = lower_bound(X, len(targets))
