@@ -37,8 +37,11 @@ sweep: $(STAMP)
 	@test -n "$(NAME)" || { echo "usage: make sweep NAME=<name of a file in config/sweeps/> [CONFIG=config/test.yaml]"; exit 2; }
 	$(TIMED) results/benchmarks/runs.csv "sweep $(NAME) $(CONFIG)" -- $(BIN)/snakemake --cores all --configfile $(CONFIG) --config sweep=$(NAME)
 
+# the test modules spread over the CPUs (pytest-xdist; tests/conftest.py keeps a module, and
+# the modules sharing the tiny study's run, on one worker): TEST_WORKERS=0 runs them in turn
+TEST_WORKERS ?= auto
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup
 
 bench: $(STAMP)
 	$(BIN)/snakemake --cores all results/benchmarks/engine.csv

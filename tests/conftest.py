@@ -44,3 +44,18 @@ def study_config(name="config.yaml"):
 
 #: the study's analysis plan (the claims' readings, endpoints and domain), as shipped
 PLAN = study_config()["plan"]
+
+
+def pytest_collection_modifyitems(config, items):
+    """Keep each test module on one pytest-xdist worker (``make test`` runs ``-n auto
+    --dist loadgroup``), so that its module fixtures run once; the modules that use the
+    tiny study's run (the session fixture ``tiny_run``) share one worker, so that it runs once.
+
+    Without xdist the marks do nothing.
+    """
+    module = {item: item.nodeid.split("::")[0] for item in items}
+    on_tiny_run = {module[item] for item in items if "tiny_run" in getattr(item, "fixturenames", ())}
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None:
+            name = module[item]
+            item.add_marker(pytest.mark.xdist_group("tiny_run" if name in on_tiny_run else name))
