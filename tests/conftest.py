@@ -46,16 +46,17 @@ def study_config(name="config.yaml"):
 PLAN = study_config()["plan"]
 
 
+@pytest.hookimpl(tryfirst=True)  # before pytest-xdist reads the marks into the test ids
 def pytest_collection_modifyitems(config, items):
-    """Keep each test module on one pytest-xdist worker (``make test`` runs ``-n auto
-    --dist loadgroup``), so that its module fixtures run once; the modules that use the
-    tiny study's run (the session fixture ``tiny_run``) share one worker, so that it runs once.
-
-    Without xdist the marks do nothing.
+    """Place the tests on pytest-xdist's workers (``make test`` runs ``-n auto --dist
+    loadgroup``): the tests that use the tiny study's run (the session fixture
+    ``tiny_run``, minutes) share one worker, so that it runs once, and go first, so that
+    the other workers take the rest meanwhile; every other test stays with its module's,
+    so that a module fixture runs once. Without xdist the marks do nothing.
     """
-    module = {item: item.nodeid.split("::")[0] for item in items}
-    on_tiny_run = {module[item] for item in items if "tiny_run" in getattr(item, "fixturenames", ())}
+    on_tiny_run = {item for item in items if "tiny_run" in getattr(item, "fixturenames", ())}
+    items.sort(key=lambda item: item not in on_tiny_run)  # stable: the order within each part is kept
     for item in items:
         if item.get_closest_marker("xdist_group") is None:
-            name = module[item]
-            item.add_marker(pytest.mark.xdist_group("tiny_run" if name in on_tiny_run else name))
+            group = "tiny_run" if item in on_tiny_run else item.nodeid.split("::")[0]
+            item.add_marker(pytest.mark.xdist_group(group))

@@ -11,7 +11,10 @@ profiles/default, loaded with it); without accounting storage, plus
 
 The tiny study runs once locally and once through SLURM, each timed; the timings per job
 (queue wait, run time on the node, delay until Snakemake saw the end) go to
-`results/benchmarks/slurm.csv` and `results/benchmarks/slurm_jobs.csv`.
+`results/benchmarks/slurm.csv` and `results/benchmarks/slurm_jobs.csv`. With DPPLA_CORPUS=1,
+the corpus of tests/test_workflow_corpus.py runs twice more, through the grouped profile
+(profiles/slurm-corpus) and inside one allocation (``sbatch --wrap``), each into
+`results/benchmarks/corpus.csv`.
 """
 
 import csv
@@ -345,3 +348,28 @@ def test_a_corpus_runs_through_slurm_in_grouped_jobs(cluster, tmp_path):
     assert len(submitted) <= -(-len(names) // 25) + 1, len(submitted)  # the groups, and the corpus tables
     record_corpus("through SLURM, --profile profiles/slurm --profile profiles/slurm-corpus, one node", names,
                   seconds, "DPPLA_CORPUS=1 pytest -m slow tests/test_workflow_slurm.py")
+
+
+@pytest.mark.slow
+@CORPUS
+def test_a_corpus_runs_inside_one_allocation(cluster, tmp_path):
+    """The same corpus as one SLURM job on a whole node: the README's ``sbatch --wrap``
+    command, Snakemake run locally inside the allocation (no job of its own submitted),
+    the same tables; its recordings per minute beside the grouped run's."""
+    work, names = corpus_copy(tmp_path)
+    node = _sh("sinfo", "-h", "-N", "-p", cluster["partition"], "-o", "%c %m").stdout.split()
+    cpus, mem_mb = int(node[0]), int(node[1])
+    inner = " ".join([SNAKEMAKE, "--cores", "all", CORPUS_TARGET, "--configfile", "config/test.yaml",
+                      "--config", f"data_dir={DATA_DIR}", *CORPUS_CONFIG])
+    cmd = ["sbatch", "--wait", f"--account={cluster['account']}", f"--partition={cluster['partition']}",
+           "--nodes=1", f"--cpus-per-task={cpus}", f"--mem={mem_mb}", "--time=60",
+           "--output=corpus-%j.log", f"--wrap={inner}"]
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=3600)
+    seconds = time.perf_counter() - t0
+    logs = sorted(work.glob("corpus-*.log"))
+    assert proc.returncode == 0, (proc.stderr + "".join(p.read_text()[-5000:] for p in logs))[-5000:]
+    assert len(logs) == 1 and "submitted with SLURM jobid" not in logs[0].read_text()
+    check_corpus(work, names)
+    record_corpus(f"through SLURM, snakemake --cores all inside one sbatch allocation ({cpus} CPUs), one node",
+                  names, seconds, "DPPLA_CORPUS=1 pytest -m slow tests/test_workflow_slurm.py")
