@@ -25,6 +25,15 @@ def tiny_run(tmp_path_factory):
     """A complete run of the tiny study (config/test.yaml) in a temporary copy."""
     from workflow_support import copy_workflow, run_snakemake
 
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        # the workers' temporary folders share a parent: the first to run the study claims it
+        claim = tmp_path_factory.getbasetemp().parent / "tiny_run.worker"
+        try:
+            with open(claim, "x") as f:
+                f.write(os.environ["PYTEST_XDIST_WORKER"])
+        except FileExistsError:
+            pytest.fail(f"the tiny study already ran on worker {claim.read_text()}: the xdist groups of "
+                        "pytest_collection_modifyitems were not applied (pytest-xdist issue #1386?)")
     work = copy_workflow(tmp_path_factory.mktemp("wf"))
     run_snakemake(work)
     return work
