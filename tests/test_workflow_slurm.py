@@ -33,7 +33,7 @@ import yaml
 from conftest import DATA_DIR, ROOT
 from dppla_bench.utils import machine
 from workflow_support import (CORPUS, CORPUS_CONFIG, CORPUS_TARGET, SNAKEMAKE, check_corpus, copy_workflow,
-                              corpus_copy, record_corpus, run_snakemake)
+                              corpus_copy, record_corpus, run_snakemake, snakemake_command)
 
 # Seconds before the plugin's first status check; it then waits 10 s longer after each
 # check that finds no finished job and drops back to this after one that does (plugin
@@ -359,8 +359,7 @@ def test_a_corpus_runs_inside_one_allocation(cluster, tmp_path):
     work, names = corpus_copy(tmp_path)
     node = _sh("sinfo", "-h", "-N", "-p", cluster["partition"], "-o", "%c %m").stdout.split()
     cpus, mem_mb = int(node[0]), int(node[1])
-    inner = " ".join([SNAKEMAKE, "--cores", "all", CORPUS_TARGET, "--configfile", "config/test.yaml",
-                      "--config", f"data_dir={DATA_DIR}", *CORPUS_CONFIG])
+    inner = " ".join(snakemake_command(CORPUS_TARGET, config=CORPUS_CONFIG))
     cmd = ["sbatch", "--wait", f"--account={cluster['account']}", f"--partition={cluster['partition']}",
            "--nodes=1", f"--cpus-per-task={cpus}", f"--mem={mem_mb}", "--time=60",
            "--output=corpus-%j.log", f"--wrap={inner}"]

@@ -26,11 +26,17 @@ def copy_workflow(dest):
     return dest
 
 
+def snakemake_command(*extra, config=()):
+    """The command line of Snakemake on the tiny config, locally on every core; ``config``
+    adds ``--config`` entries."""
+    return [SNAKEMAKE, "--cores", "all", *extra, "--configfile", "config/test.yaml",
+            "--config", f"data_dir={DATA_DIR}", *config]
+
+
 def run_snakemake(workdir, *extra, config=(), check=True, timeout=900, env=None):
-    """Snakemake on the tiny config in ``workdir``; ``config`` adds ``--config`` entries,
-    ``env`` replaces the environment (e.g. a ``PYTHONPATH`` to a copy of the package)."""
-    cmd = [SNAKEMAKE, "--cores", "all", *extra, "--configfile", "config/test.yaml",
-           "--config", f"data_dir={DATA_DIR}", *config]
+    """Snakemake on the tiny config in ``workdir`` (:func:`snakemake_command`); ``env``
+    replaces the environment (e.g. a ``PYTHONPATH`` to a copy of the package)."""
+    cmd = snakemake_command(*extra, config=config)
     proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
     if check and proc.returncode != 0:
         pytest.fail(f"snakemake failed ({proc.returncode}):\n{proc.stderr[-4000:]}")

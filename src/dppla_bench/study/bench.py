@@ -235,6 +235,30 @@ def _row(method, n, d, rate, M, sec, mb, err, ref):
             "error": err, "error_ratio": err / ref if ref > 0 else 1.0, "reference": "exact"}
 
 
+
+#: the regular runs' widest dimension (the config's ``benchmark.dims``); the wide runs
+#: (``benchmark.wide_dims``, a whole skeleton) lie above it
+REGULAR_MAX_D = 6
+
+
+def wide_runs(engine: pd.DataFrame) -> pd.DataFrame:
+    """The wide runs of an engine table: the exact method's rows at the table's largest
+    dimension, when it is above the regular runs' (:data:`REGULAR_MAX_D`).
+
+    Parameters
+    ----------
+    engine : pandas.DataFrame
+        The table ``engine.csv`` (columns ``method`` and ``d`` at least).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Those rows, in the table's order (empty when there are no wide runs).
+    """
+    d = engine["d"].max()
+    return engine[(engine["d"] == d) & (d > REGULAR_MAX_D) & (engine["method"] == REFERENCE)]
+
+
 def ruptures_comparison(sizes: list[int], rate: float = 0.9, repeats: int = 5,
                         log: TextIO = sys.stderr) -> pd.DataFrame:
     """``ruptures.Dynp`` with a cost class of the same objective, against ours.

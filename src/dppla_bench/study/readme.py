@@ -169,7 +169,7 @@ def engine(table: pd.DataFrame) -> list[str]:
     list of str
         A Markdown bullet, or none.
     """
-    from .bench import REFERENCE
+    from .bench import REFERENCE, wide_runs
 
     every = table[table["method"] == REFERENCE]
     if every.empty:
@@ -181,8 +181,8 @@ def engine(table: pd.DataFrame) -> list[str]:
     command = "make ci-report" if "test.yaml" in str(r.get("configs", "")) else "make bench"
     times = ", ".join(f"{x.seconds:.3g} s at rate {x.rate:g}" for x in ex.itertuples())
     skeleton = ""
-    if every["d"].max() > 6:  # the wide runs (benchmark.wide_dims)
-        wide = every[every["d"] == every["d"].max()].sort_values("n")
+    wide = wide_runs(table).sort_values("n")
+    if not wide.empty:
         skeleton = f"; at d = {int(wide['d'].iloc[0])} (a whole skeleton): " + ", ".join(
             f"{x.seconds:.3g} s at n = {x.n}, rate {x.rate:g}" for x in wide.itertuples())
     return [f"- `{command}` (the engine benchmark, `results/benchmarks/engine.csv`): exact DPPLA at "

@@ -37,6 +37,8 @@ def engine_markdown(engine: pd.DataFrame) -> list[str]:
     list of str
         Markdown lines.
     """
+    from .bench import wide_runs  # the benchmark's module, only where its table is read
+
     out = ["## Engine", ""]
     e = engine[engine["method"] != "ruptures.Dynp"]
     d0 = e[e["d"] == e["d"].min()]
@@ -49,13 +51,13 @@ def engine_markdown(engine: pd.DataFrame) -> list[str]:
                 "JIT excluded; below 1 means exact is faster):", "",
                 _table(_pivot(r, "exact/plain")), "", _table(r), ""]
     out += ["Median seconds and error ratio to the exact optimum, at the largest sizes:", ""]
-    for n in sorted(d0["n"].unique())[-2:]:  # the wide runs (d > 6) have sizes of their own
+    for n in sorted(d0["n"].unique())[-2:]:  # the wide runs have sizes of their own
         d = d0[d0["n"] == n]
         piv = d.pivot_table(index="method", columns="rate", values=["seconds", "error_ratio"],
                             aggfunc="first")
         piv.columns = [f"{a} @{b:.2f}" for a, b in piv.columns]
         out += [f"### n = {n}, d = {int(d['d'].iloc[0])}", "", _table(piv.reset_index()), ""]
-    wide = e[(e["d"] == e["d"].max()) & (e["d"] > 6) & (e["method"] == methods.exact_method())]
+    wide = wide_runs(e)
     if not wide.empty:
         out += [f"Exact DPPLA at d = {int(wide['d'].iloc[0])} (a whole skeleton's dimension; one run each):", "",
                 _table(wide[["n", "rate", "n_targets", "seconds", "peak_mb"]]), ""]
