@@ -13,14 +13,14 @@ $(STAMP): pyproject.toml Makefile
 	$(BIN)/python -m pip install --quiet -e ".[workflow,test]"
 	@# the comparison peers the study reports (Blender's bpy), where PyPI has a wheel for
 	@# this platform; elsewhere the study says on each Blender row that it was not run
-	@if $(BIN)/python -m dppla_bench.data.peers.wheels; then \
+	@if $(BIN)/python -m dppla_bench.compression.peers.wheels; then \
 	    $(BIN)/python -m pip install --quiet -e ".[peers]"; \
 	else \
 	    echo "make: no bpy wheel here: the blender_* rows of results/tables/rate_distortion.csv will read 'Blender not available'"; \
 	fi
 	touch $(STAMP)
 
-TIMED := $(BIN)/python -m dppla_bench.study.timed
+TIMED := $(BIN)/python -m dppla_bench.study.pipeline.timed
 
 reproduce: $(STAMP)
 	$(TIMED) results/benchmarks/runs.csv reproduce -- $(BIN)/snakemake --cores all --printshellcmds
@@ -49,8 +49,8 @@ bench: $(STAMP)
 # the README's measured numbers, the paper's first page and the two study figures, from results/
 # (see src/dppla_bench/study/readme.py)
 readme: $(STAMP)
-	$(BIN)/python -m dppla_bench.study.readme
-	$(BIN)/python -m dppla_bench.study.paper page results/paper.pdf docs/paper-page1.png
+	$(BIN)/python -m dppla_bench.study.reporting.readme
+	$(BIN)/python -m dppla_bench.study.reporting.paper page results/paper.pdf docs/paper-page1.png
 	cp results/figures/fig3_correlation_vs_rate.png results/figures/verdicts.png docs/
 
 report: $(STAMP)
@@ -69,7 +69,7 @@ BASE ?= HEAD^1
 HEAD ?= HEAD
 REPEATS ?= 5
 compare: $(STAMP)
-	$(BIN)/python -m dppla_bench.study.compare --base "$(BASE)" --head "$(HEAD)" --repeats $(REPEATS)
+	$(BIN)/python -m dppla_bench.study.reporting.compare --base "$(BASE)" --head "$(HEAD)" --repeats $(REPEATS)
 
 clean:
 	rm -rf results/gestures results/targets results/tables results/figures results/synthesis results/logs results/benchmarks results/paper results/paper.pdf .snakemake

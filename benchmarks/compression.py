@@ -2,13 +2,13 @@
 
 ``python benchmarks/compression.py [--gestures salsa_09 ...] [--skeletons salsa_09 ...]``
 
-Runs :func:`dppla_bench.study.rate_distortion.rate_distortion` with every scheme of
+Runs :func:`dppla_bench.compression.rate_distortion.rate_distortion` with every scheme of
 ``SCHEMES`` (the study's config runs only those that matter) on the gestures of the
 config's ``rate_distortion`` block (their first seed), built as the study builds them,
 and on the whole postures of its ``skeletons``; Blender's settings are the config's.
 Rows of the gestures run replace their old rows in ``--out``
 (``results/benchmarks/compression.csv``, with a ``seconds`` column per row's scheme
-and gesture); ``--summary`` gets :func:`dppla_bench.study.compression.compression_summary`
+and gesture); ``--summary`` gets :func:`dppla_bench.study.analyses.compression_summary.compression_summary`
 of the whole file, and the Markdown lines are printed.
 """
 
@@ -21,9 +21,9 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from dppla_bench.study.compression import compression_lines, write_compression_summary
-from dppla_bench.study.gestures import build_gesture, gesture_entries
-from dppla_bench.study.rate_distortion import SCHEMES, WHOLE, rate_distortion, whole_posture
+from dppla_bench.study.analyses.compression_summary import compression_lines, write_compression_summary
+from dppla_bench.study.science.gestures import build_gesture, gesture_entries
+from dppla_bench.compression.rate_distortion import SCHEMES, WHOLE, rate_distortion, whole_posture
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from dppla_bench.study.bench import gesture
+from dppla_bench.study.reporting.bench import gesture
 from dppla_bench.methods import _engine, dppla
 from dppla_bench.methods._common import cost_args
 from dppla_bench.keys.selection import budget

@@ -23,7 +23,7 @@ COLUMNS = ["label", "kind", "method", "n", "rate", "M", "seconds", "peak_mb", "s
 CHILD = r"""
 import json, resource, statistics, sys, time
 import numpy as np
-from dppla_bench.study.bench import gesture
+from dppla_bench.study.reporting.bench import gesture
 from dppla_bench.keys.selection import budget, interpolation_error, select_targets
 kind, method, n, rate = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
 select_targets(gesture(300, 3), budget(300, rate), method, kind=kind)  # compile / load the caches

@@ -8,7 +8,7 @@ filter:
   order: 4
 rates: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95]
 # The differentiation of the instantaneous reference, chosen by the stated criterion of
-# dppla_bench.study.kinematics.choose_differentiation: among the candidates whose derivative
+# dppla_bench.study.science.kinematics.choose_differentiation: among the candidates whose derivative
 # keeps the band of the position filter (-3 dB at or above the filter's, 8.96 Hz for 10 Hz
 # order 4 zero-phase) and whose cost is linear in the samples, the least mean error rank
 # against the synthetic ground truth. Savitzky-Golay over 0.1 s keeps 9.6 Hz; over 0.2 s,
@@ -139,7 +139,7 @@ rate_distortion:
   gestures: [reach-0.5mm, draw_varied-0.5mm, tennis_serve, box_handling, shoulder_abduction, wave_bye, salsa_09, salsa_01]
   shares: [0.02, 0.05, 0.1, 0.2, 0.3]
   # the keyed schemes of the paper's kind, the DPPLA knot-density splines, and their peers
-  # (benchmarks/compression.py runs every scheme of dppla_bench.study.rate_distortion.SCHEMES)
+  # (benchmarks/compression.py runs every scheme of dppla_bench.compression.rate_distortion.SCHEMES)
   schemes: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline,
             dppla_density3, dppla_density5, dppla_density3_pc, dppla_density5_pc, uniform_lsq3, fitpack, fitpack_lsq]
   blender_ratios: [0.9, 0.95, 0.98, 0.99]

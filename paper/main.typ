@@ -1,5 +1,5 @@
 // The reproduction paper. Every number and verdict word comes from values.json
-// (written by dppla_bench.study.paper from the study's tables) through `v`; the tables
+// (written by dppla_bench.study.reporting.paper from the study's tables) through `v`; the tables
 // are the generated CSV files under /tables, the figures the study's SVG files under
 // /figures. Build: `make paper` (the workflow's rule build_paper).
 #import "template.typ": *

@@ -7,7 +7,7 @@ down). For each input, after ``bpy.ops.wm.read_factory_settings(use_empty=True)`
 scene rate set to ``FS``, the file is imported with ``bpy.ops.import_scene.gltf``; every
 node's ``location`` F-curves are evaluated at the frames of samples ``0 .. N - 1``
 (``frame = t / FS * fps``, the importer's time-to-frame map) as imported ("raw"), and
-again after :func:`dppla_bench.data.export.apply_gltf_tangents_in_blender` ("fixed"); the scene itself is
+again after :func:`dppla_bench.keys.export.apply_gltf_tangents_in_blender` ("fixed"); the scene itself is
 also evaluated (``frame_set`` and ``matrix_world``) after the fix. Positions are turned
 back from Blender's Z-up to glTF's Y-up axes. Exit status 3: ``bpy`` cannot be imported.
 """
@@ -20,7 +20,7 @@ import numpy as np
 def sample(path, fs, n):
     import bpy
 
-    from dppla_bench.data import export
+    from dppla_bench.keys import export
 
     bpy.ops.wm.read_factory_settings(use_empty=True)
     scene = bpy.context.scene

@@ -156,7 +156,7 @@ def test_max_error_kind_max_bounds_every_sample(recording, tmp_path):
 
 def test_whole_posture_to_gltf_and_c3d(data_dir, tmp_path):
     """--endpoint all: one glTF node per joint (CUBICSPLINE for Hermite), and a C3D at the file's rate."""
-    from dppla_bench.data.export import read_gltf_tracks
+    from dppla_bench.keys.export import read_gltf_tracks
 
     bvh = data_dir / "dataset-1_bye_feminine_001.bvh"
     common = ["--endpoint", "all", "--origin", "Hips", "--units", "cm", "--rate", "0.9", "--kind", "hermite"]

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import dppla_bench as db
-from dppla_bench.data import export
+from dppla_bench.keys import export
 from dppla_bench.keys.reconstruct import Keys, make_keys, reconstruct
 
 HERE = Path(__file__).resolve().parent

@@ -8,7 +8,7 @@ import pytest
 from scipy.interpolate import BSpline
 
 import dppla_bench as db
-from dppla_bench.data.peers import fitpack, fitpack_channels, uniform_lsq
+from dppla_bench.compression.peers import fitpack, fitpack_channels, uniform_lsq
 from dppla_bench.keys import allocation as al
 from dppla_bench.keys import spline_keys as sk
 from dppla_bench.keys import splines as ks
@@ -267,7 +267,7 @@ def test_per_channel_keys_give_the_busy_channel_more_keys():
 
 @pytest.mark.parametrize("k", [3, 5])
 def test_density_spline_never_worse_than_the_uniform_spline_of_its_floats(k):
-    from dppla_bench.data.peers import uniform_lsq
+    from dppla_bench.compression.peers import uniform_lsq
 
     for seed, share in ((0, 0.05), (3, 0.2), (5, 0.3)):
         X = _signal(500, 3, seed)

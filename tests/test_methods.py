@@ -18,10 +18,10 @@ import yaml
 import dppla_bench as db
 from conftest import ROOT, study_config
 from dppla_bench import methods
-from dppla_bench.study import readme
+from dppla_bench.study.reporting import readme
 from dppla_bench.errors import InputError
 from dppla_bench.methods import REGISTRY, SPECS
-from dppla_bench.study import config as cfgs
+from dppla_bench.study.pipeline import config as cfgs
 from dppla_bench.study import method_options
 from workflow_support import copy_workflow, run_snakemake
 
@@ -193,9 +193,9 @@ SPEC = MethodSpec(name="every_kth", select=select, kind="baseline", options=Opti
 PROBE = '''
 import json, sys
 import pandas as pd
-from dppla_bench.study import bench, readme
+from dppla_bench.study.reporting import bench, readme
 from dppla_bench import figures, methods
-from dppla_bench.study import config
+from dppla_bench.study.pipeline import config
 from dppla_bench.study.claims import units
 res = sys.argv[1]
 tables = {k: pd.read_csv(f"{res}/tables/{k}.csv") for k in ("errors", "correlations")}

@@ -17,9 +17,11 @@ NAME = "dppla_bench"
 #: what the package's top level may hold besides packages
 TOP_MODULES = {"__init__.py", "errors.py", "cli.py", "utils.py"}
 #: the layers, bottom first: a module may import its own layer and those below
-LAYERS = ("errors", "utils", "signals", "methods", "keys", "data", "figures", "study", "cli")
-RANK = {"errors": 0, "utils": 0, "signals": 1, "methods": 2, "keys": 3, "data": 4, "figures": 5, "study": 6,
-        "cli": 7}
+LAYERS = ("errors", "utils", "signals", "methods", "data", "keys", "compression", "figures", "study", "cli")
+RANK = {"errors": 0, "utils": 0, "signals": 1, "methods": 2, "data": 3, "keys": 4, "compression": 5, "figures": 6,
+        "study": 7, "cli": 8}
+#: the study's own layers, bottom first (its top-level ``__init__`` re-exports the science)
+STUDY_RANK = {"science": 0, "claims": 0, "pipeline": 1, "analyses": 2, "reporting": 3}
 
 
 def _module_name(path):
@@ -73,7 +75,7 @@ def test_the_top_level_holds_packages_and_four_modules():
 
 
 def test_the_walk_resolves_relative_imports():
-    got = imports("dppla_bench.study.judge")
+    got = imports("dppla_bench.study.reporting.judge")
     assert ("dppla_bench.study.claims", None) in got and ("dppla_bench.methods", "exact_method") in got
     assert ("dppla_bench.errors", "InputError") in imports("dppla_bench.signals.validation")
 
@@ -83,6 +85,37 @@ def test_no_import_from_a_layer_above(module):
     mine = RANK[_layer(module)]
     above = [t for t, _ in imports(module) if t != NAME and RANK[_layer(t)] > mine]
     assert not above, f"{module} (layer {_layer(module)}) imports from above: {above}"
+
+
+def _study_layer(module):
+    parts = module.split(".")
+    return parts[2] if len(parts) > 2 and parts[1] == "study" else None
+
+
+def test_the_study_holds_its_layers_and_no_loose_module():
+    study = PACKAGE / "study"
+    assert {p.name for p in study.iterdir() if p.suffix == ".py"} == {"__init__.py"}
+    assert {p.name for p in study.iterdir() if (p / "__init__.py").is_file()} == set(STUDY_RANK)
+
+
+@pytest.mark.parametrize("module", [m for m in MODULES if _study_layer(m)])
+def test_no_study_layer_imports_a_study_layer_above(module):
+    mine = STUDY_RANK[_study_layer(module)]
+    above = sorted({t for t, _ in imports(module) if _study_layer(t) and STUDY_RANK[_study_layer(t)] > mine})
+    assert not above, f"{module} (study layer {_study_layer(module)}) imports from above: {above}"
+
+
+@pytest.mark.parametrize("module", [m for m in MODULES if _study_layer(m) in ("science", "claims")])
+def test_the_science_and_the_claims_do_not_know_each_other(module):
+    other = {"science": "claims", "claims": "science"}[_study_layer(module)]
+    bad = sorted({t for t, _ in imports(module) if _study_layer(t) == other})
+    assert not bad, f"{module} imports {bad}"
+
+
+def test_the_study_layer_check_sees_a_back_arrow():
+    assert _study_layer("dppla_bench.study.pipeline.runs") == "pipeline"
+    assert _study_layer("dppla_bench.study") is None and _study_layer("dppla_bench.keys.core") is None
+    assert STUDY_RANK["pipeline"] > STUDY_RANK["science"]
 
 
 def _cycle():
@@ -156,6 +189,17 @@ def test_the_readme_says_where_every_package_lives():
     assert not missing, f"the README's 'Where things live' names no line for {missing}"
     for top in sorted(TOP_MODULES - {"__init__.py"}):
         assert f"`{top}`" in section, top
+
+
+def test_the_readme_says_what_every_top_level_folder_holds():
+    section = _readme_section()
+    lines = [ln for ln in section.splitlines() if ln.startswith("- ")]
+    folders = sorted(p.name for p in ROOT.iterdir() if p.is_dir() and not p.name.startswith(".")
+                     and p.name not in ("src",) and (ROOT / ".git").exists()
+                     and not p.name.endswith(".egg-info"))
+    tracked = [f for f in folders if any((ROOT / f).rglob("*"))]
+    missing = [f for f in tracked if not any(ln.startswith(f"- `{f}/`") for ln in lines)]
+    assert not missing, f"the README's 'Where things live' names no line for the folders {missing}"
 
 
 @pytest.mark.parametrize("module", [m for m in MODULES if _layer(m) in ("signals", "methods", "keys")])

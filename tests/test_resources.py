@@ -40,7 +40,7 @@ def test_every_recording_has_its_source_and_licence_in_the_readme():
 def test_configs_read_the_shipped_recordings():
     import yaml
 
-    from dppla_bench.study import sheet
+    from dppla_bench.study.pipeline import sheet
 
     for cfg in ("config.yaml", "test.yaml"):
         conf = yaml.safe_load((ROOT / "config" / cfg).read_text())

@@ -66,7 +66,7 @@ CORPUS_CONFIG = ["recordings_sheet=config/corpus_recordings.tsv", "synthetic=[]"
 def corpus_copy(dest):
     """A copy of the workflow whose config/corpus_recordings.tsv holds the corpus (at
     least 100 recordings); run it with ``config=CORPUS_CONFIG`` on ``CORPUS_TARGET``."""
-    from dppla_bench.study import sheet
+    from dppla_bench.study.pipeline import sheet
 
     work = copy_workflow(dest)
     rows = [r for r in sheet.read_sheet(ROOT / "config" / "recordings.tsv") if r["name"] != "tennis_serve_nan"]

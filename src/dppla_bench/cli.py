@@ -208,7 +208,7 @@ def run_sheet(args: argparse.Namespace, progress: Callable[[str], None]) -> None
     args : argparse.Namespace
     progress : callable
     """
-    from .study import sheet
+    from .study.pipeline import sheet
 
     progress(f"reading the recordings of {args.folder}")
     d = sheet.draft(args.folder, recursive=args.recursive, max_gap_s=args.max_gap)
@@ -280,12 +280,12 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     meta.update(n_samples=n, fs=args.fs, units="m")
     names = [f"x{j}" for j in range(d)]
     if args.command == "targets" and ext in GLTF:
-        from .data.export import write_gltf
+        from .keys.export import write_gltf
 
         write_gltf(args.out, make_keys(X, targets, args.kind, fs=args.fs), points)
         return
     if args.command == "reconstruct" and ext == ".c3d":
-        from .data.export import write_c3d
+        from .keys.export import write_c3d
         from .signals.preprocess import resample
 
         Y = resample(reconstruct(X, targets, args.kind, fs=args.fs), args.fs, source_rate)

@@ -1,13 +1,13 @@
 # Helpers of the workflow: the config (command-line values typed, validated, checked)
 # and its runs (the study in results/, or each value of a sweep); the input, output and
-# params functions the rules use come from dppla_bench.study.runs.Runs, the per-gesture
-# stages' outputs, inputs and params from dppla_bench.study.stages.STAGES.
+# params functions the rules use come from dppla_bench.study.pipeline.runs.Runs, the per-gesture
+# stages' outputs, inputs and params from dppla_bench.study.pipeline.stages.STAGES.
 import os
 
 from snakemake.utils import validate
 
-from dppla_bench.study import config as cfgs
-from dppla_bench.study.runs import Runs
+from dppla_bench.study.pipeline import config as cfgs
+from dppla_bench.study.pipeline.runs import Runs
 
 # the schema file completed with the methods' blocks, derived from their specs
 SCHEMA = cfgs.load_schema(

@@ -1,6 +1,6 @@
 # Gestures: synthetic (seeded, exact ground truth) and recordings, preprocessed; then
 # their instantaneous kinematics, estimated once per differentiation setting.
-# (outputs, inputs and params of each stage: dppla_bench.study.stages.STAGES)
+# (outputs, inputs and params of each stage: dppla_bench.study.pipeline.stages.STAGES)
 
 
 rule make_gesture:

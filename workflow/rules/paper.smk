@@ -1,10 +1,10 @@
 # The reproduction paper (issue 21): {study}/paper.pdf from the study's tables, summary and
 # figures and the Typst sources of paper/. No number is typed by hand: the text reads
-# {study}/paper/values.json and the generated tables beside it (dppla_bench.study.paper).
+# {study}/paper/values.json and the generated tables beside it (dppla_bench.study.reporting.paper).
 # A full run's output (RUN_RULES); `make paper` builds it alone.
 import glob
 
-from dppla_bench.study import paper as study_paper
+from dppla_bench.study.reporting import paper as study_paper
 
 PAPER_SOURCES = sorted(
     f

@@ -224,7 +224,7 @@ properties:
           default: null
   methods:
     type: object
-    description: "Options of the target-selection methods: one block per registered method, generated from its spec (dppla_bench.methods.SPECS) by dppla_bench.study.config.load_schema; every registered method runs, with its defaults where the config sets none."
+    description: "Options of the target-selection methods: one block per registered method, generated from its spec (dppla_bench.methods.SPECS) by dppla_bench.study.pipeline.config.load_schema; every registered method runs, with its defaults where the config sets none."
     default: {dppla: {}}
     minProperties: 1
   segmentation:
@@ -285,7 +285,7 @@ properties:
         items: {type: number, exclusiveMinimum: 0, maximum: 1}
       schemes:
         type: array
-        description: "Schemes compared (keys of dppla_bench.study.rate_distortion.SCHEMES; benchmarks/compression.py runs them all)."
+        description: "Schemes compared (keys of dppla_bench.compression.rate_distortion.SCHEMES; benchmarks/compression.py runs them all)."
         default: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline]
         minItems: 1
         items: {type: string, enum: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline, dppla_density3, dppla_density3_pc, dppla_density5, dppla_density5_pc, dppla_density5_l4, dppla_density3_pp, dppla_density5_pp, dppla_density5_pp_l4, dppla_knots3, dppla_linear_pc, dppla_bezier_pc, uniform_lsq3, uniform_lsq5, fitpack, fitpack_lsq, fitpack_channels]}

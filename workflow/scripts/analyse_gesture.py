@@ -12,7 +12,7 @@ from dppla_bench.study import (  # noqa: E402
     GestureKinematics, analyse_gesture, error_table, gesture_row, load_sweeps, segment_gesture, timing_table,
     write_csv,
 )
-from dppla_bench.study.correlations import tag  # noqa: E402
+from dppla_bench.study.science.correlations import tag  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params

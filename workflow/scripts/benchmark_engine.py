@@ -1,4 +1,4 @@
-"""The engine benchmark (adapter of dppla_bench.study.bench)."""
+"""The engine benchmark (adapter of dppla_bench.study.reporting.bench)."""
 
 import sys
 
@@ -6,7 +6,7 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 import numba  # noqa: E402
 
-from dppla_bench.study.bench import benchmark  # noqa: E402
+from dppla_bench.study.reporting.bench import benchmark  # noqa: E402
 
 sm = snakemake  # noqa: F821
 numba.set_num_threads(max(1, min(int(sm.threads), numba.config.NUMBA_NUM_THREADS)))

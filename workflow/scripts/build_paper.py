@@ -1,4 +1,4 @@
-"""results/paper.pdf from the study's tables and figures (adapter of dppla_bench.study.paper)."""
+"""results/paper.pdf from the study's tables and figures (adapter of dppla_bench.study.reporting.paper)."""
 
 import os
 import sys
@@ -6,7 +6,7 @@ import time
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
-from dppla_bench.study.paper import build_paper  # noqa: E402
+from dppla_bench.study.reporting.paper import build_paper  # noqa: E402
 
 sm = snakemake  # noqa: F821
 t0 = time.perf_counter()

@@ -1,4 +1,4 @@
-"""The paper's claims judged on the study's tables (adapter of dppla_bench.study.judge)."""
+"""The paper's claims judged on the study's tables (adapter of dppla_bench.study.reporting.judge)."""
 
 import sys
 
@@ -7,7 +7,7 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 import pandas as pd  # noqa: E402
 
 from dppla_bench.study import write_csv  # noqa: E402
-from dppla_bench.study.judge import judge_study  # noqa: E402
+from dppla_bench.study.reporting.judge import judge_study  # noqa: E402
 from dppla_bench.utils import write_text  # noqa: E402
 
 sm = snakemake  # noqa: F821

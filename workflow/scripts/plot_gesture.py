@@ -1,4 +1,4 @@
-"""Figures 1-4 of one gesture at the figure rate (adapter of dppla_bench.study.plots)."""
+"""Figures 1-4 of one gesture at the figure rate (adapter of dppla_bench.study.reporting.plots)."""
 
 import sys
 
@@ -9,7 +9,7 @@ import pandas as pd  # noqa: E402
 from dppla_bench.data.gestures import load_gesture  # noqa: E402
 from dppla_bench.figures import save  # noqa: E402
 from dppla_bench.study import GestureKinematics, load_sweeps  # noqa: E402
-from dppla_bench.study.plots import gesture_figures  # noqa: E402
+from dppla_bench.study.reporting.plots import gesture_figures  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params

@@ -7,7 +7,7 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 from dppla_bench.figures import fig_rate_distortion, save  # noqa: E402
 from dppla_bench.study import concat_csv, write_csv  # noqa: E402
-from dppla_bench.study.compression import compression_lines, write_compression_summary  # noqa: E402
+from dppla_bench.study.analyses.compression_summary import compression_lines, write_compression_summary  # noqa: E402
 
 sm = snakemake  # noqa: F821
 df = concat_csv([*sm.input.tables, *sm.input.skeletons])

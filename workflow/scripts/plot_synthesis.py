@@ -1,5 +1,5 @@
 """Figures 5-6 of one gesture: targets, IK reconstruction error, wrist paths
-(adapter of dppla_bench.study.plots)."""
+(adapter of dppla_bench.study.reporting.plots)."""
 
 import sys
 
@@ -8,7 +8,7 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 import numpy as np  # noqa: E402
 
 from dppla_bench.figures import save  # noqa: E402
-from dppla_bench.study.plots import synthesis_figures  # noqa: E402
+from dppla_bench.study.reporting.plots import synthesis_figures  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params

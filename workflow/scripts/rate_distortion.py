@@ -1,4 +1,4 @@
-"""Rate-distortion table of one gesture (adapter of dppla_bench.study.rate_distortion)."""
+"""Rate-distortion table of one gesture (adapter of dppla_bench.compression.rate_distortion)."""
 
 import sys
 
@@ -6,7 +6,7 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 from dppla_bench.data.gestures import load_gesture  # noqa: E402
 from dppla_bench.study import GestureKinematics, write_csv  # noqa: E402
-from dppla_bench.study.rate_distortion import rate_distortion  # noqa: E402
+from dppla_bench.compression.rate_distortion import rate_distortion  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params

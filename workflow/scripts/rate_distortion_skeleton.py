@@ -1,12 +1,12 @@
-"""Rate-distortion table of one recording's whole posture (adapter of dppla_bench.study.rate_distortion)."""
+"""Rate-distortion table of one recording's whole posture (adapter of dppla_bench.compression.rate_distortion)."""
 
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 from dppla_bench.study import write_csv  # noqa: E402
-from dppla_bench.study.gestures import build_gesture  # noqa: E402
-from dppla_bench.study.rate_distortion import WHOLE, rate_distortion  # noqa: E402
+from dppla_bench.study.science.gestures import build_gesture  # noqa: E402
+from dppla_bench.compression.rate_distortion import WHOLE, rate_distortion  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params

@@ -1,4 +1,4 @@
-"""A sweep's summary table and figure (adapter of dppla_bench.study.sweeps)."""
+"""A sweep's summary table and figure (adapter of dppla_bench.study.pipeline.sweeps)."""
 
 import sys
 
@@ -8,7 +8,7 @@ import pandas as pd  # noqa: E402
 
 from dppla_bench.figures import fig_sweep, save  # noqa: E402
 from dppla_bench.study import write_csv  # noqa: E402
-from dppla_bench.study.sweeps import summary  # noqa: E402
+from dppla_bench.study.pipeline.sweeps import summary  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params

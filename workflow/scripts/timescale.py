@@ -1,11 +1,11 @@
-"""The acceleration breakpoint as a time-scale law (adapter of dppla_bench.study.timescale)."""
+"""The acceleration breakpoint as a time-scale law (adapter of dppla_bench.study.analyses.timescale)."""
 
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 from dppla_bench.study import write_csv  # noqa: E402
-from dppla_bench.study.timescale import timescale_table  # noqa: E402
+from dppla_bench.study.analyses.timescale import timescale_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params

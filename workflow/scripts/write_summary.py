@@ -1,4 +1,4 @@
-"""results/summary.md from the judged tables (adapter of dppla_bench.study.judge)."""
+"""results/summary.md from the judged tables (adapter of dppla_bench.study.reporting.judge)."""
 
 import sys
 
@@ -6,7 +6,7 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 import pandas as pd  # noqa: E402
 
-from dppla_bench.study.judge import write_summary  # noqa: E402
+from dppla_bench.study.reporting.judge import write_summary  # noqa: E402
 from dppla_bench.utils import write_text  # noqa: E402
 
 sm = snakemake  # noqa: F821

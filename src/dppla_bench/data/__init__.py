@@ -1,6 +1,8 @@
-"""Data: where trajectories come from and go to.
+"""Data: where trajectories come from.
 
 Synthetic gestures with exact derivatives and the recording readers
-(:mod:`.gestures`), the shared rotations (:mod:`.geometry`), the arm model and
-inverse kinematics (:mod:`.synthesis`) and the compression peers (:mod:`.peers`).
+(:mod:`.gestures`), the shared rotations (:mod:`.geometry`) and the arm model and
+inverse kinematics (:mod:`.synthesis`). The layer stands below :mod:`dppla_bench.keys`:
+the keys' exports live in :mod:`dppla_bench.keys.export` and the compression peers in
+:mod:`dppla_bench.compression.peers`.
 """

@@ -25,7 +25,7 @@ def fig_rate_distortion(df: pd.DataFrame) -> tuple[Figure, npt.NDArray[np.object
     Parameters
     ----------
     df : pandas.DataFrame
-        A rate-distortion table (:func:`dppla_bench.study.rate_distortion.rate_distortion`).
+        A rate-distortion table (:func:`dppla_bench.compression.rate_distortion.rate_distortion`).
 
     Returns
     -------
@@ -66,7 +66,7 @@ def fig_engine_time(df: pd.DataFrame) -> FigAxes:
     Parameters
     ----------
     df : pandas.DataFrame
-        The engine benchmark's table (:func:`dppla_bench.study.bench.benchmark`).
+        The engine benchmark's table (:func:`dppla_bench.study.reporting.bench.benchmark`).
 
     Returns
     -------
@@ -89,7 +89,7 @@ def fig_sweep(table: pd.DataFrame, key: str, *, rates: Sequence[float], method: 
     Parameters
     ----------
     table : pandas.DataFrame
-        The sweep's summary (:func:`dppla_bench.study.sweeps.summary`) with a ``family`` column.
+        The sweep's summary (:func:`dppla_bench.study.pipeline.sweeps.summary`) with a ``family`` column.
     key : str
         The swept key on the x-axis (a second swept key, if any, splits lines).
     rates : sequence of float

@@ -258,7 +258,7 @@ def fig_differentiation(df: pd.DataFrame) -> FigAxes:
     Parameters
     ----------
     df : pandas.DataFrame
-        As :func:`dppla_bench.study.kinematics.evaluate_differentiation` makes it.
+        As :func:`dppla_bench.study.science.kinematics.evaluate_differentiation` makes it.
 
     Returns
     -------

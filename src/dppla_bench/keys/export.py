@@ -61,7 +61,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import InputError
-from ..keys.reconstruct import KINDS, Keys, evaluate
+from .reconstruct import KINDS, Keys, evaluate
 
 #: metres per unit, for C3D files
 C3D_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}

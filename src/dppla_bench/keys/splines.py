@@ -11,7 +11,7 @@ coefficients, plus the ``m`` interior knot times unless the knots are evenly spa
 (then ``m`` follows from the number of coefficients).
 
 These are the splines of the DPPLA spline schemes (:mod:`.spline_keys`) and of the
-spline peers (:mod:`dppla_bench.data.peers`); :class:`Fit` is what every scheme of
+spline peers (:mod:`dppla_bench.compression.peers`); :class:`Fit` is what every scheme of
 the compression benchmark returns.
 """
 

@@ -3,16 +3,23 @@
 The workflow's scripts are thin adapters: each unpacks ``snakemake.params`` and
 ``snakemake.input`` and calls one of these.
 
-gestures -> targets -> correlations -> applications -> paper; tables writes,
-config and sweeps serve the workflow itself.
+Four layers, each importing only those below it:
+
+- :mod:`.science` and :mod:`.claims`: the science of one gesture (gestures ->
+  kinematics -> targets -> correlations -> applications) and the plan with its
+  statistics and verdicts;
+- :mod:`.pipeline`: the workflow's plumbing (config, sheet, stages, runs, sweeps, tables);
+- :mod:`.analyses`: across gestures and configs (sensitivity, time-scale law,
+  compression summary);
+- :mod:`.reporting`: summary, judge, README numbers, report, plots, benchmarks and the paper.
 """
 
-from .applications import gesture_row, segment_gesture, synthesise_gesture
-from .correlations import analyse_gesture, error_table, timing_table
-from .gestures import build_gesture, gesture_entries
-from .kinematics import GestureKinematics, choose_differentiation, estimate_kinematics, evaluate_differentiation
-from .tables import concat_csv, write_csv
-from .targets import TargetSweep, figure_targets, load_sweeps, method_options, run_method
+from .science.applications import gesture_row, segment_gesture, synthesise_gesture
+from .science.correlations import analyse_gesture, error_table, timing_table
+from .science.gestures import build_gesture, gesture_entries
+from .science.kinematics import GestureKinematics, choose_differentiation, estimate_kinematics, evaluate_differentiation
+from .pipeline.tables import concat_csv, write_csv
+from .science.targets import TargetSweep, figure_targets, load_sweeps, method_options, run_method
 
 __all__ = [
     "GestureKinematics", "TargetSweep", "analyse_gesture", "build_gesture", "choose_differentiation",

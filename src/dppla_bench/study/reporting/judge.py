@@ -1,0 +1,114 @@
+"""Stage 5: the paper's claims judged on the study's tables, and the summary."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import pandas as pd
+
+from ...methods import exact_method
+from .. import claims
+from . import summary
+from ..science.breakpoints import breakpoints
+from ..science.kinematics import differentiation_line
+from ..analyses.sensitivity import sensitivity_line
+from ..analyses.timescale import timescale_line
+
+
+@dataclass(frozen=True)
+class Judgement:
+    """What the judging stage writes.
+
+    Attributes
+    ----------
+    primary : pandas.DataFrame
+        One row per claim, judged on its domain and corrected (:func:`claims.primary_endpoints`).
+    verdicts : pandas.DataFrame
+        Every unit's verdict of every claim and reference (:func:`claims.unit_verdicts`).
+    comparisons : pandas.DataFrame
+        The exact method against each baseline (:func:`claims.comparisons`).
+    markdown : str
+        The per-unit verdicts as Markdown.
+    breakpoints : pandas.DataFrame
+        The acceleration breakpoints against both references.
+    """
+
+    primary: pd.DataFrame
+    verdicts: pd.DataFrame
+    comparisons: pd.DataFrame
+    markdown: str
+    breakpoints: pd.DataFrame
+
+
+def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFrame | None,
+                gestures: pd.DataFrame, *, plan: Mapping[str, Any],
+                references: tuple[str, ...] = ("estimated", "exact")) -> Judgement:
+    """Judge every claim on the study's tables, as the plan reads them.
+
+    The method judged is the registered exact method (its spec's kind).
+
+    Parameters
+    ----------
+    corr, paired, seg, synth, gestures : pandas.DataFrame
+        ``tables/correlations.csv``, ``tables/paired.csv``, ``tables/segmentation.csv``,
+        ``tables/synthesis.csv`` (the last two may be None) and ``tables/gestures.csv``.
+    plan : mapping
+        The config's ``plan`` block.
+    references : tuple of str
+        The references of the per-unit verdicts and the breakpoints.
+
+    Returns
+    -------
+    Judgement
+    """
+    p = claims.load_plan(plan)
+    method = exact_method()
+    primary = claims.primary_endpoints(corr, seg, p, method=method)
+    verdicts = claims.unit_verdicts(corr, seg, p, method=method, references=references)
+    comp = claims.comparisons(paired, seg, synth, p, method=method)
+    breaks = pd.concat([breakpoints(corr, gestures, reference=r) for r in references], ignore_index=True)
+    return Judgement(primary=primary, verdicts=verdicts, comparisons=comp,
+                     markdown=claims.verdicts_markdown(verdicts), breakpoints=breaks)
+
+
+def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame, breaks: pd.DataFrame, *,
+                  plan: Mapping[str, Any], sensitivity: pd.DataFrame | None = None,
+                  timescale: pd.DataFrame | None = None, max_cv: float = 0.25,
+                  differentiation: pd.DataFrame | None = None,
+                  configured: Mapping[str, Any] | None = None) -> str:
+    """``results/summary.md`` from the judged tables.
+
+    Parameters
+    ----------
+    primary, verdicts, comp, breaks : pandas.DataFrame
+        The tables of :func:`judge_study`.
+    plan : mapping
+        The config's ``plan`` block.
+    sensitivity, timescale : pandas.DataFrame, optional
+        The full study's sensitivity and time-scale tables.
+    max_cv : float
+        The time-scale law's criterion (:func:`dppla_bench.study.analyses.timescale.timescale_line`).
+    differentiation : pandas.DataFrame, optional
+        The differentiation check (:func:`dppla_bench.study.science.kinematics.choose_differentiation`).
+    configured : mapping, optional
+        The config's differentiation block, compared with the criterion's choice.
+
+    Returns
+    -------
+    str
+    """
+    p = claims.load_plan(plan)
+    primary, verdicts, comp = (claims.read_back(t) for t in (primary, verdicts, comp))
+    if sensitivity is not None:
+        sensitivity = claims.read_back(sensitivity)
+    quoted = breaks[(breaks["reference"] == p.reference) & (breaks["method"] == exact_method())]
+    extra = []
+    if sensitivity is not None:
+        extra.append(sensitivity_line(sensitivity))
+    if timescale is not None and len(timescale):
+        extra.append(timescale_line(timescale, max_cv))
+    if differentiation is not None and len(differentiation) and configured is not None:
+        extra.append(differentiation_line(differentiation, configured))
+    return summary.summary_markdown(primary, verdicts, comp, p, quoted, extra=extra)

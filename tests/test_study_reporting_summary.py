@@ -1,0 +1,89 @@
+"""The summary comes from the tables; the README's measured block from the summary."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import PLAN
+
+from dppla_bench.study.reporting.judge import judge_study, write_summary
+from dppla_bench.study.reporting.readme import (BEGIN, END, OTHER_BEGIN, OTHER_END, OTHER_HEADING, check_readme, measured_section,
+                                      update_readme)
+from dppla_bench.study.reporting.summary import HEADLINE
+
+RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
+
+
+def _tables():
+    rng = np.random.default_rng(3)
+    rows, seg = [], []
+    for gid, fam, seed, refs in [(f"reach-s{s}", "reach", s, ("estimated", "exact")) for s in range(5)] + \
+            [("salsa", "salsa", 0, ("estimated",))]:
+        for m in ("dppla", "uniform"):
+            for ref in refs:
+                for measure, base in (("velocity", 0.97), ("acceleration", 0.93), ("curvature", 0.83),
+                                      ("curvature_given_speed", 0.3)):
+                    r = base - 0.2 * (RATES - 0.5) + rng.normal(0, 0.01, len(RATES))
+                    r -= 0.1 if m == "uniform" else 0
+                    for k, rate in enumerate(RATES):
+                        rows.append({"gesture": gid, "method": m, "rate": rate,
+                                     "n_targets": int((1 - rate) * 1000), "measure": measure,
+                                     "reference": ref, "pearson": r[k], "spearman": r[k] - 0.01,
+                                     "ci_low": r[k] - 0.02, "ci_high": r[k] + 0.02, "n_used": 100,
+                                     "n_excluded": 0, "family": fam, "seed": seed})
+            for rate in RATES:
+                seg.append({"gesture": gid, "method": m, "rate": rate, "n_targets": 100, "share_same": 0.3,
+                            "kappa_w": 0.2 + 0.1 * rate, "spearman": 0.4, "n_used": 98, "f1_target": 0.1,
+                            "f1_instantaneous": 0.74, "f1_velocity": 0.7, "n_boundaries": 30,
+                            "family": fam, "seed": seed})
+    return pd.DataFrame(rows), pd.DataFrame(seg)
+
+
+def _judged():
+    corr, seg = _tables()
+    corr = corr.assign(source=np.where(corr["family"] == "reach", "synthetic", "recorded"),
+                       name=corr["family"].replace({"salsa": "salsa_09"}), ref_sd=1.0)
+    seg = seg.assign(source=np.where(seg["family"] == "reach", "synthetic", "recorded"),
+                     name=seg["family"].replace({"salsa": "salsa_09"}))
+    paired = corr[corr["method"] == "dppla"].merge(
+        corr[corr["method"] == "uniform"][["gesture", "rate", "measure", "reference", "pearson"]],
+        on=["gesture", "rate", "measure", "reference"], suffixes=("", "_b"))
+    paired = paired.assign(baseline="uniform", diff=paired["pearson"] - paired["pearson_b"], diff_low=np.nan,
+                           diff_high=np.nan)
+    j = judge_study(corr, paired, seg, None, pd.DataFrame(columns=["gesture", "n_samples", "fs", "stroke_s"]),
+                    plan=PLAN)
+    return j, write_summary(j.primary, j.verdicts, j.comparisons, j.breakpoints, plan=PLAN)
+
+
+def test_summary_opens_with_one_sentence_per_claim_read_from_the_tables():
+    j, md = _judged()
+    head = md.split(HEADLINE[0])[1].split(HEADLINE[1])[0]
+    for _, r in j.primary.iterrows():
+        line = next(ln for ln in head.splitlines() if ln.startswith("- **") and r["paper"] in ln)
+        assert f"**{r['verdict']}**" in line
+        if r["verdict"] != "n/a":
+            assert f"pooled {r['value']:.3f}" in line and f"[{r['corrected_low']:.3f}, {r['corrected_high']:.3f}]" in line
+    vel = j.primary.set_index("claim").loc["velocity"]
+    assert vel["n_units"] == 2 and "2 units of 3-D end-points (1 synthetic families, 1 recordings)" in head
+    assert "velocity r against uniform" in md and "## The analysis plan (stated before the data)" in md
+    t = j.verdicts[(j.verdicts["claim"] == "velocity") & (j.verdicts["reference"] == "estimated")]
+    c = t["verdict"].value_counts()
+    assert f"| velocity | estimated | {c.get('reproduced', 0)} | {c.get('exceeded', 0)} |" in md
+
+
+def test_readme_block_is_regenerated_and_checked():
+    _, md = _judged()
+    readme = (f"# Project\n\n### Measured\n\n{BEGIN}\nold numbers\n{END}\n\n### Other\n\n{OTHER_BEGIN}\n"
+              f"- old\n{OTHER_END}\n\nMore text.\n")
+    md += f"\n{OTHER_HEADING}\n\n{OTHER_BEGIN}\n- none yet\n{OTHER_END}\n"
+    assert check_readme(readme, md)  # stale
+    new = update_readme(readme, md)
+    assert check_readme(new, md) == [] and new.startswith("# Project") and new.endswith("More text.\n")
+    assert measured_section(md) in new and "old numbers" not in new
+    typed = new.replace("**Velocity**", "**Velocity** (typed by hand)")
+    problems = check_readme(typed, md)
+    assert len(problems) == 1 and "typed by hand" in problems[0]
+    with pytest.raises(ValueError, match="measured:begin"):
+        update_readme("# no markers\n", md)
+    with pytest.raises(ValueError, match="headline markers"):
+        measured_section("# not a summary\n")
