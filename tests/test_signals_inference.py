@@ -63,3 +63,36 @@ def test_holm_intervals_exclude_zero_exactly_when_holm_rejects():
         q = pool(x, threshold=0.0, level=lev, correlation=False)
         assert (q.low > 0 or q.high < 0) == bool(r)
     assert levels.max() == pytest.approx(1 - 0.05 / 6)  # the first step is Bonferroni's
+
+
+def _holm_brute_force(p, a):
+    """Holm's definition: reject rank j when every rank i <= j has p(i) <= a / (m - i + 1)."""
+    order = np.argsort(p, kind="stable")
+    m, reject = len(p), np.zeros(len(p), bool)
+    for i, k in enumerate(order):
+        if p[k] > a / (m - i):
+            break
+        reject[k] = True
+    return reject
+
+
+def test_holm_levels_of_one_sided_p_values_match_holm_at_half_alpha():
+    """One-sided p values are tested at alpha / 2 and its steps: an interval's lower bound
+    clears the threshold exactly when the one-sided Holm of the definition rejects."""
+    rng = np.random.default_rng(11)
+    for trial in range(200):
+        m = int(rng.integers(2, 7))
+        samples = [rng.normal(loc=mu, size=int(rng.integers(4, 12))) for mu in rng.uniform(-0.5, 1.5, m)]
+        p = np.array([pool(x, threshold=0.0, correlation=False).p for x in samples])
+        truth = _holm_brute_force(p, 0.05 / 2)
+        levels = corrected_levels(p, 0.05, "holm", one_sided=True)
+        for x, r, lev in zip(samples, truth, levels):
+            assert (pool(x, threshold=0.0, level=lev, correlation=False).low > 0) == bool(r)
+        assert ((adjust(p, "holm") <= 0.05 / 2) == truth).all()
+
+
+def test_one_sided_holm_does_not_step_down_on_a_p_value_between_the_two_sided_and_one_sided_steps():
+    # m = 2: the first step tests at 0.025 / 2 = 0.0125 one-sided; 0.02 is rejected two-sided only
+    p = np.array([0.02, 0.5])
+    assert corrected_levels(p, 0.05, "holm", one_sided=True) == pytest.approx([0.975, 0.975])
+    assert corrected_levels(p, 0.05, "holm") == pytest.approx([0.975, 0.95])

@@ -156,25 +156,32 @@ def adjust(p: npt.ArrayLike, method: str = "holm") -> np.ndarray:
     return out
 
 
-def corrected_levels(p: npt.ArrayLike, alpha: float, method: str = "holm") -> np.ndarray:
+def corrected_levels(p: npt.ArrayLike, alpha: float, method: str = "holm", *,
+                     one_sided: bool = False) -> np.ndarray:
     """The two-sided level of each endpoint's interval, consistent with the correction's decisions.
 
-    Holm's step-down tests the endpoint of rank ``j`` (by p value) at ``alpha / (m -
-    j + 1)``; its interval is given the matching level ``1 - alpha / (m - j + 1)``, and
-    the endpoints from the first one not rejected on share that one's level, so
-    that an interval excludes the null exactly when the correction rejects it (a t
-    test and its t interval are dual). Benjamini-Hochberg gives the false-coverage
-    adjusted level ``1 - R alpha / m`` (``R`` rejections, at least 1); no correction
-    gives ``1 - alpha``.
+    Holm's step-down at family-wise ``a`` rejects the endpoint of rank ``j = 1..m``
+    (by p value) when it and every endpoint before it have ``p(i) <= a / (m - i + 1)``.
+    Two-sided p values are tested at ``a = alpha``; one-sided ones (``one_sided``) at
+    ``a = alpha / 2``, each one-sided test being the lower bound of a two-sided
+    interval. The endpoint of rank ``j`` gets the level ``1 - alpha / (m - j + 1)``
+    (whose one-sided bound is at ``alpha / (2 (m - j + 1))``), and the endpoints from
+    the first one not rejected on share that one's level, so that an interval
+    excludes the null exactly when the correction rejects it (a t test and its t
+    interval are dual). Benjamini-Hochberg gives the false-coverage adjusted level
+    ``1 - R alpha / m`` (``R`` rejections at ``alpha``, or at ``alpha / 2`` for
+    one-sided p values; at least 1); no correction gives ``1 - alpha``.
 
     Parameters
     ----------
     p : array
-        Each endpoint's (two-sided, or one-sided at ``alpha / 2``) p value; NaN: not
-        tested, given ``1 - alpha / m``.
+        Each endpoint's p value (two-sided, or one-sided with ``one_sided``); NaN:
+        not tested, given ``1 - alpha / m``.
     alpha : float
-        The family-wise (or false-discovery) level.
+        The family-wise (or false-discovery) level of the two-sided intervals.
     method : {"holm", "bh", "none"}
+    one_sided : bool
+        The p values are one-sided: compared with ``alpha / 2`` and its steps.
 
     Returns
     -------
@@ -189,15 +196,16 @@ def corrected_levels(p: npt.ArrayLike, alpha: float, method: str = "holm") -> np
     ok = np.flatnonzero(np.isfinite(p))
     if method == "none" or not len(ok):
         return out
+    test = alpha / 2 if one_sided else alpha
     if method == "bh":
-        r = int((adjust(p, "bh")[ok] < alpha).sum())
+        r = int((adjust(p, "bh")[ok] <= test).sum())
         out[ok] = 1 - max(r, 1) * alpha / m
         return out
     order = ok[np.argsort(p[ok], kind="stable")]
     stopped = None
     for j, k in enumerate(order):
         level = 1 - alpha / (m - j)
-        if stopped is None and p[k] > alpha / (m - j):
+        if stopped is None and p[k] > test / (m - j):
             stopped = level
         out[k] = level if stopped is None else stopped
     return out
