@@ -101,11 +101,26 @@ def _bvh(path, joints):
     path.write_text("\n".join(lines) + "\n")
 
 
+#: what the draft guesses for the four long takes (#29): the wrist pair and the shoulder of
+#: the C3D files; for the QTM export the hand's right-hand marker (the study may read the
+#: midpoint of the three hand markers) and the shoulder
+DRAFTED = {
+    "HDM_bd_05-01_01_120.c3d": (["Bastian:RWRA", "Bastian:RWRB"], "Bastian:RSHO", 120.0, 5920),
+    "CMU_135_02.c3d": (["male:RWRA", "male:RWRB"], "male:RSHO", 120.0, 5202),
+    "CMU_85_12.c3d": (["Male:RWRA", "Male:RWRB"], "Male:RSHO", 120.0, 4499),
+    "DFKI_hand_embodiment_recording.tsv": ("hand_right", "right_shoulder", 100.0, 6000),
+}
+
+
 def test_the_draft_guesses_the_shipped_recordings_and_lists_the_rest(tmp_path):
     shipped = {r["file"]: r for r in sheet.read_sheet(ROOT / "config" / "recordings.tsv")}
     d = sheet.draft(DATA_DIR)
-    assert not d.unguessed and len(d.rows) == len(set(r["file"] for r in shipped.values()))
+    recordings = sorted(p.name for p in DATA_DIR.iterdir() if p.suffix in sheet.SUFFIXES)
+    assert not d.unguessed and [r["file"] for r in d.rows] == recordings
     for row in d.rows:
+        if row["file"] in DRAFTED:  # the long takes of #29, whatever the study's sheet reads of them
+            assert (row["endpoint"], row["origin"], row["rate"], row["frames"]) == DRAFTED[row["file"]], row["file"]
+            continue
         want = shipped[row["file"]]
         if row["file"] == "ABD_NL001_FP03.trc":  # the ISB styloids, whose midpoint the file's centusrs is
             assert row["endpoint"] == ["rs", "us"] and row["origin"] == want["origin"]
@@ -175,3 +190,19 @@ def test_the_shortest_gesture_is_known_from_the_sheet(monkeypatch, tmp_path):
     with pytest.raises(InputError, match="recordings\\[0\\] \\(shoulder_abduction\\): the name is also on "
                                          "config/test_recordings.tsv, line 3"):
         cfgs.check_study(validated("test.yaml", recordings=listed))
+
+
+def test_the_draft_reads_qtm_exports_and_names_a_tsv_that_is_not_one(tmp_path):
+    """A .tsv in the folder is read as a Qualisys export (#29): drafted with its names, rate
+    and frames; another TSV (a sheet saved beside the recordings) is listed as not readable."""
+    folder = tmp_path / "qtm"
+    folder.mkdir()
+    (folder / "reach.tsv").write_bytes((DATA_DIR / "DFKI_hand_embodiment_recording.tsv").read_bytes())
+    (folder / "sheet.tsv").write_text(HEADER + "\n" + GOOD + "\n")
+    d = sheet.draft(folder)
+    (row,) = d.rows
+    assert (row["name"], row["file"], row["rate"], row["frames"]) == ("reach", "reach.tsv", 100.0, 6000)
+    assert (row["endpoint"], row["origin"], row["units"]) == ("hand_right", "right_shoulder", None)
+    assert d.unguessed["sheet.tsv"].startswith("not readable: ")
+    assert "not a Qualisys (QTM) TSV export" in d.unguessed["sheet.tsv"]
+    assert not d.notes.get("reach.tsv")  # no gap in the hand or the shoulder

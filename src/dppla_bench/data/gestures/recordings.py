@@ -1,7 +1,7 @@
 """Real recordings as study gestures.
 
-:func:`read_markers` gives every marker or joint of a C3D, TRC or BVH file in
-metres; :func:`load_recording` turns one file into a study gesture: the end-point
+:func:`read_markers` gives every marker or joint of a C3D, TRC, BVH or Qualisys
+(QTM) TSV file in metres; :func:`load_recording` turns one file into a study gesture: the end-point
 relative to the shoulder (optionally in a body frame), gaps filled, resampled; or,
 with ``endpoint="all"``, the whole posture: every marker or joint relative to the
 origin as one ``(n, 3 p)`` trajectory.
@@ -20,6 +20,7 @@ from .base import Gesture
 from .bvh import read_bvh
 from .c3d import read_c3d
 from .markers import Markers
+from .qtm import read_qtm
 from .trc import read_trc
 
 
@@ -27,11 +28,11 @@ from .trc import read_trc
 ALL = "all"
 
 #: file ending -> reader ``(path, units) -> Markers``
-READERS = {".c3d": read_c3d, ".trc": read_trc, ".bvh": read_bvh}
+READERS = {".c3d": read_c3d, ".trc": read_trc, ".bvh": read_bvh, ".tsv": read_qtm}
 
 
 def read_markers(path: str | os.PathLike, *, units: str | None = None) -> Markers:
-    """Read every marker (C3D, TRC) or joint (BVH) of a file, in metres.
+    """Read every marker (C3D, TRC, QTM TSV) or joint (BVH) of a file, in metres.
 
     Parameters
     ----------
@@ -98,7 +99,7 @@ def load_recording(path: str | os.PathLike, *, endpoint: str | list[str], origin
     Parameters
     ----------
     path : str
-        C3D, TRC or BVH file.
+        C3D, TRC, BVH or QTM TSV (Qualisys Track Manager export, ``.tsv``) file.
     endpoint, origin : str or list of str
         Marker or joint names; a list means the midpoint of those. ``endpoint="all"``
         (:data:`ALL`): every marker or joint of the file (the origin's own included,

@@ -46,8 +46,8 @@ LISTS = ("endpoint", "origin", "axes")
 #: a row's column -> the key of the config's recording entry (the study reads these)
 ENTRY = {"name": "name", "file": "file", "endpoint": "endpoint", "origin": "origin", "units": "units",
          "axes": "axes", "stretch": "frames", "max_gap_s": "max_gap_s"}
-#: recordings the readers know
-SUFFIXES = (".c3d", ".trc", ".bvh")
+#: recordings the readers know (``.tsv``: a Qualisys Track Manager export)
+SUFFIXES = (".c3d", ".trc", ".bvh", ".tsv")
 SEPARATOR = ";"
 
 
