@@ -63,20 +63,30 @@ methods:
   douglas_peucker: {}
   uniform: {}
 # The analysis plan, stated before the data (printed at the top of results/summary.md).
-# Each claim of the paper has a reading (at_least: r at or above the paper's level less
-# the tolerance; band: within level +- tolerance), a primary endpoint (the statistic of
-# `measure` against the `reference`, at every rate of `rates`, pooled over the domain's
-# units) and a domain (by default 3-D arm or hand end-points: the synthetic families and
-# the recordings listed; the controls and the other dimensions get their own table and
-# never enter the paper's tallies). Verdicts: reproduced (the pooled interval's lower
-# bound at or above level - tolerance at every rate), exceeded (at or above level +
-# tolerance, the paper undersells it), not reproduced (otherwise), n/a (too few targets:
-# fewer than min_pairs pairs, or a degenerate truth: the reference's spread below
-# min_reference_sd). Intervals: units pooled on Fisher's z with a t interval over units
-# (a family is one unit: the mean of its seeds); per gesture, the bootstrap over blocks of
-# time. The primary endpoints are corrected together (Holm, family-wise alpha); the
-# comparisons with the baselines (paired on the same bootstrap windows) are corrected
-# among themselves.
+# Each claim of the paper has a reading (at_least: r at or above the threshold, the
+# paper's level less the tolerance; band: within level +- tolerance), a primary endpoint
+# (the statistic of `measure` against the `reference`, at every rate of `rates`, pooled
+# over the domain's units) and a domain (by default 3-D arm or hand end-points: the
+# synthetic families and the recordings listed, each generator counted once; a family
+# under `lengths` is the same generator at another length, a length check reported
+# beside its sibling; the controls and the other dimensions get their own table and
+# never enter the paper's tallies). Verdicts, read off the corrected interval at the
+# claim's worst rate: reproduced (the interval at or above the threshold), exceeded
+# (besides, at or above level + tolerance: the paper undersells it), inconclusive (the
+# interval contains the threshold), contradicted (wholly below it), n/a (too few
+# targets: fewer than min_pairs pairs, or a degenerate truth: the reference's spread
+# below min_reference_sd). Beside each verdict: the rates of the whole grid where the
+# claim holds (corrected lower bound at or above the threshold); for a drop, where the
+# pooled r first falls below its plateau (the median r of the rates before) by more
+# than the drop's threshold; the mean gap between targets in samples at the worst rate
+# (below 4 samples the target curvature is quantised). Intervals: units pooled on
+# Fisher's z with a t interval over units (a family is one unit: the mean of its seeds);
+# per gesture, the bootstrap over blocks of time. The primary endpoints are corrected
+# together (one-sided Holm at alpha / 2, the two-sided intervals at the matching
+# levels); the comparisons with the baselines (paired on the same bootstrap windows)
+# are corrected among themselves. Secondary tables (tables/secondary.csv): the primary
+# endpoints on the recordings only, the synthetic families only, each unit left out,
+# and each length check in place of its sibling.
 plan:
   alpha: 0.05
   correction: holm
@@ -85,7 +95,8 @@ plan:
   min_reference_sd: 1.0e-9
   baselines: [uniform, douglas_peucker, curvature_extrema]
   domain:
-    families: [reach, draw_varied, reach_10k, draw_varied_10k]
+    families: [reach, draw_varied]
+    lengths: {reach_10k: reach, draw_varied_10k: draw_varied}
     recordings: [tennis_serve, basket_sprint, box_handling, shoulder_abduction, wave_bye, salsa_09, salsa_01]
   controls: [reach_cs, draw_varied_cs]
   claims:

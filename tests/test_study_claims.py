@@ -9,7 +9,8 @@ import pytest
 from conftest import PLAN
 from dppla_bench.errors import InputError
 from dppla_bench.study.claims import (
-    comparisons, domain_curves, load_plan, primary_endpoints, tallies, unit_verdicts, verdicts_markdown,
+    comparisons, domain_curves, load_plan, primary_endpoints, secondary_endpoints, tallies, unit_verdicts,
+    verdicts_markdown,
 )
 
 RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
@@ -34,11 +35,12 @@ def _verdict(v, unit, claim, reference="estimated"):
 def test_the_readings_give_three_levels_and_n_a():
     acc = P.claims["acceleration"]  # at least 0.85, exceeded from 0.95
     assert acc.verdict(0.86, 0.9) == "reproduced" and acc.verdict(0.96, 0.99) == "exceeded"
-    assert acc.verdict(0.80, 0.9) == "not reproduced" and acc.verdict(np.nan, 0.9) == "n/a"
+    assert acc.verdict(0.80, 0.9) == "inconclusive" and acc.verdict(np.nan, 0.9) == "n/a"
+    assert acc.verdict(0.70, 0.84) == "contradicted"
     vel = P.claims["velocity"]  # level 1: r cannot exceed it
     assert vel.verdict(0.99, 1.0) == "reproduced"
     band = dataclasses.replace(acc, reading="band")
-    assert band.verdict(0.86, 0.94) == "reproduced" and band.verdict(0.86, 0.97) == "not reproduced"
+    assert band.verdict(0.86, 0.94) == "reproduced" and band.verdict(0.86, 0.97) == "inconclusive"
     assert band.verdict(0.96, 0.99) == "exceeded"
     assert "r >= 0.85 at every rate 0.50-0.70" == acc.describe()
 
@@ -52,10 +54,11 @@ def test_a_unit_reproduces_only_when_every_rate_does():
     v = unit_verdicts(pd.concat([good, bad, high]), None, P, method="dppla", references=("estimated",))
     assert _verdict(v, "rec_a", "acceleration")["verdict"] == "reproduced"
     row = _verdict(v, "rec_b", "acceleration")
-    assert row["verdict"] == "not reproduced" and row["at"] == 0.65
+    assert row["verdict"] == "contradicted" and row["at"] == 0.65  # [0.79, 0.81] wholly below 0.85
+    assert row["holds_at"] == "0.50-0.60, 0.70-0.95"  # over the whole grid, beyond the claim's rates
     assert _verdict(v, "rec_c", "acceleration")["verdict"] == "exceeded"
     assert set(v["scope"]) == {"domain"} and tallies(v)["acceleration"] == {
-        "reproduced": 1, "exceeded": 1, "not reproduced": 1, "n/a": 0}
+        "reproduced": 1, "exceeded": 1, "inconclusive": 0, "contradicted": 1, "n/a": 0}
 
 
 def test_too_few_pairs_or_a_degenerate_truth_is_n_a_and_controls_stay_apart():
@@ -85,7 +88,7 @@ def test_primary_endpoints_pool_the_domain_and_are_corrected():
                      + [_rows("other", "velocity", 0.1, name="not_in_domain")])
     prim = primary_endpoints(corr, None, P, method="dppla").set_index("claim")
     assert prim.loc["velocity", "verdict"] == "reproduced" and prim.loc["velocity", "n_units"] == 4
-    assert prim.loc["acceleration", "verdict"] == "not reproduced"
+    assert prim.loc["acceleration", "verdict"] == "contradicted"  # 0.70 wholly below 0.85
     assert prim.loc["curvature", "verdict"] in ("reproduced", "exceeded")
     assert prim.loc["segmentation", "verdict"] == "n/a"  # no segmentation table
     assert (prim["p_adjusted"].dropna() >= prim["p"].dropna()).all()  # Holm never lowers a p value
@@ -125,3 +128,68 @@ def test_a_bad_plan_is_refused():
     bad = {**PLAN, "claims": {**PLAN["claims"], "velocity": {**PLAN["claims"]["velocity"], "reading": "about"}}}
     with pytest.raises(InputError, match="reading"):
         load_plan(bad)
+
+
+def _shape_study():
+    """Four recordings: velocity 0.99 up to 0.90 and around its threshold 0.95 at 0.95; acceleration
+    0.99 up to 0.90 and 0.80 at 0.95 (the fall beyond the claim's 0.70-0.80)."""
+    rows = []
+    for k, n in enumerate(P.recordings[:4]):
+        v = np.where(RATES <= 0.90, 0.99, (0.92, 0.975, 0.93, 0.97)[k])
+        a = np.where(RATES <= 0.90, 0.99 - 0.002 * k, 0.80 + 0.005 * k)
+        rows += [_rows(f"rec{k}", "velocity", v, name=n), _rows(f"rec{k}", "acceleration", a, name=n)]
+    gestures = pd.DataFrame({"gesture": [f"rec{k}" for k in range(4)], "n_samples": 2001})
+    return pd.concat(rows), gestures
+
+
+def test_an_interval_containing_the_threshold_is_inconclusive_and_one_below_it_contradicted():
+    corr, gestures = _shape_study()
+    prim = primary_endpoints(corr, None, P, method="dppla", gestures=gestures).set_index("claim")
+    vel = prim.loc["velocity"]
+    assert vel["corrected_low"] < 0.95 < vel["corrected_high"] and vel["verdict"] == "inconclusive"
+    assert vel["at"] == 0.95 and vel["holds_at"] == "0.50-0.90"  # where the corrected bound clears 0.95
+    assert vel["gap_samples"] == pytest.approx(2000 / 99)  # 100 targets of 2001 samples at 0.95
+    drop = prim.loc["acceleration_drop"]
+    assert drop["corrected_high"] < 0.10 and drop["verdict"] == "contradicted"
+    assert drop["holds_at"] == "0.90"  # the drop clears 0.10 only from 0.90 to 0.95
+    # the shape: the fall comes at 0.95, from a plateau of about 0.99
+    assert drop["fall_at"] == 0.95 and drop["plateau"] == pytest.approx(0.987, abs=0.002)
+    assert drop["fall_low"] > 0.10 and drop["fall_drop"] == pytest.approx(0.1795, abs=0.003)
+    assert prim.loc["acceleration", "verdict"] == "exceeded" and np.isnan(prim.loc["velocity", "fall_at"])
+
+
+def test_the_verdict_follows_the_corrected_interval_at_every_level():
+    c = P.claims["curvature"]  # threshold 0.80, exceeded from 0.90
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        lo, hi = np.sort(rng.uniform(0.6, 1.0, 2))
+        v = c.verdict(lo, hi)
+        want = ("contradicted" if hi < 0.80 else "inconclusive" if lo < 0.80 else
+                "exceeded" if lo >= 0.90 else "reproduced")
+        assert v == want
+    assert c.combine(["reproduced", "exceeded"]) == "reproduced"
+    assert c.combine(["exceeded", "inconclusive", "contradicted"]) == "contradicted"
+    assert c.combine(["reproduced", "inconclusive"]) == "inconclusive" and c.combine([]) == "n/a"
+
+
+def test_a_length_check_is_not_a_unit_of_the_domain_and_the_secondary_tables_subset_it():
+    fams = []
+    for fam, name, base in (("reach-0.5mm", "reach", 0.97), ("reach_10k-0.5mm", "reach_10k", 0.99),
+                            ("draw_varied-0.5mm", "draw_varied", 0.96)):
+        fams += [_rows(f"{name}_s{s}-0.5mm", "velocity", base + 0.002 * s, family=fam, name=name, seed=s,
+                       source="synthetic") for s in (1, 2)]
+    recs = [_rows(f"rec{k}", "velocity", 0.98 + 0.003 * k, name=n) for k, n in enumerate(P.recordings[:2])]
+    corr = pd.concat(fams + recs)
+    assert P.scope("reach_10k", "synthetic") == "length" and P.lengths["reach_10k"] == "reach"
+    v = unit_verdicts(corr, None, P, method="dppla", references=("estimated",))
+    assert _verdict(v, "reach_10k-0.5mm", "velocity")["scope"] == "length"
+    prim = primary_endpoints(corr, None, P, method="dppla").set_index("claim")
+    assert prim.loc["velocity", "n_units"] == 4 and "reach_10k" not in prim.loc["velocity", "units"]
+    sec = secondary_endpoints(corr, None, P, method="dppla")
+    vel = sec[sec["claim"] == "velocity"].set_index("subset")
+    assert vel.loc["recordings", "n_units"] == 2 and vel.loc["synthetic", "n_units"] == 2
+    assert vel.loc["without rec0", "n_units"] == 3 and "rec0" not in vel.loc["without rec0", "units"]
+    swapped = vel.loc["reach_10k for reach", "units"]
+    assert "reach_10k-0.5mm" in swapped and "reach-0.5mm" not in swapped
+    with pytest.raises(InputError, match="lengths"):
+        load_plan({**PLAN, "domain": {**PLAN["domain"], "lengths": {"reach_10k": "no_such_family"}}})

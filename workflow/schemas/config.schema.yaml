@@ -345,6 +345,7 @@ properties:
         properties:
           families: {type: array, items: {type: string}, description: Names of the synthetic families.}
           recordings: {type: array, items: {type: string}, description: Names of the recordings.}
+          lengths: {type: object, additionalProperties: {type: string}, description: "Length checks: {family: sibling}, a family that is the same generator as a family of the domain at another length; reported beside its sibling, never a unit of the domain (a generator counts once)."}
       controls: {type: array, items: {type: string}, description: "Control families: their own table, never in the paper's tallies."}
       claims:
         type: object

@@ -7,15 +7,16 @@ the baselines) and the Markdown of the per-unit verdicts.
 """
 
 from ._markdown import verdicts_markdown
-from .plan import READINGS, STATISTICS, VERDICTS, Claim, Plan, load_plan
+from .plan import HOLDS, READINGS, STATISTICS, VERDICTS, Claim, Plan, load_plan
 from .units import SERIES_COLUMNS, series, units
 from .verdicts import (
-    COMPARISON_COLUMNS, CURVE_COLUMNS, PRIMARY_COLUMNS, VERDICT_COLUMNS, comparisons, domain_curves,
-    primary_endpoints, read_back, tallies, unit_verdicts,
+    COMPARISON_COLUMNS, CURVE_COLUMNS, PRIMARY_COLUMNS, SECONDARY_COLUMNS, VERDICT_COLUMNS, comparisons,
+    domain_curves, primary_endpoints, rate_ranges, read_back, secondary_endpoints, tallies, unit_verdicts,
 )
 
 __all__ = [
-    "COMPARISON_COLUMNS", "CURVE_COLUMNS", "PRIMARY_COLUMNS", "READINGS", "SERIES_COLUMNS", "STATISTICS",
-    "VERDICTS", "VERDICT_COLUMNS", "Claim", "Plan", "comparisons", "domain_curves", "load_plan",
-    "primary_endpoints", "read_back", "series", "tallies", "unit_verdicts", "units", "verdicts_markdown",
+    "COMPARISON_COLUMNS", "CURVE_COLUMNS", "HOLDS", "PRIMARY_COLUMNS", "READINGS", "SECONDARY_COLUMNS",
+    "SERIES_COLUMNS", "STATISTICS", "VERDICTS", "VERDICT_COLUMNS", "Claim", "Plan", "comparisons",
+    "domain_curves", "load_plan", "primary_endpoints", "rate_ranges", "read_back", "secondary_endpoints",
+    "series", "tallies", "unit_verdicts", "units", "verdicts_markdown",
 ]

@@ -1,21 +1,34 @@
 """The analysis plan: each claim's reading, primary endpoint and domain, from the config.
 
 The plan is the config's ``plan`` block, stated before the data (and printed at the
-top of ``results/summary.md``). A claim's *reading* says what reproducing it means:
+top of ``results/summary.md``). A claim's *threshold* is the paper's level less its
+tolerance; its verdict is read off an interval (for the primary endpoint: the
+corrected interval at the claim's worst rate), on the levels a referee uses:
 
-- ``at_least``: the statistic is at or above ``level - tolerance`` (reproduced), and
-  at or above ``level + tolerance`` where the paper undersells it (exceeded);
-- ``band``: it lies within ``level +- tolerance`` (reproduced), wholly above it
-  (exceeded).
+- **reproduced**: the interval lies at or above the threshold (``at_least``), or
+  within ``level +- tolerance`` (``band``);
+- **exceeded**: a reproduced claim whose interval also clears the stated margin
+  above the paper's level, ``level + tolerance`` (never for a correlation or a
+  kappa whose ``level + tolerance`` is 1 or more; for ``band``: wholly above the band);
+- **inconclusive**: the interval contains the threshold (the data cannot tell);
+- **contradicted**: the interval lies wholly on the wrong side, below the threshold;
+- **n/a**: the statistic cannot be computed (too few pairs, a degenerate truth).
 
-Anything else is *not reproduced*; *n/a* where the statistic cannot be computed (too
-few pairs, a degenerate truth).
+A claim about every rate of a range holds when it holds at every rate: a unit or an
+endpoint is reproduced (exceeded) when every rate is, contradicted when some rate is,
+inconclusive otherwise. Beside the verdict the tables give the rates at which the
+claim holds (its corrected lower bound clears the threshold), over the study's whole
+grid of rates.
+
+The domain counts a generator once: a family listed under ``domain.lengths`` (the
+same generator at another length, e.g. ``reach_10k`` of ``reach``) is a *length
+check* reported beside its sibling (scope ``length``), never a unit of the domain.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -26,8 +39,10 @@ from ...errors import InputError
 READINGS = ("at_least", "band")
 #: the statistics a claim's primary endpoint may use
 STATISTICS = ("pearson", "drop", "kappa_w")
-#: the four verdicts
-VERDICTS = ("reproduced", "exceeded", "not reproduced", "n/a")
+#: the verdicts, best first
+VERDICTS = ("reproduced", "exceeded", "inconclusive", "contradicted", "n/a")
+#: the verdicts where the claim holds (its interval clears the threshold)
+HOLDS = ("reproduced", "exceeded")
 
 
 @dataclass(frozen=True)
@@ -90,7 +105,7 @@ class Claim:
         return f"{what} >= {self.threshold:.2f} {where}"
 
     def verdict(self, low: float, high: float) -> str:
-        """The verdict of an interval (its bounds at the worst rate).
+        """The verdict of one interval (e.g. the bounds at one rate).
 
         Parameters
         ----------
@@ -100,15 +115,46 @@ class Claim:
         Returns
         -------
         str
-            One of :data:`VERDICTS`.
+            One of :data:`VERDICTS`: contradicted when ``high`` is below the
+            threshold, inconclusive when the interval contains it (or, for a band,
+            straddles an edge of the band), reproduced or exceeded when it clears it.
         """
         if not (np.isfinite(low) and np.isfinite(high)):
             return "n/a"
+        if high < self.threshold:
+            return "contradicted"
+        if low < self.threshold:
+            return "inconclusive"
         if self.tolerance > 0 and low >= self.above and self.above < _CEILING.get(self.statistic, np.inf):
             return "exceeded"
-        if self.reading == "band":
-            return "reproduced" if low >= self.threshold and high <= self.above else "not reproduced"
-        return "reproduced" if low >= self.threshold else "not reproduced"
+        if self.reading == "band" and high > self.above:
+            return "inconclusive"
+        return "reproduced"
+
+    def combine(self, per_rate: list[str]) -> str:
+        """The verdict of a claim over several rates from the verdict at each.
+
+        The claim holds at every rate or it does not (an intersection-union test):
+        n/a if any rate is n/a, exceeded if every rate exceeds, reproduced if every
+        rate reproduces or exceeds, contradicted if any rate is contradicted,
+        inconclusive otherwise.
+
+        Parameters
+        ----------
+        per_rate : list of str
+            :data:`VERDICTS`, one per rate.
+
+        Returns
+        -------
+        str
+        """
+        if not per_rate or "n/a" in per_rate:
+            return "n/a"
+        if all(v == "exceeded" for v in per_rate):
+            return "exceeded"
+        if all(v in HOLDS for v in per_rate):
+            return "reproduced"
+        return "contradicted" if "contradicted" in per_rate else "inconclusive"
 
 
 #: a correlation or a kappa cannot exceed 1: a level + tolerance at or above it is never "exceeded"
@@ -137,6 +183,9 @@ class Plan:
         The methods the exact method is compared with (paired).
     families, recordings : tuple of str
         The domain: the synthetic families (their names) and recordings that count.
+    lengths : dict
+        ``{family: sibling}``: a family that is a length check of a family of the
+        domain (the same generator at another length), reported beside it.
     controls : tuple of str
         Control families (own table).
     applications_rate : float
@@ -158,9 +207,11 @@ class Plan:
     applications_rate: float
     segmentation: tuple[str, ...]
     synthesis: tuple[str, ...]
+    lengths: Mapping[str, str] = field(default_factory=dict)
 
     def scope(self, name: str, source: str) -> str:
-        """Where a unit's verdicts go: ``domain`` (the paper's tallies), ``control`` or ``other``.
+        """Where a unit's verdicts go: ``domain`` (the paper's tallies), ``length`` (a length
+        check of a family of the domain), ``control`` or ``other``.
 
         Parameters
         ----------
@@ -174,18 +225,23 @@ class Plan:
         """
         if name in self.controls:
             return "control"
+        if source == "synthetic" and name in self.lengths:
+            return "length"
         inside = self.families if source == "synthetic" else self.recordings
         return "domain" if name in inside else "other"
 
-    def levels(self) -> dict[str, tuple[float, float, float]]:
-        """The paper's level of each correlation measure and its rates, as the figures draw them.
+    def levels(self) -> dict[str, tuple[float, float, float, float]]:
+        """The paper's level of each correlation measure, its rates and the threshold tested.
 
         Returns
         -------
         dict
-            ``{measure: (r, first rate, last rate)}``.
+            ``{measure: (r, first rate, last rate, threshold)}``: the figures draw the
+            threshold the verdict tests (the paper's level less the tolerance) and the
+            paper's level beside it.
         """
-        return {c.measure: (c.level, *c.rates) for c in self.claims.values() if c.statistic == "pearson"}
+        return {c.measure: (c.level, *c.rates, c.threshold) for c in self.claims.values()
+                if c.statistic == "pearson"}
 
 
 def load_plan(block: Mapping[str, Any]) -> Plan:
@@ -203,7 +259,8 @@ def load_plan(block: Mapping[str, Any]) -> Plan:
     Raises
     ------
     InputError
-        If a claim's reading or statistic is unknown, or its rates are reversed.
+        If a claim's reading or statistic is unknown, its rates are reversed, or a
+        length check's sibling is not a family of the domain.
     """
     claims = {}
     for cid, c in block["claims"].items():
@@ -217,9 +274,14 @@ def load_plan(block: Mapping[str, Any]) -> Plan:
                             quote=c["quote"], reading=c["reading"], level=float(c["level"]),
                             tolerance=float(c["tolerance"]), rates=(lo, hi))
     dom, app = block["domain"], block["applications"]
+    lengths = dict(dom.get("lengths") or {})
+    for fam, sibling in lengths.items():
+        if sibling not in dom["families"] or fam in dom["families"]:
+            raise InputError(f"plan.domain.lengths.{fam}: {sibling!r} must be a family of the domain and "
+                             f"{fam!r} not one")
     return Plan(claims=claims, alpha=float(block["alpha"]), correction=block["correction"],
                 reference=block["reference"], min_pairs=int(block["min_pairs"]),
                 min_reference_sd=float(block["min_reference_sd"]), baselines=tuple(block["baselines"]),
                 families=tuple(dom["families"]), recordings=tuple(dom["recordings"]),
                 controls=tuple(block["controls"]), applications_rate=float(app["rate"]),
-                segmentation=tuple(app["segmentation"]), synthesis=tuple(app["synthesis"]))
+                segmentation=tuple(app["segmentation"]), synthesis=tuple(app["synthesis"]), lengths=lengths)
