@@ -52,7 +52,7 @@ def _judged():
                            diff_high=np.nan)
     j = judge_study(corr, paired, seg, None, pd.DataFrame(columns=["gesture", "n_samples", "fs", "stroke_s"]),
                     plan=PLAN)
-    return j, write_summary(j.primary, j.verdicts, j.comparisons, j.breakpoints, plan=PLAN)
+    return j, write_summary(j.primary, j.verdicts, j.comparisons, j.breakpoints, plan=PLAN, secondary=j.secondary)
 
 
 def test_summary_opens_with_one_sentence_per_claim_read_from_the_tables():
@@ -69,6 +69,25 @@ def test_summary_opens_with_one_sentence_per_claim_read_from_the_tables():
     t = j.verdicts[(j.verdicts["claim"] == "velocity") & (j.verdicts["reference"] == "estimated")]
     c = t["verdict"].value_counts()
     assert f"| velocity | estimated | {c.get('reproduced', 0)} | {c.get('exceeded', 0)} |" in md
+
+
+def test_summary_gives_the_new_levels_where_each_claim_holds_and_the_secondary_endpoints():
+    j, md = _judged()
+    head = md.split(HEADLINE[0])[1].split(HEADLINE[1])[0]
+    assert "not reproduced" not in md
+    assert "(reproduced/exceeded/inconclusive/contradicted/n/a)" in head
+    for _, r in j.primary.iterrows():
+        if r["verdict"] != "n/a":
+            line = next(ln for ln in head.splitlines() if ln.startswith("- **") and r["paper"] in ln)
+            assert (f"holds at rates {r['holds_at']}" if r["holds_at"] != "none" else "holds at no rate") in line
+    drop = j.primary.set_index("claim").loc["acceleration_drop"]
+    assert np.isnan(drop["fall_at"]) and "never falls below its plateau" in head  # a smooth decline
+    # the plan states the levels before the data
+    plan = md.split("## The analysis plan (stated before the data)")[1]
+    assert "inconclusive (the interval contains the threshold)" in plan and "contradicted" in plan
+    assert "reach_10k a length check of reach" in plan
+    assert "## Secondary endpoints" in md and "| without salsa |" in md and "| recordings |" in md
+    assert set(j.secondary["subset"]) >= {"recordings", "synthetic", "without reach", "without salsa"}
 
 
 def test_readme_block_is_regenerated_and_checked():

@@ -1,5 +1,6 @@
 # The paper's claims judged on the study's tables as the config's analysis plan reads
-# them: the primary endpoints (per claim, over its domain, corrected), the per-unit
+# them: the primary endpoints (per claim, over its domain, corrected), the secondary ones
+# (recordings only, synthetic only, leave one unit out, the length checks), the per-unit
 # verdicts, the comparisons with the baselines, the breakpoints and the summary.
 
 
@@ -16,6 +17,7 @@ rule judge_claims:
             caption="../report/primary.rst",
             category="Paper comparison",
         ),
+        secondary="{study}/tables/secondary.csv",
         verdicts=report(
             "{study}/tables/verdicts.csv",
             caption="../report/verdicts.rst",
@@ -43,6 +45,7 @@ rule judge_claims:
 rule write_summary:
     input:
         primary=rules.judge_claims.output.primary,
+        secondary=rules.judge_claims.output.secondary,
         verdicts=rules.judge_claims.output.verdicts,
         comparisons=rules.judge_claims.output.comparisons,
         breakpoints=rules.judge_claims.output.breakpoints,

@@ -543,7 +543,8 @@ def read_back(table: pd.DataFrame) -> pd.DataFrame:
     """A verdict table as read from its CSV: "n/a" verdicts and outcomes restored.
 
     ``pandas.read_csv`` reads the text "n/a" as a missing value; the verdict and
-    outcome columns are words, never missing.
+    outcome columns are words, never missing, and ``holds_at`` is text ("none" where
+    the claim holds at no rate).
 
     Parameters
     ----------
@@ -558,4 +559,6 @@ def read_back(table: pd.DataFrame) -> pd.DataFrame:
     for col in ("verdict", "outcome", "study_verdict"):
         if col in t:
             t[col] = t[col].fillna("n/a").astype(str)
+    if "holds_at" in t:
+        t["holds_at"] = t["holds_at"].fillna("none").astype(str)
     return t

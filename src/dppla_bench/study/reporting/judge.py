@@ -25,6 +25,9 @@ class Judgement:
     ----------
     primary : pandas.DataFrame
         One row per claim, judged on its domain and corrected (:func:`claims.primary_endpoints`).
+    secondary : pandas.DataFrame
+        The same on subsets of the units: recordings only, synthetic only, leave one
+        unit out, the length checks (:func:`claims.secondary_endpoints`).
     verdicts : pandas.DataFrame
         Every unit's verdict of every claim and reference (:func:`claims.unit_verdicts`).
     comparisons : pandas.DataFrame
@@ -40,6 +43,7 @@ class Judgement:
     comparisons: pd.DataFrame
     markdown: str
     breakpoints: pd.DataFrame
+    secondary: pd.DataFrame | None = None
 
 
 def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFrame | None,
@@ -65,16 +69,18 @@ def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | No
     """
     p = claims.load_plan(plan)
     method = exact_method()
-    primary = claims.primary_endpoints(corr, seg, p, method=method)
+    primary = claims.primary_endpoints(corr, seg, p, method=method, gestures=gestures)
+    secondary = claims.secondary_endpoints(corr, seg, p, method=method, gestures=gestures)
     verdicts = claims.unit_verdicts(corr, seg, p, method=method, references=references)
     comp = claims.comparisons(paired, seg, synth, p, method=method)
     breaks = pd.concat([breakpoints(corr, gestures, reference=r) for r in references], ignore_index=True)
     return Judgement(primary=primary, verdicts=verdicts, comparisons=comp,
-                     markdown=claims.verdicts_markdown(verdicts), breakpoints=breaks)
+                     markdown=claims.verdicts_markdown(verdicts), breakpoints=breaks, secondary=secondary)
 
 
 def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame, breaks: pd.DataFrame, *,
-                  plan: Mapping[str, Any], sensitivity: pd.DataFrame | None = None,
+                  plan: Mapping[str, Any], secondary: pd.DataFrame | None = None,
+                  sensitivity: pd.DataFrame | None = None,
                   timescale: pd.DataFrame | None = None, max_cv: float = 0.25,
                   differentiation: pd.DataFrame | None = None,
                   configured: Mapping[str, Any] | None = None) -> str:
@@ -86,6 +92,8 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
         The tables of :func:`judge_study`.
     plan : mapping
         The config's ``plan`` block.
+    secondary : pandas.DataFrame, optional
+        The secondary endpoints (:func:`claims.secondary_endpoints`).
     sensitivity, timescale : pandas.DataFrame, optional
         The full study's sensitivity and time-scale tables.
     max_cv : float
@@ -103,6 +111,8 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
     primary, verdicts, comp = (claims.read_back(t) for t in (primary, verdicts, comp))
     if sensitivity is not None:
         sensitivity = claims.read_back(sensitivity)
+    if secondary is not None:
+        secondary = claims.read_back(secondary)
     quoted = breaks[(breaks["reference"] == p.reference) & (breaks["method"] == exact_method())]
     extra = []
     if sensitivity is not None:
@@ -111,4 +121,4 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
         extra.append(timescale_line(timescale, max_cv))
     if differentiation is not None and len(differentiation) and configured is not None:
         extra.append(differentiation_line(differentiation, configured))
-    return summary.summary_markdown(primary, verdicts, comp, p, quoted, extra=extra)
+    return summary.summary_markdown(primary, verdicts, comp, p, quoted, extra=extra, secondary=secondary)

@@ -1,9 +1,11 @@
 """``results/summary.md`` from the tables and the analysis plan.
 
-It opens with one sentence per claim (the answer, the number, its interval and
-its domain), then the comparisons with the baselines (where a baseline wins, by
-how much), the tallies per unit, the units outside the domain, and the plan as it
-was stated. Every number is read from the tables, so the README (which quotes
+It opens with one sentence per claim (the answer, the number, its interval, its
+domain, the rates where it holds and, for a drop, where the fall happens), then
+the comparisons with the baselines (where a baseline wins, by how much), the
+tallies per unit, the length checks beside their siblings, the secondary endpoints
+(recordings only, synthetic only, leave one unit out), the units outside the
+domain, and the plan as it was stated. Every number is read from the tables, so the README (which quotes
 the headline between :data:`HEADLINE`'s markers) cannot drift from the results.
 """
 
@@ -12,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..claims import Plan, tallies
+from ..claims import VERDICTS, Plan, tallies
 
 #: the markers around the headline (the README quotes it)
 HEADLINE = ("<!-- headline:begin -->", "<!-- headline:end -->")
@@ -41,8 +43,27 @@ def _domain(primary: pd.Series, verdicts: pd.DataFrame) -> str:
             f"{len(names) - fam} recordings)")
 
 
+def _beside(primary: pd.Series) -> str:
+    """The rates where the claim holds, the gap between targets at the worst rate, the fall."""
+    out = []
+    holds = primary.get("holds_at")
+    if isinstance(holds, str) and holds:
+        out.append(f"holds at rates {holds}" if holds != "none" else "holds at no rate")
+    gap = primary.get("gap_samples", np.nan)
+    if gap is not None and np.isfinite(gap):
+        out.append(f"targets every {gap:.1f} samples at the worst rate")
+    fall = primary.get("fall_at", np.nan)
+    if fall is not None and np.isfinite(fall):
+        out.append(f"the fall comes at rate {fall:.2f}: r {_num(primary['fall_value'])} against a plateau of "
+                   f"{_num(primary['plateau'])} over the rates before, a drop of {_num(primary['fall_drop'])} "
+                   f"[{_num(primary['fall_low'])}, {_num(primary['fall_high'])}]")
+    elif "fall_at" in primary and np.isfinite(primary.get("plateau", np.nan)):
+        out.append(f"r never falls below its plateau ({_num(primary['plateau'])}) by the drop's threshold")
+    return "".join(f"; {x}" for x in out)
+
+
 def claim_sentence(primary: pd.Series, verdicts: pd.DataFrame) -> str:
-    """One sentence of a claim: answer, number, interval and domain.
+    """One sentence of a claim: answer, number, interval, domain, where it holds.
 
     Parameters
     ----------
@@ -63,7 +84,7 @@ def claim_sentence(primary: pd.Series, verdicts: pd.DataFrame) -> str:
             f"**{primary['verdict']}**: pooled {_num(primary['value'])}{at}, 95% interval "
             f"[{_num(primary['low'])}, {_num(primary['high'])}], {_CORRECTED[primary['correction']]} "
             f"[{_num(primary['corrected_low'])}, {_num(primary['corrected_high'])}] (corrected p "
-            f"{_num(primary['p_adjusted'], '{:.3g}')}); {_domain(primary, verdicts)}.")
+            f"{_num(primary['p_adjusted'], '{:.3g}')}); {_domain(primary, verdicts)}{_beside(primary)}.")
 
 
 def comparison_lines(comp: pd.DataFrame) -> list[str]:
@@ -92,11 +113,70 @@ def comparison_lines(comp: pd.DataFrame) -> list[str]:
 
 
 def _tally_rows(verdicts: pd.DataFrame, scope: str) -> list[str]:
-    rows = ["| claim | reference | reproduced | exceeded | not reproduced | n/a |", "|---|---|---|---|---|---|"]
+    rows = ["| claim | reference | " + " | ".join(VERDICTS) + " |", "|---|---|" + "---|" * len(VERDICTS)]
     for ref in dict.fromkeys(verdicts["reference"]):
         for claim, c in tallies(verdicts, scope, ref).items():
-            rows.append(f"| {claim} | {ref} | {c['reproduced']} | {c['exceeded']} | {c['not reproduced']} "
-                        f"| {c['n/a']} |")
+            rows.append(f"| {claim} | {ref} | " + " | ".join(str(c[k]) for k in VERDICTS) + " |")
+    return rows
+
+
+def _cell(r: pd.Series) -> str:
+    if r["verdict"] == "n/a" or not np.isfinite(r["value"]):
+        return "n/a"
+    return f"{r['verdict']} {_num(r['value'])} [{_num(r['low'])}, {_num(r['high'])}]"
+
+
+def length_rows(verdicts: pd.DataFrame, plan: Plan) -> list[str]:
+    """Each length check beside its sibling: the verdict and value of every claim.
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        The per-unit verdicts.
+    plan : Plan
+        Its ``lengths``.
+
+    Returns
+    -------
+    list of str
+        A Markdown table (empty when no length check was judged).
+    """
+    v = verdicts[verdicts["reference"] == plan.reference]
+    rows = []
+    for fam, sibling in plan.lengths.items():
+        a, b = v[v["name"] == fam], v[v["name"] == sibling]
+        for claim in dict.fromkeys(a["claim"]):
+            x, y = a[a["claim"] == claim], b[b["claim"] == claim]
+            mine = _cell(y.iloc[0]) if len(y) else "\u2013"
+            rows.append(f"| {claim} | {sibling} | {mine} | {fam} | {_cell(x.iloc[0])} |")
+    if not rows:
+        return []
+    return ["| claim | family | verdict, value at the worst rate [interval] | length check | verdict, value |",
+            "|---|---|---|---|---|", *rows]
+
+
+def secondary_rows(secondary: pd.DataFrame) -> list[str]:
+    """The secondary endpoints: a row per subset, a column per claim (verdict, units).
+
+    Parameters
+    ----------
+    secondary : pandas.DataFrame
+        :func:`dppla_bench.study.claims.secondary_endpoints`.
+
+    Returns
+    -------
+    list of str
+    """
+    ids = list(dict.fromkeys(secondary["claim"]))
+    rows = ["| subset | " + " | ".join(ids) + " |", "|---|" + "---|" * len(ids)]
+    for subset, g in secondary.groupby("subset", sort=False):
+        by = g.set_index("claim")
+        cells = []
+        for c in ids:
+            r = by.loc[c]
+            cells.append("n/a" if r["verdict"] == "n/a" else
+                         f"{r['verdict']} ({int(r['n_units'])}: {_num(r['corrected_low'])})")
+        rows.append(f"| {subset} | " + " | ".join(cells) + " |")
     return rows
 
 
@@ -111,14 +191,30 @@ def plan_lines(plan: Plan) -> list[str]:
     -------
     list of str
     """
+    lengths = "; ".join(f"{f} a length check of {s}" for f, s in plan.lengths.items())
     out = [f"- Domain: synthetic families {', '.join(plan.families)}; recordings {', '.join(plan.recordings)}; "
-           f"controls (own table) {', '.join(plan.controls)}.",
+           f"controls (own table) {', '.join(plan.controls)}."
+           + (f" Each generator counts once: {lengths} (reported beside it, not a unit of the domain)."
+              if lengths else ""),
            f"- Reference: the {plan.reference} instantaneous measures; a correlation of fewer than "
            f"{plan.min_pairs} pairs, or against a reference whose spread is below {plan.min_reference_sd:g}, "
            "is n/a.",
            f"- Correction: {plan.correction} over the primary endpoints (family-wise alpha {plan.alpha:g}, "
-           f"one-sided tests at {plan.alpha / 2:g}), and separately over the comparisons with "
-           f"{', '.join(plan.baselines)}; the applications at rate {plan.applications_rate:.2f}."]
+           f"one-sided tests at {plan.alpha / 2:g} and its Holm steps, each claim's two-sided interval at the "
+           f"matching level), and separately over the comparisons with {', '.join(plan.baselines)}; the "
+           f"applications at rate {plan.applications_rate:.2f}.",
+           "- Verdicts, read off the corrected interval at every rate of the claim: reproduced (at or above the "
+           "threshold, the paper's level less its tolerance), exceeded (besides, at or above the level plus the "
+           "tolerance), inconclusive (the interval contains the threshold), contradicted (wholly below it at "
+           "some rate), n/a (too few pairs, a degenerate truth).",
+           "- Beside each verdict: the rates of the whole grid where the corrected lower bound clears the "
+           "threshold (for a drop, the rates it starts from); the median mean gap between targets, in samples, "
+           "at the worst rate (below 4 samples the target curvature is quantised); for a drop, its shape: the "
+           "first rate whose pooled r falls below the plateau (the median r of the rates before) by more than "
+           "the drop's threshold.",
+           "- Secondary endpoints (`tables/secondary.csv`), each corrected on its own: the recordings only, "
+           "the synthetic families only, the domain without each unit, each length check in place of its "
+           "sibling."]
     for c in plan.claims.values():
         out.append(f"- {c.id}: \"{c.paper}\", read as {c.describe()} (reading {c.reading}, level "
                    f"{c.level:g}, tolerance {c.tolerance:g}).")
@@ -142,9 +238,9 @@ def headline(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame,
     """
     lines = [claim_sentence(r, verdicts) for _, r in primary.iterrows()]
     t = tallies(verdicts, "domain", primary["reference"].iloc[0] if len(primary) else None)
-    counts = "; ".join(f"{c} {v['reproduced']}/{v['exceeded']}/{v['not reproduced']}/{v['n/a']}"
-                       for c, v in t.items())
-    lines.append(f"- Per unit of the domain (reproduced/exceeded/not reproduced/n/a): {counts}.")
+    counts = "; ".join(f"{c} " + "/".join(str(v[k]) for k in VERDICTS) for c, v in t.items())
+    ref = f", against the {primary['reference'].iloc[0]} measures" if len(primary) else ""
+    lines.append(f"- Per unit of the domain{ref} ({'/'.join(VERDICTS)}): {counts}.")
     if len(comp):
         oc = comp["outcome"].value_counts()
         worse = comp[comp["outcome"] == "worse"]
@@ -157,7 +253,8 @@ def headline(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame,
 
 
 def summary_markdown(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame, plan: Plan,
-                     breaks: pd.DataFrame | None = None, extra: list[str] | None = None) -> str:
+                     breaks: pd.DataFrame | None = None, extra: list[str] | None = None,
+                     secondary: pd.DataFrame | None = None) -> str:
     """The content of ``results/summary.md``.
 
     Parameters
@@ -170,6 +267,8 @@ def summary_markdown(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.Dat
         The acceleration breakpoints (exact method, primary reference).
     extra : list of str, optional
         More headline bullets (as in :func:`headline`).
+    secondary : pandas.DataFrame, optional
+        The secondary endpoints (:func:`secondary_rows`).
 
     Returns
     -------
@@ -180,6 +279,12 @@ def summary_markdown(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.Dat
            HEADLINE[0], headline(primary, verdicts, comp, extra), HEADLINE[1], "",
            "## Against the baselines", "", *comparison_lines(comp), "",
            "## Tallies per unit of the domain", "", *_tally_rows(verdicts, "domain"), ""]
+    lengths = length_rows(verdicts, plan)
+    if lengths:
+        out += ["## Length checks (the same generator at another length, beside its sibling)", "", *lengths, ""]
+    if secondary is not None and len(secondary):
+        out += ["## Secondary endpoints (verdict, units and corrected lower bound at the worst rate)", "",
+                *secondary_rows(secondary), ""]
     for scope, title in (("control", "Controls"), ("other", "Other dimensions and units outside the domain")):
         if (verdicts["scope"] == scope).any():
             out += [f"## {title} (never in the paper's tallies)", "", *_tally_rows(verdicts, scope), ""]
