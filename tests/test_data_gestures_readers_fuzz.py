@@ -29,7 +29,7 @@ def mutants(raw, rng, count):
 
 @pytest.mark.parametrize(
     "name,count", [("kinematics_tennis_serve.c3d", 24), ("ABD_NL001_FP03.trc", 150),
-                   ("dataset-1_bye_feminine_001.bvh", 150)]
+                   ("dataset-1_bye_feminine_001.bvh", 150), ("DFKI_hand_embodiment_recording.tsv", 45)]
 )
 def test_fuzzed_files_give_only_the_projects_error(data_dir, tmp_path, name, count):
     """Mutated files never hang, crash the interpreter or raise a foreign error."""

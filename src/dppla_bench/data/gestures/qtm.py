@@ -5,8 +5,8 @@ A QTM export starts with ``KEY<TAB>value`` header lines (``NO_OF_FRAMES``,
 optionally followed by a column header line (``Frame  Time  <name> X  <name> Y ...``)
 and then one data row per frame: the frame number and time when exported, then
 ``x y z`` per marker, in millimetres (QTM's unit for 3D data). A missing marker is
-written as ``NaN`` or as an empty cell (recent QTM versions) or as ``0 0 0`` (older
-ones); all three are read as a gap.
+read as a gap whether it is written ``nan`` (as in the shipped export), as empty
+cells, or as ``0 0 0`` (older QTM versions).
 """
 
 from __future__ import annotations
@@ -77,7 +77,7 @@ def read_qtm(path: str, units: str | None) -> Markers:
     -------
     Markers
         Positions by marker name, in the file's order; a marker missing in a frame
-        (``NaN``, an empty cell or ``0 0 0``) is NaN there.
+        (``nan``, an empty cell or ``0 0 0``) is NaN there.
 
     Raises
     ------
@@ -185,7 +185,7 @@ def read_qtm(path: str, units: str | None) -> Markers:
         t = A[:, time_col]
         dt = np.diff(t)
         # QTM rounds times to 5 decimals: allow that, and a rate written with few digits
-        ok = np.isfinite(dt) & (np.abs(dt - 1.0 / fs) <= max(2e-5, 1e-3 / fs))
+        ok = np.isfinite(dt) & (np.abs(dt * fs - 1.0) <= max(2e-5 * fs, 1e-3))
         if not np.isfinite(t).all() or not ok.all():
             k = int(np.flatnonzero(~ok)[0]) if not ok.all() else 0
             raise RecordingError(f"{path}: the Time column does not step by 1/FREQUENCY = {1.0 / fs:.6g} s "
