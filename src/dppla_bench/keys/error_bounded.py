@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from ..methods import exact_method
+from ..methods import _engine, exact_method
 from ..methods.costs import cost_args, dual_bound, fewest_within_max
 from ..signals.validation import check_choice, check_number
 from .core import error, exact_count, largest_error, prepare
@@ -134,10 +134,10 @@ def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = exact_metho
     e = check_number(max_error, "max_error", minimum=0)
     check_choice(max_error_kind, "max_error_kind", MAX_ERROR_KINDS)
     n = p.n
-    certifiable = certify and spec.kind == "exact" and p.kind == "linear"
+    certifiable = certify and spec.kind == "exact"
     own = True
     if max_error_kind == "max":
-        targets, proved, own = _fewest_max(p, e, spec, opts, certifiable)
+        targets, proved, own = _fewest_max(p, e, spec, opts, certifiable and p.kind == "linear")
     else:
         targets, proved = _fewest_rms(p, e, spec, opts, certifiable)
     M = len(targets)
@@ -169,9 +169,14 @@ def _fewest_max(p, e, spec, opts, certifiable):
 
 
 def _fewest_rms(p, e, spec, opts, certifiable):
-    """Fewest keys within the RMS bound ``e``: the search, then the Lagrangian certificate."""
+    """Fewest keys within the RMS bound ``e``: every count at once (the exact method),
+    else the search, then (linear) the Lagrangian certificate."""
     n = p.n
     limit = e * e * n
+    if certifiable:
+        found = _fewest_all_counts(p, limit)
+        if found is not None:
+            return found
     cache = {}
 
     def sse(M):
@@ -185,7 +190,7 @@ def _fewest_rms(p, e, spec, opts, certifiable):
 
     M = 2 if passes(2) else least_passing(passes, 2, n)[0]
     proved = 1
-    if certifiable and M > 2:
+    if certifiable and p.kind == "linear" and M > 2:
         args = cost_args(p.Xc)
         lb = {}
 
@@ -209,3 +214,18 @@ def _fewest_rms(p, e, spec, opts, certifiable):
         proved = M - 1
     sse(M)
     return cache[M][1], proved
+
+
+def _fewest_all_counts(p, limit):
+    """The exact method's fewest keys within the SSE ``limit``, every count decided in
+    one search (:func:`dppla_bench.methods._engine.fewest_within`), any kind:
+    ``(targets, proved)``, or None where its segment set would be too large or the
+    reconstruction's own error disagrees with the cost (rounding; never seen)."""
+    args = cost_args(p.Xc, p.kind, p.V_per_sample)
+    try:
+        targets, _, proved = _engine.fewest_within(args, limit)
+    except _engine.TooLarge:
+        return None
+    if p.kind != "linear" and error(p, targets) > limit:
+        return None
+    return np.asarray(targets, dtype=np.int64), int(proved)

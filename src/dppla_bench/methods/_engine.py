@@ -25,7 +25,7 @@ import numpy as np
 
 from ._kernels import lagrange as lg
 from ._kernels.costs import BEZIER, HERMITE, LINEAR, total_error
-from ._kernels.sparse import layer_ranges, sparse_layered
+from ._kernels.sparse import backtrack, layer_ranges, layer_ranges_span, layered_states, sparse_layered
 from ._common import search, to_exact_count, window_set
 
 #: window factor of the first penalised DP (segments up to ``SPAN * n / M``)
@@ -218,3 +218,124 @@ def plain_is_faster(n, M, max_len, kind=LINEAR):
     c = EXTRA_COST_SECONDS[kind]
     plain = plain_pairs(n, max_len) * (PAIR_SECONDS + c)
     return plain < ENGINE_SECONDS + (ENGINE_SLOPE + 3.0 * c) * n * n / M
+
+
+#: penalty evaluations of :func:`fewest_within`'s search for the hull's crossing
+FEWEST_EVALS = 200
+
+
+def _crossing(R, limit, kmin, slack):
+    """The two vertices of the lower convex hull of ``k -> opt(k)`` over ``R`` around
+    ``limit``: ``a`` (``k`` segments, error ``<= limit``, the fewest such vertex) and
+    ``b`` (the next vertex, error above the limit; None when ``a`` has the fewest
+    segments any chain of ``R`` has). Each is ``(k, E, lam, arg)``."""
+    a = b = None
+    lam = limit / 64.0 + 1e-300
+    intersection = False
+    for _ in range(FEWEST_EVALS):
+        F, cnt, arg = lg.forward(*R, lam)
+        k = int(cnt[-1])
+        E = float(F[-1]) - lam * k
+        if intersection:  # lam is the slope of the chord from a to b
+            line = a[1] + lam * a[0]
+            if E + lam * k >= line - 1e-12 * abs(line) - slack:
+                return a, b  # nothing below the chord: a and b are adjacent
+        v = (k, E, lam, arg)
+        if E <= limit:
+            if a is None or k < a[0] or (k == a[0] and E < a[1]):
+                a = v
+            if k <= kmin:
+                return a, None
+        elif b is None or k > b[0] or (k == b[0] and E < b[1]):
+            b = v
+        if a is not None and b is not None:
+            if a[0] - b[0] <= 1:
+                return a, b
+            lam = (b[1] - a[1]) / (a[0] - b[0])
+            intersection = True
+        elif a is not None:  # within the limit: raise the penalty for fewer segments
+            lam *= 4.0
+            intersection = False
+        else:
+            lam /= 4.0
+            intersection = False
+    raise RuntimeError("the penalty search did not converge (a bug)")
+
+
+def fewest_within(args, limit):
+    """The fewest targets whose least error (sum of segment costs) is at most ``limit``.
+
+    One exact search for every count at once, instead of one DP per count:
+
+    1. ``R``: every segment whose ``fit_bound`` is within the limit (with the rounding
+       of one cost): a solution within the limit uses no other, so a count is
+       feasible over ``R`` exactly when it is feasible at all.
+    2. The penalised DPs over ``R`` find the two adjacent vertices of the lower convex
+       hull of the least error per count around the limit: ``a`` within it (its
+       chain is optimal for its count), ``b`` beyond. The dual line through both
+       proves every count below ``k_min`` segments infeasible (the Lagrangian bound).
+    3. The counts ``k_min .. k_a - 1`` are decided at once: the segments of ``R``
+       whose reduced cost allows a chain within the limit with at most ``k_a - 1``
+       segments, then the layered DP over them for all those counts (the layers of a
+       row bounded as in :func:`prune`); the last row holds the least error of each
+       count, and the first within the limit is the fewest.
+
+    Returns ``(targets, error, proved)``: ``proved`` the largest count of targets
+    proved infeasible below the answer (``len(targets) - 1`` when certified; it can
+    only be less when rounding defeats the slack, never seen). Raises
+    :class:`TooLarge` when ``R`` would exceed :data:`MAX_SEGMENTS`.
+    """
+    Xc = args[1]
+    n = Xc.shape[0]
+    cand = np.arange(n, dtype=np.int64)
+    ends = cand[[0, n - 1]]
+    e2 = float(total_error(*args, ends))
+    if e2 <= limit or n <= 2:
+        return ends, e2, 1
+    slack = 1e-12 * float((Xc * Xc).sum())
+    tol = 1e-9 * limit + slack
+    jlow = lg.fit_starts(*args, cand, n, limit * (1 + 1e-9) + slack)
+    if np.sum(cand - jlow) > MAX_SEGMENTS:
+        raise TooLarge(f"{n} samples, error limit {limit}")
+    R = lg.build_set(*args, cand, jlow)
+    kmin_R = int(lg.count_ranges(R[0], R[1])[0][-1])
+    a, b = _crossing(R, limit, kmin_R, slack)
+    ka = a[0]
+    if b is None:  # no chain of R has fewer segments: a is the fewest
+        return cand[lg.chain(a[3])], a[1], ka
+    lam = (b[1] - a[1]) / (a[0] - b[0])
+    # every K with E_a + lam (k_a - K) > limit is infeasible (K segments, K + 1 targets)
+    kmin = max(b[0] + 1, int(math.floor(ka - (limit + tol - a[1]) / lam)))
+    while kmin < ka and a[1] + lam * (ka - kmin) > limit + tol:
+        kmin += 1
+    while kmin > b[0] + 1 and a[1] + lam * (ka - (kmin - 1)) <= limit + tol:
+        kmin -= 1
+    if kmin >= ka:
+        return cand[lg.chain(a[3])], a[1], ka
+    Mmin, Mmax = kmin + 1, ka  # the target counts left to decide
+    thr = limit + 1e-9 * (limit + lam * Mmax) + slack + 1e-300
+    F = lg.forward(*R, lam)[0]
+    G = lg.backward(*R, lam)[0]
+    C = lg.reduced_filter(*R, F, G, lam, thr + lam * (Mmax - 1))
+    del R, F, G
+    lams = np.array([lam * f for f in RANGE_FACTORS])
+    Fs = np.empty((len(lams), n))
+    Gs = np.empty((len(lams), n))
+    for k, x in enumerate(lams):
+        Fs[k] = lg.forward(*C, x)[0]
+        Gs[k] = lg.backward(*C, x)[0]
+    lo, hi = layer_ranges_span(*lg.count_ranges(C[0], C[1]), Fs, Gs, lams, Mmin, Mmax, thr)
+    D, base = layered_states(*C, lo, hi, Mmax, Gs, lams, thr)
+    proved = kmin
+    last = n - 1
+    for M in range(Mmin, Mmax + 1):
+        v = D[base[last] + M] if lo[last] <= M <= hi[last] else math.inf
+        if v > limit + tol:
+            if proved == M - 1:
+                proved = M
+            continue
+        t = backtrack(*C, D, base, lo, hi, M)
+        e = float(total_error(*args, t))
+        if e <= limit:
+            return t, e, proved
+    return cand[lg.chain(a[3])], a[1], proved

@@ -44,13 +44,24 @@ def layer_ranges(fmin, fmax, gmin, gmax, Fs, Gs, lams, M, thr):
     of ``m - 1`` segments to ``i``, and likewise after it. Their sum is convex in
     ``m``: the feasible layers form an interval, found by bisection.
     """
+    return layer_ranges_span(fmin, fmax, gmin, gmax, Fs, Gs, lams, M, M, thr)
+
+
+@njit(cache=CACHE, nogil=NOGIL)
+def layer_ranges_span(fmin, fmax, gmin, gmax, Fs, Gs, lams, Mmin, M, thr):
+    """:func:`layer_ranges` for every count of targets from ``Mmin`` to ``M``.
+
+    The backward bound is taken at ``M`` targets, the loosest (the penalties are
+    ``>= 0``, so a bound on ``M - m`` segments also bounds fewer); the counts of the
+    chains leaving a row allow any total in ``Mmin..M``.
+    """
     N = fmin.shape[0]
     lo = np.ones(N, np.int64)
     hi = np.zeros(N, np.int64)
     for i in range(N):
         if fmax[i] < 0 or gmax[i] < 0:
             continue
-        a = max(fmin[i] + 1, M - gmax[i])
+        a = max(fmin[i] + 1, Mmin - gmax[i])
         b = min(fmax[i] + 1, M - gmin[i])
         if a > b:
             continue
@@ -95,6 +106,23 @@ def sparse_layered(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
     solution of error ``<= thr`` exists).
     """
     N = ptr.shape[0] - 1
+    D, base = layered_states(ptr, pred, cost, lo, hi, M, Gs, lams, thr)
+    last = N - 1
+    if not (lo[last] <= M <= hi[last]):
+        return np.zeros(0, np.int64), INF
+    return backtrack(ptr, pred, cost, D, base, lo, hi, M), D[base[last] + M]
+
+
+@njit(cache=CACHE, nogil=NOGIL)
+def layered_states(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
+    """The forward pass of :func:`sparse_layered`: the states ``D`` (state ``(i, m)`` at
+    ``D[base[i] + m]``, alive when ``lo[i] <= m <= hi[i]``, both updated in place).
+
+    The backward bound is taken at ``M`` targets: with ``lo``, ``hi`` from
+    :func:`layer_ranges_span`, the last row then holds the least error of every
+    count from ``Mmin`` to ``M`` (those within ``thr``).
+    """
+    N = ptr.shape[0] - 1
     off = np.zeros(N + 1, np.int64)
     for i in range(N):
         off[i + 1] = off[i] + max(0, hi[i] - lo[i] + 1)
@@ -129,10 +157,15 @@ def sparse_layered(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
                 b = m
         lo[i] = a if a <= b else lo[i]
         hi[i] = b if a <= b else lo[i] - 1
+    return D, base
+
+
+@njit(cache=CACHE, nogil=NOGIL)
+def backtrack(ptr, pred, cost, D, base, lo, hi, M):
+    """The targets of the state ``(last, M)`` of :func:`layered_states` (finite):
+    back through the best predecessor again, the latest on ties."""
+    N = ptr.shape[0] - 1
     last = N - 1
-    if not (lo[last] <= M <= hi[last]):
-        return np.zeros(0, np.int64), INF
-    # back from (last, M): the best predecessor again, the latest on ties
     targets = np.empty(M, np.int64)
     targets[M - 1] = last
     for m in range(M, 1, -1):
@@ -143,4 +176,4 @@ def sparse_layered(ptr, pred, cost, lo, hi, M, Gs, lams, thr):
             if lo[j] <= m - 1 <= hi[j] and D[base[j] + m - 1] + cost[p] < best:
                 best = D[base[j] + m - 1] + cost[p]
                 targets[m - 2] = j
-    return targets, D[base[last] + M]
+    return targets
