@@ -23,7 +23,8 @@ import yaml
 
 from dppla_bench.study.analyses.compression_summary import compression_lines, write_compression_summary
 from dppla_bench.study.science.gestures import build_gesture, gesture_entries
-from dppla_bench.compression.rate_distortion import SCHEMES, WHOLE, rate_distortion, whole_posture
+from dppla_bench.compression.rate_distortion import SCHEMES, WHOLE, rate_distortion
+from dppla_bench.study.pipeline.stages import whole_posture
 
 ROOT = Path(__file__).resolve().parents[1]
 

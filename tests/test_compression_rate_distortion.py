@@ -15,9 +15,8 @@ from dppla_bench.compression.rate_distortion import (
     SCHEMES,
     WHOLE,
     rate_distortion,
-    skeleton_entries,
-    whole_posture,
 )
+from dppla_bench.study.pipeline.stages import skeleton_entries, whole_posture
 
 
 @pytest.fixture(scope="module")

@@ -66,7 +66,7 @@ def schema_path() -> Path:
         If neither holds it.
     """
     rel = Path("workflow", "schemas", "recordings.schema.yaml")
-    for root in (Path(__file__).resolve().parents[3], Path.cwd()):
+    for root in (Path(__file__).resolve().parents[4], Path.cwd()):
         if (root / rel).is_file():
             return root / rel
     raise InputError(f"the sheet's schema {rel} was found neither beside the package nor in {Path.cwd()}")
