@@ -1,15 +1,18 @@
 """dppla-bench: optimal key postures (targets) of your own recordings, and their reconstruction.
 
-Bad input exits with status 2 and one line naming the problem; progress goes to
-stderr once a run has taken more than about 2 seconds.
+Bad input exits with status 2 and one line naming the problem (and the option to
+change); progress goes to stderr once a run has taken more than about 2 seconds, each
+step with the time it took.
 """
 
 import argparse
-import json
+import math
 import os
+import re
 import sys
 import threading
 import time
+import warnings
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -34,7 +37,14 @@ SHEET_EXAMPLE = """example:
 Check every row: the guesses take the right side first, and an empty endpoint or origin
 (listed on stderr) must be filled in before the study accepts the sheet.
 """
-UNIT_M = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+#: --units: metres per unit (the recordings' readers accept the same)
+UNIT_M = {"m": 1.0, "dm": 0.1, "cm": 0.01, "mm": 0.001, "in": 0.0254}
+#: --fs above this is refused before anything is read or allocated (motion capture: up to a few kHz)
+FS_MAX = 10_000.0
+#: --max-gap above this (seconds) is refused
+MAX_GAP_MAX = 60.0
+#: frame numbers above this (--frames) are refused
+FRAMES_MAX = 10**9
 RECORDINGS = (".c3d", ".trc", ".bvh")
 GLTF = (".gltf", ".glb")
 
@@ -77,17 +87,28 @@ def _parser():
                        help=f"selection method, default {exact_method()} (exact); one of {', '.join(METHODS)}")
         s.add_argument("--kind", metavar="K", default="linear", choices=list(KINDS),
                        help=f"reconstruction between keys, default linear; one of {', '.join(KINDS)}")
-        s.add_argument("--units", metavar="U", help="length unit of the file when it declares none "
-                       "(BVH) or of an array's values; one of m, cm, mm")
+        s.add_argument("--units", metavar="U", choices=list(UNIT_M),
+                       help="length unit of the file when it declares none (BVH) or declares it wrongly, "
+                       f"or of an array's values (default m); one of {', '.join(UNIT_M)}")
         s.add_argument("--frames", metavar=("A", "B"), nargs=2, type=int,
-                       help="use frames A (inclusive) to B (exclusive) only, 0-based")
+                       help="use frames A (inclusive) to B (exclusive) only, 0-based, A < B")
         s.add_argument("--fs", metavar="HZ", type=float, default=120.0,
-                       help="sampling rate: recordings are resampled to it, arrays are taken at it (120)")
+                       help="sampling rate: recordings are resampled to it, arrays are taken at it "
+                       f"(120; at most {FS_MAX:g})")
         s.add_argument("--max-gap", metavar="S", type=float, default=0.1,
-                       help="longest gap (s) filled by cubic interpolation (0.1)")
-        outputs = (".csv, .json, or .gltf/.glb (a glTF 2.0 animation: one node per point, LINEAR or "
-                   "CUBICSPLINE samplers)" if name == "targets" else
-                   ".csv, .json, or .c3d (markers at the recording's rate, beside the original)")
+                       help=f"longest gap (s) filled by cubic interpolation (0.1; 0 to {MAX_GAP_MAX:g})")
+        if name == "targets":
+            outputs = (".csv or .json (columns named after the point and axis, e.g. LWRI_x; a missing "
+                       "value is nan in CSV, null in JSON), or .gltf/.glb (a glTF 2.0 animation: one node "
+                       "per point, LINEAR or CUBICSPLINE samplers)")
+        else:
+            outputs = (".csv or .json (the positions relative to --origin, at --fs), or .c3d (markers at "
+                       "the recording's rate, every frame of the recording or of --frames, beside the "
+                       "original; in the frame of --c3d-frame)")
+            s.add_argument("--c3d-frame", choices=("lab", "origin"), default="lab",
+                           help="frame of reference of a .c3d output: lab (default: the origin's own "
+                           "trajectory added back, the recording's laboratory frame) or origin (relative "
+                           "to --origin, as keyed); stated in the file (POINT:DESCRIPTIONS, DPPLA_BENCH:FRAME)")
         s.add_argument("--out", metavar="PATH", help=f"output {outputs} (default: CSV on stdout)")
     what = ("draft a recordings sheet (TSV, the study's recordings_sheet) for every C3D, TRC and BVH "
             "file of a folder: end-point and origin guessed from the marker or joint names, rate and "
@@ -102,38 +123,150 @@ def _parser():
     return p
 
 
-class Progress:
-    """Prints the current step on stderr once the run has lasted ``after`` seconds."""
+def _check_args(args):
+    """Every numeric option within its bounds, before anything is read or allocated."""
+    def number(flag, v, lo, hi, lo_open=False, what=None):
+        if v is None:
+            return
+        ok = math.isfinite(v) and (v > lo if lo_open else v >= lo) and v <= hi
+        if not ok:
+            raise InputError(f"{flag} must be {what or f'a number from {lo:g} to {hi:g}'}; got {v:g}")
 
-    def __init__(self, after=2.0):
-        self.t0 = time.perf_counter()
+    number("--max-gap", args.max_gap, 0.0, MAX_GAP_MAX, what=f"a number of seconds from 0 to {MAX_GAP_MAX:g}")
+    if args.command == "sheet":
+        return
+    number("--fs", args.fs, 0.0, FS_MAX, lo_open=True, what=f"a rate in Hz above 0 and at most {FS_MAX:g}")
+    if args.rate is not None and not (math.isfinite(args.rate) and 0 <= args.rate < 1):
+        raise InputError(f"--rate must be a finite number in [0, 1) (the share of samples dropped); "
+                         f"got {args.rate:g}")
+    number("--max-error", args.max_error, 0.0, math.inf, what="a finite number of metres >= 0")
+    if args.max_error is not None and not math.isfinite(args.max_error):
+        raise InputError(f"--max-error must be a finite number of metres >= 0; got {args.max_error:g}")
+    if args.frames is not None:
+        a, b = args.frames
+        if not 0 <= a < b <= FRAMES_MAX:
+            raise InputError(f"--frames A B needs 0 <= A < B (A inclusive, B exclusive); got {a} {b}")
+
+
+#: library (API) wording -> the command line's, applied to every error message shown
+_CLI_WORDS = [
+    (re.compile(r"; pass units= \(([^)]*)\)"), r"; give --units (one of \1)"),
+    (re.compile(r"unknown length unit ('[^']*'); known:"), r"unknown length unit \1 (--units); known:"),
+    (re.compile(r"frames=\((\d+), (\d+)\) outside the recording's 0\.\.(\d+)"),
+     r"--frames \1 \2 outside the recording's frames 0..\3 (B at most \3)"),
+    (re.compile(r"longer than max_gap_s=([^ ]+) s; choose a usable stretch with frames=\(start, stop\) "
+                r"or raise max_gap_s"),
+     r"longer than --max-gap \1 s; choose a usable stretch with --frames A B or raise --max-gap"),
+    (re.compile(r"^X has (\d+) samples: the Hermite derivative estimate at fs=([^ ]+) Hz \(([^)]*)\) "
+                r"needs at least (\d+); give V, the derivative$"),
+     r"\1 samples: --kind hermite estimates the derivative at --fs \2 Hz (\3) and needs at least \4; "
+     r"use --kind linear or bezier, a longer stretch (--frames) or a lower --fs"),
+    (re.compile(r"The format is not standard\. If you want to ignore this error, set ignoreBadFormatting to "
+                r"true:"), "The format is not standard C3D:"),
+    (re.compile(r"\s*If you want to ignore this error, set ignoreBadFormatting to true:?"), ":"),
+    (re.compile(r"^(.*): only (\d+) samples at ([^ ]+) Hz; at least (\d+) needed$"),
+     r"\1: only \2 samples at --fs \3 Hz; at least \4 needed (a longer --frames stretch or a higher --fs)"),
+    (re.compile(r"^n_samples must be an integer >= 3; got (\d+)$"),
+     r"the input has \1 samples; at least 3 are needed"),
+]
+
+
+def cli_message(message: str) -> str:
+    """An error message of the library in the command line's words (its options, not
+    the API's keywords); one line.
+
+    Parameters
+    ----------
+    message : str
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> cli_message("walk.bvh: the file does not declare its units; pass units= (m, mm)")
+    'walk.bvh: the file does not declare its units; give --units (one of m, mm)'
+    """
+    text = " ".join(str(message).split())
+    for pattern, repl in _CLI_WORDS:
+        text = pattern.sub(repl, text)
+    return text
+
+
+class Progress:
+    """Steps on stderr once the run has lasted ``after`` seconds: each step when it starts
+    (``reading x.c3d ...``) and, when the next one starts, the time it took (``reading
+    x.c3d: 3.1 s``); at the end the total (``done: 12.4 s in all``)."""
+
+    def __init__(self, after=2.0, stream=None):
+        self.t0 = self.t_step = time.perf_counter()
         self.step = "starting"
         self.shown = False
+        self.stream = stream
+        self._done = []  # (step, seconds) of the steps finished before the first line
+        self._lock = threading.Lock()
         self._timer = threading.Timer(after, self._show)
         self._timer.daemon = True
         self._timer.start()
 
+    def _print(self, line):
+        print(f"dppla-bench: {line}", file=self.stream or sys.stderr, flush=True)
+
     def _show(self):
-        self.shown = True
-        print(f"dppla-bench: {self.step} ({time.perf_counter() - self.t0:.0f} s)", file=sys.stderr, flush=True)
+        with self._lock:
+            if self.shown:
+                return
+            self.shown = True
+            for step, dt in self._done:
+                self._print(f"{step}: {dt:.1f} s")
+            self._print(f"{self.step} ...")
+
+    def _finish_step(self):
+        now = time.perf_counter()
+        if self.step != "starting":
+            if self.shown:
+                self._print(f"{self.step}: {now - self.t_step:.1f} s")
+            else:
+                self._done.append((self.step, now - self.t_step))
+        self.t_step = now
 
     def __call__(self, step):
-        self.step = step
-        if self.shown:
-            self._show()
+        with self._lock:
+            self._finish_step()
+            self.step = step
+            if self.shown:
+                self._print(f"{step} ...")
 
-    def done(self):
+    def done(self, quiet=False):
+        """End: the last step's time and the total (nothing if ``quiet``, as before an error)."""
         self._timer.cancel()
-        if self.shown:
-            print(f"dppla-bench: done in {time.perf_counter() - self.t0:.1f} s", file=sys.stderr, flush=True)
+        with self._lock:
+            ended, self._ended = getattr(self, "_ended", False), True
+            if self.shown and not quiet and not ended:
+                self._finish_step()
+                self._print(f"done: {time.perf_counter() - self.t0:.1f} s in all")
 
 
 def _load(args):
     return _load_points(args)[0]
 
 
+def _origin_track(args, origin, frames):
+    """The origin's own trajectory at the recording's rate over ``frames`` (gaps filled as
+    the loader fills them): what ``--c3d-frame lab`` adds back."""
+    from .data.gestures import read_markers
+    from .signals.preprocess import fill_gaps
+
+    m = read_markers(args.file, units=args.units)
+    O = np.mean([m.positions[nm] for nm in origin], axis=0)
+    return fill_gaps(O[frames[0]:frames[1]], m.fs, max_gap_s=args.max_gap, channel="+".join(origin),
+                     source=args.file)
+
+
 def _load_points(args):
-    """The trajectory, a name per point of three columns (None if d is not 3 p), the source's rate."""
+    """The trajectory, a name per point of three columns (None if d is not 3 p), the source's rate,
+    and the source's frames used (start, stop) and origin names (None for an array)."""
     from .signals.preprocess import fill_gaps
 
     path = args.file
@@ -149,54 +282,45 @@ def _load_points(args):
         endpoint = "all" if split[0] == ["all"] else split[0]
         g = load_recording(path, endpoint=endpoint, origin=split[1], rate=args.fs, max_gap_s=args.max_gap,
                            units=args.units, frames=args.frames, min_samples=3)
-        return g.X, g.meta.get("names", [g.meta["endpoint"]]), float(g.meta["original_rate"])
+        names = g.meta.get("names", [g.meta["endpoint"]])
+        return g.X, names, float(g.meta["original_rate"]), (tuple(g.meta["frames"]), split[1])
     if ext not in (".npy", ".csv"):
         raise InputError(f"{path}: unknown file type {ext!r}; use C3D, TRC, BVH, .npy or .csv")
     try:
-        X = np.load(path) if ext == ".npy" else _read_csv(path)
-    except (OSError, ValueError) as exc:
-        raise InputError(f"{path}: cannot read the array ({exc})") from None
-    X = np.asarray(X, dtype=np.float64)
+        X = np.load(path, allow_pickle=False) if ext == ".npy" else _read_csv(path)
+        X = np.asarray(X, dtype=np.float64)
+    except (OSError, ValueError, TypeError) as exc:
+        raise InputError(f"{path}: cannot read the array ({cli_message(str(exc).splitlines()[0])})") from None
     if X.ndim == 1:
         X = X[:, None]
+    if X.ndim != 2 or X.size == 0:
+        raise InputError(f"{path}: the array must be 2-D (samples, dimensions) and not empty; got shape {X.shape}")
     if args.frames is not None:
         a, b = args.frames
-        if not 0 <= a < b <= len(X):
-            raise InputError(f"{path}: --frames {a} {b} outside the array's 0..{len(X)}")
+        if not b <= len(X):
+            raise InputError(f"{path}: --frames {a} {b} outside the array's rows 0..{len(X)} (B at most {len(X)})")
         X = X[a:b]
-    if args.units is not None and args.units not in UNIT_M:
-        raise InputError(f"--units must be one of {', '.join(UNIT_M)}; got {args.units!r}")
-    X = X * UNIT_M.get(args.units or "m")
+    X = X * UNIT_M[args.units or "m"]
     X = fill_gaps(X, args.fs, max_gap_s=args.max_gap, channel="columns", source=path)
     names = [f"point_{j}" for j in range(X.shape[1] // 3)] if X.shape[1] % 3 == 0 else None
-    return X, names, float(args.fs)
+    return X, names, float(args.fs), None
 
 
 def _read_csv(path):
-    try:
-        return np.loadtxt(path, delimiter=",", ndmin=2)
-    except ValueError:
-        return np.loadtxt(path, delimiter=",", ndmin=2, skiprows=1)  # a header row
+    with warnings.catch_warnings():  # numpy's "input contained no data": an empty array, refused after
+        warnings.simplefilter("ignore", UserWarning)
+        try:
+            return np.loadtxt(path, delimiter=",", ndmin=2)
+        except ValueError:
+            return np.loadtxt(path, delimiter=",", ndmin=2, skiprows=1)  # a header row
 
 
 def _write(rows, header, meta, out):
-    if out is not None and out.lower().endswith(".json"):
-        doc = dict(meta, columns=header, rows=rows.tolist())
-        with open(out, "w") as fh:
-            json.dump(doc, fh, indent=1)
-        return
-    if out is not None and not out.lower().endswith(".csv"):
+    from .keys.export import write_table
+
+    if out is not None and os.path.splitext(out)[1].lower() not in (".csv", ".json"):
         raise InputError(f"--out must end in .csv or .json; got {out!r}")
-    fh = open(out, "w") if out else sys.stdout
-    try:
-        for k, v in meta.items():
-            fh.write(f"# {k}: {json.dumps(v)}\n")
-        fh.write(",".join(header) + "\n")
-        for r in rows:
-            fh.write(",".join(f"{int(v)}" if i == 0 else f"{v:.10g}" for i, v in enumerate(r)) + "\n")
-    finally:
-        if out:
-            fh.close()
+    write_table(out, rows, header, meta, stream=sys.stdout)
 
 
 def run_sheet(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
@@ -263,13 +387,13 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     from .keys.selection import budget, choose_keys
 
     progress(f"reading {args.file}")
-    X, points, source_rate = _load_points(args)
+    X, points, source_rate, source = _load_points(args)
     n, d = X.shape
     ext = os.path.splitext(args.out or "")[1].lower()
     _check_out(args, ext, points, d)
+    if n < 3:
+        raise InputError(f"{args.file}: {n} samples; at least 3 are needed")
     M = budget(n, args.rate) if args.rate is not None else None
-    if args.max_error is not None and not args.max_error >= 0:
-        raise InputError(f"--max-error must be >= 0; got {args.max_error}")
     progress(f"choosing keys ({args.method}, {args.kind}, {n} samples)")
     targets, info = choose_keys(X, n_targets=M, max_error=args.max_error, method=args.method,
                                 kind=args.kind, fs=args.fs, max_error_kind=args.max_error_kind)
@@ -278,7 +402,11 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
                                  "certified_gap")}
     meta.update({k: info[k] for k in ("max_error_kind", "certified", "infeasible_up_to") if k in info})
     meta.update(n_samples=n, fs=args.fs, units="m")
-    names = [f"x{j}" for j in range(d)]
+    if source is not None:
+        meta["frame"] = f"relative to {'+'.join(source[1])} (--origin)"
+    from .keys.export import column_names
+
+    names = column_names(points if source is not None else None, d)  # recordings: NAME_x; arrays: x0 ..
     if args.command == "targets" and ext in GLTF:
         from .keys.export import write_gltf
 
@@ -286,10 +414,22 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
         return
     if args.command == "reconstruct" and ext == ".c3d":
         from .keys.export import write_c3d
-        from .signals.preprocess import resample
 
-        Y = resample(reconstruct(X, targets, args.kind, fs=args.fs), args.fs, source_rate)
-        write_c3d(args.out, Y, points, fs=source_rate, units="mm")
+        Y = reconstruct(X, targets, args.kind, fs=args.fs)
+        if source is None:  # an array: its own samples and frame
+            write_c3d(args.out, Y, points, fs=source_rate, units="mm", frame="the array's own")
+            return
+        (start, stop), origin = source
+        progress(f"resampling to the recording's {stop - start} frames at {source_rate:g} Hz")
+        Y = _at_source_frames(Y, args.fs, source_rate, stop - start)
+        if args.c3d_frame == "lab":
+            progress(f"adding back the trajectory of the origin {'+'.join(origin)} (reading {args.file} again)")
+            Y = Y + np.tile(_origin_track(args, origin, (start, stop)), len(points))
+            frame = "lab (the recording's laboratory frame)"
+        else:
+            frame = f"relative to {'+'.join(origin)}"
+        progress(f"writing {args.out}")
+        write_c3d(args.out, Y, points, fs=source_rate, units="mm", frame=frame, first_frame=start)
         return
     if args.command == "targets":
         keys = make_keys(X, targets, args.kind, fs=args.fs)
@@ -309,6 +449,24 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
         header = ["sample", "time_s", *names]
         meta["targets"] = targets.tolist()
     _write(rows, header, meta, args.out)
+
+
+def _at_source_frames(Y, fs, source_rate, n_frames):
+    """The reconstruction ``Y`` (at ``fs``) at each of the recording's ``n_frames`` frames
+    (at ``source_rate``): the cubic spline through its samples, as the loader resampled
+    the recording (continued past the last sample for the last frame, less than one
+    sample at ``fs`` away)."""
+    if abs(fs - source_rate) < 1e-9 * fs and len(Y) == n_frames:
+        return Y
+    from scipy.interpolate import CubicSpline
+
+    return CubicSpline(np.arange(len(Y)) / fs, Y, axis=0)(np.arange(n_frames) / source_rate)
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    """A third-party warning as one line on stderr, without its source line."""
+    text = " ".join(str(message).split())
+    print(f"dppla-bench: warning: {cli_message(text)}", file=sys.stderr, flush=True)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -331,12 +489,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         progress.done()
         raise
     try:
-        (run_sheet if args.command == "sheet" else run)(args, progress)
+        with warnings.catch_warnings():
+            warnings.simplefilter("default")
+            warnings.showwarning = _one_line_warning
+            _check_args(args)
+            (run_sheet if args.command == "sheet" else run)(args, progress)
     except (DpplaError, OSError) as exc:
-        print(f"dppla-bench: error: {exc}", file=sys.stderr)
+        progress.done(quiet=True)
+        print(f"dppla-bench: error: {cli_message(exc)}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        progress.done(quiet=True)
+        print("dppla-bench: error: not enough memory for this input; lower --fs or use a shorter "
+              "stretch (--frames A B)", file=sys.stderr)
         return 2
     except Exception as exc:  # a bug: still one line, not a traceback
-        print(f"dppla-bench: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        progress.done(quiet=True)
+        print(f"dppla-bench: internal error: {type(exc).__name__}: {cli_message(exc)}", file=sys.stderr)
         return 1
     finally:
         progress.done()

@@ -484,8 +484,9 @@ def blender_action(obj: Any) -> Any:
 
 
 def write_c3d(path: str | os.PathLike, X: npt.ArrayLike, names: Sequence[str] | None = None, *,
-              fs: float, units: str = "m") -> str:
-    """Write a trajectory ``(n, 3 p)`` in metres as C3D markers (ezc3d).
+              fs: float, units: str = "m", frame: str | None = None, first_frame: int = 0) -> str:
+    """Write a trajectory ``(n, 3 p)`` in metres as C3D markers (ezc3d): every one of its
+    ``n`` samples is a frame.
 
     Parameters
     ----------
@@ -499,6 +500,13 @@ def write_c3d(path: str | os.PathLike, X: npt.ArrayLike, names: Sequence[str] | 
         The point rate in Hz (POINT:RATE).
     units : {"m", "cm", "mm"}
         The unit written (POINT:UNITS); values are converted from metres to it.
+    frame : str, optional
+        The frame of reference of the positions, stated in the file: every marker's
+        POINT:DESCRIPTIONS and the parameter DPPLA_BENCH:FRAME (e.g. ``"lab"`` or
+        ``"relative to RSHO"``). Default: nothing stated.
+    first_frame : int
+        The file's first frame number (0-based, the header's first frame), e.g. the
+        start of the stretch of a recording the trajectory covers.
 
     Returns
     -------
@@ -534,6 +542,10 @@ def write_c3d(path: str | os.PathLike, X: npt.ArrayLike, names: Sequence[str] | 
     if bad.any():
         _fail(f"X has {int(bad.sum())} non-finite values (NaN or inf), first at sample "
               f"{int(np.flatnonzero(bad.any(axis=1))[0])}; C3D gaps are not written, fill them first")
+    if frame is not None and (not isinstance(frame, str) or not frame.strip()):
+        _fail(f"frame must be a non-empty string or None; got {frame!r}")
+    if isinstance(first_frame, bool) or not isinstance(first_frame, (int, np.integer)) or first_frame < 0:
+        _fail(f"first_frame must be an integer >= 0; got {first_frame!r}")
     p = A.shape[1] // 3
     labels = _check_names(names, p)
     pts = np.ones((4, p, A.shape[0]))
@@ -543,5 +555,110 @@ def write_c3d(path: str | os.PathLike, X: npt.ArrayLike, names: Sequence[str] | 
     c["parameters"]["POINT"]["LABELS"]["value"] = labels
     c["parameters"]["POINT"]["UNITS"]["value"] = [units]
     c["data"]["points"] = pts
+    if frame is not None:
+        c.add_parameter("POINT", "DESCRIPTIONS", [frame] * p)
+        c.add_parameter("DPPLA_BENCH", "FRAME", [frame])
+    c["header"]["points"]["first_frame"] = int(first_frame)
     c.write(path)
     return path
+
+
+# ---- tables: CSV and JSON --------------------------------------------------------------------
+
+#: the axis suffixes of a point's three columns
+AXES = ("x", "y", "z")
+
+
+def column_names(names: Sequence[str] | None, d: int) -> list[str]:
+    """A column name per dimension: ``NAME_x, NAME_y, NAME_z`` per point, or ``x0 .. x{d-1}``.
+
+    Parameters
+    ----------
+    names : sequence of str or None
+        One name per point of three columns (``d = 3 p``); None: the columns are numbered.
+    d : int
+        Number of columns.
+
+    Returns
+    -------
+    list of str
+
+    Examples
+    --------
+    >>> column_names(["LWRI", "RWRI"], 6)
+    ['LWRI_x', 'LWRI_y', 'LWRI_z', 'RWRI_x', 'RWRI_y', 'RWRI_z']
+    >>> column_names(None, 2)
+    ['x0', 'x1']
+    """
+    if names is None:
+        return [f"x{j}" for j in range(d)]
+    if d % 3:
+        _fail(f"names need d = 3 p columns (p points of x, y, z); got d = {d}")
+    return [f"{nm}_{a}" for nm in _check_names(names, d // 3) for a in AXES]
+
+
+def _json_value(v: Any) -> Any:
+    """``v`` with every non-finite float (NaN, inf) as None: JSON's null."""
+    if isinstance(v, dict):
+        return {k: _json_value(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_json_value(x) for x in v]
+    if isinstance(v, np.ndarray):
+        return _json_value(v.tolist())
+    if isinstance(v, (np.integer, np.bool_)):
+        return v.item()
+    if isinstance(v, (float, np.floating)):
+        return float(v) if math.isfinite(v) else None
+    return v
+
+
+def write_table(path: str | os.PathLike | None, rows: npt.ArrayLike, columns: Sequence[str],
+                meta: dict | None = None, *, stream: Any = None) -> None:
+    """Write rows of numbers as CSV or JSON (by ``path``'s suffix; CSV on ``stream`` if no path).
+
+    The JSON is strict (RFC 8259): ``{**meta, "columns": [...], "rows": [[...], ...]}``
+    with every missing value (NaN) or infinite value as ``null``. The CSV starts with one
+    ``# key: value`` comment line per ``meta`` entry (the value as JSON), then the header
+    row; the first column is written as an integer, missing values as ``nan``.
+
+    Parameters
+    ----------
+    path : str, path-like or None
+        Ends in ``.csv`` or ``.json``; None writes CSV to ``stream``.
+    rows : array (n, len(columns))
+    columns : sequence of str
+    meta : dict, optional
+    stream : file object, optional
+        Where CSV goes when ``path`` is None (default ``sys.stdout``).
+
+    Raises
+    ------
+    InputError
+        If the suffix is neither, or the rows do not match the columns.
+    """
+    import sys
+
+    R = np.asarray(rows, dtype=np.float64)
+    columns = list(columns)
+    if R.ndim != 2 or R.shape[1] != len(columns):
+        _fail(f"rows must have shape (n, {len(columns)}) for {len(columns)} columns; got {R.shape}")
+    meta = dict(meta or {})
+    ext = os.path.splitext(os.fspath(path))[1].lower() if path is not None else ".csv"
+    if ext == ".json":
+        doc = _json_value(dict(meta, columns=columns, rows=R.tolist()))
+        with open(path, "w", encoding="utf-8") as fh:
+            json.dump(doc, fh, indent=1, allow_nan=False)
+        return
+    if ext != ".csv":
+        _fail(f"path must end in .csv or .json; got {path!r}")
+    fh = open(path, "w", encoding="utf-8") if path is not None else (stream or sys.stdout)
+    try:
+        for k, v in meta.items():
+            fh.write(f"# {k}: {json.dumps(_json_value(v), allow_nan=False)}\n")
+        fh.write(",".join(columns) + "\n")
+        for r in R:
+            fh.write(",".join(f"{int(v)}" if i == 0 and math.isfinite(v) else f"{v:.10g}"
+                              for i, v in enumerate(r)) + "\n")
+    finally:
+        if path is not None:
+            fh.close()
