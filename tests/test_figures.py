@@ -66,10 +66,11 @@ def test_fig3_summary_separates_synthetic_and_recorded_and_clips_nothing(rng, tm
         assert _within(ax)
     assert axes[2, 1].get_ylim()[0] < -0.287  # basket's curvature is shown, not cut at -0.2
     labels = [t.get_text() for leg in fig.legends for t in leg.get_texts()]
-    assert "reach" in labels and "basket" in labels and "paper" in labels
-    # the paper's level is drawn over the rates it is claimed for
-    paper = [ln for ln in axes[1, 0].get_lines() if ln.get_label() == "paper"][0]
-    assert list(paper.get_xdata()) == [0.5, 0.7] and list(paper.get_ydata()) == [0.9, 0.9]
+    assert "reach" in labels and "basket" in labels and "threshold tested" in labels and "paper's level" in labels
+    # the threshold tested and the paper's level are drawn over the rates they are claimed for
+    lines = {ln.get_label(): ln for ln in axes[1, 0].get_lines()}
+    assert list(lines["paper's level"].get_xdata()) == [0.5, 0.7] and list(lines["paper's level"].get_ydata()) == [0.9, 0.9]
+    assert list(lines["threshold tested"].get_ydata()) == pytest.approx([0.85, 0.85])
     _saved(fig, tmp_path, "fig3")
 
 
@@ -155,3 +156,30 @@ def test_save_is_byte_stable(rng, tmp_path, stem):
         figures.save(fig, str(tmp_path / f"{stem}{name}"))
     for ext in ("png", "svg"):
         assert (tmp_path / f"{stem}one.{ext}").read_bytes() == (tmp_path / f"{stem}two.{ext}").read_bytes()
+
+
+def test_the_figures_draw_the_threshold_tested_beside_the_paper_level_and_colour_every_verdict(rng, tmp_path):
+    from dppla_bench.figures._style import VERDICT_COLOURS
+    from dppla_bench.study.claims import VERDICTS, domain_curves
+
+    plan = load_plan(PLAN)
+    corr = _corr(rng)
+    paired = pd.DataFrame(columns=["gesture", "baseline", "rate", "measure", "reference", "diff"])
+    curves, diffs = domain_curves(corr, paired, plan, methods=("dppla", "uniform"))
+    fig, axes = figures.fig3_domain(curves, diffs, {"velocity": "inconclusive"}, plan.levels())
+    vel = plan.claims["velocity"]
+    lines = {line.get_label(): line for line in axes[0, 0].get_lines()}
+    assert np.allclose(lines["threshold tested"].get_ydata(), vel.threshold)  # 0.95, the test
+    assert np.allclose(lines["paper's level"].get_ydata(), vel.level)  # 1.0, the paper's words
+    assert "inconclusive" in axes[0, 0].get_title(loc="left") and _within(axes[0, 0])
+    assert set(VERDICT_COLOURS) == set(VERDICTS)
+    primary = pd.DataFrame({"claim": list(VERDICTS), "verdict": list(VERDICTS), "value": 0.9, "low": 0.85,
+                            "high": 0.95, "corrected_low": 0.8, "corrected_high": 0.97, "threshold": 0.9})
+    comp = pd.DataFrame({"statistic": ["velocity"], "baseline": ["uniform"], "advantage": [0.01],
+                         "corrected_low": [0.0], "corrected_high": [0.02], "outcome": ["better"]})
+    fig, axes = figures.fig_forest(primary, comp)
+    texts = {t.get_text(): t.get_color() for t in axes[0].texts}
+    for v in VERDICTS:
+        assert texts[v] == VERDICT_COLOURS[v]
+    assert "threshold tested" in [t.get_text() for t in axes[0].get_legend().get_texts()]
+    _saved(fig, tmp_path, "forest")

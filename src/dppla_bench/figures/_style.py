@@ -34,12 +34,16 @@ LABELS = {
 TITLES = {"velocity": "velocity", "acceleration": "tangential acceleration", "curvature": "curvature",
           "curvature_given_speed": "curvature given speed"}
 MEASURE_ORDER = ("velocity", "acceleration", "curvature", "curvature_given_speed")
-#: what the figures draw of the paper's levels: ``{measure: (r, first rate, last rate)}``
-#: (the study's config says them: :func:`dppla_bench.study.claims.paper_levels`)
-Levels = Mapping[str, tuple[float, float, float]]
+#: what the figures draw of the paper's levels: ``{measure: (r, first rate, last rate)}``, or
+#: ``(r, first rate, last rate, threshold tested)`` (the study's plan says them:
+#: :meth:`dppla_bench.study.claims.Plan.levels`)
+Levels = Mapping[str, tuple[float, ...]]
 #: the relaxed DPPLA variants (drawn dashed, in blues) and the exact method, from the method specs
 VARIANTS = tuple(methods.names("relaxed"))
 EXACT = methods.exact_method()
+#: the colour of each verdict (as the paper's template colours the words)
+VERDICT_COLOURS = {"reproduced": "#1b7837", "exceeded": "#2166ac", "inconclusive": "#b35806",
+                   "contradicted": "#b2182b", "n/a": "#6b6b6b"}
 
 
 def plt_sns() -> tuple[ModuleType, ModuleType]:
@@ -130,7 +134,8 @@ def method_palette(methods: Sequence[str], sns: ModuleType) -> dict[str, Any]:
 
 
 def paper_level(ax: Axes, measure: str, levels: Levels | None) -> None:
-    """The paper's level as a dotted line over the rates it claims it for.
+    """The threshold the verdict tests, dashed red, and the paper's level, dotted grey, over
+    the rates the paper claims them for.
 
     Parameters
     ----------
@@ -138,17 +143,22 @@ def paper_level(ax: Axes, measure: str, levels: Levels | None) -> None:
     measure : str
         A key of ``levels`` (others draw nothing).
     levels : mapping or None
-        ``{measure: (r, first rate, last rate)}``.
+        ``{measure: (r, first rate, last rate[, threshold])}``; without a threshold
+        (or with one equal to the level) only the level is drawn, red, as the test.
     """
     if levels and measure in levels:
-        r, lo, hi = levels[measure]
-        ax.plot([lo, hi], [r, r], color="tab:red", ls=":", lw=1.0, zorder=3, label="paper")
+        r, lo, hi, *rest = levels[measure]
+        threshold = rest[0] if rest else r
+        if not np.isclose(threshold, r):
+            ax.plot([lo, hi], [r, r], color="0.35", ls=":", lw=0.9, zorder=3, label="paper's level")
+        ax.plot([lo, hi], [threshold, threshold], color="tab:red", ls="--", lw=1.0, zorder=3,
+                label="threshold tested")
 
 
 def fit_ylim(ax: Axes, values: npt.ArrayLike, measure: str | None = None, levels: Levels | None = None,
              pad: float = 0.05) -> None:
     """y range from the data (never clipped), widened to show the paper's level of
-    ``measure`` when it has one.
+    ``measure`` and the threshold tested when it has them.
 
     Parameters
     ----------
@@ -165,7 +175,8 @@ def fit_ylim(ax: Axes, values: npt.ArrayLike, measure: str | None = None, levels
     v = np.asarray(np.ravel(values), float)
     v = v[np.isfinite(v)]
     if levels and measure in levels:
-        v = np.r_[v, levels[measure][0]]
+        r, _, _, *rest = levels[measure]
+        v = np.r_[v, r, *rest[:1]]
     lo, hi = (v.min(), v.max()) if len(v) else (0.0, 1.0)
     span = max(hi - lo, 0.05)
     ax.set_ylim(lo - pad * span, hi + pad * span)

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from ._style import (
-    EXACT, LABELS, PAGE_IN, RATE_LABEL, TITLES, FigAxes, Levels, fit_ylim, method_palette,
+    EXACT, LABELS, PAGE_IN, RATE_LABEL, TITLES, VERDICT_COLOURS, FigAxes, Levels, fit_ylim, method_palette,
     method_style, paper_level, plt_sns, rate_axis,
 )
 
@@ -19,8 +19,9 @@ def fig3_domain(curves: pd.DataFrame, differences: pd.DataFrame, verdicts: Mappi
     """Figure 3 over the domain: each method's pooled r against the rate, and the paired differences.
 
     One row per measure: left, the exact method and the baselines (pooled over the
-    domain's units, band: the 95% t interval over units) with the paper's level
-    dotted and the claim's verdict in the title; right, ``r(exact) - r(baseline)``
+    domain's units, band: the 95% t interval over units) with the threshold the
+    verdict tests dashed (the paper's level dotted beside it) and the claim's verdict
+    in the title; right, ``r(exact) - r(baseline)``
     paired on the same bootstrap windows (band: 95%), the zero line dashed.
 
     Parameters
@@ -30,7 +31,7 @@ def fig3_domain(curves: pd.DataFrame, differences: pd.DataFrame, verdicts: Mappi
     verdicts : mapping
         ``{measure: verdict text}`` shown in each row's title.
     levels : mapping, optional
-        The paper's levels.
+        The paper's levels and the thresholds tested (:func:`._style.paper_level`).
 
     Returns
     -------
@@ -85,7 +86,8 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     """The forest plot: each primary endpoint with its intervals, and each comparison.
 
     Left: a claim's pooled statistic at its worst rate, the 95% interval (thick)
-    and the corrected one (thin) and its verdict. Right: the advantage of the exact
+    and the corrected one (thin), the threshold tested (a red tick) and its verdict
+    (coloured by :data:`VERDICT_COLOURS`; a legend names the colours). Right: the advantage of the exact
     method over each baseline with its corrected interval, zero dashed; the
     correlations, kappas and F1 scores share one axis, and each statistic measured in
     units (:data:`UNIT_STATISTICS`) has a panel of its own.
@@ -110,15 +112,20 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     outer = fig.add_gridspec(1, 2, width_ratios=[1, 1.3])
     right = outer[1].subgridspec(len(groups), 1, height_ratios=[max(len(g), 1) + 1.5 for _, g in groups])
     axes = [fig.add_subplot(outer[0])] + [fig.add_subplot(right[k]) for k in range(len(groups))]
-    colour = {"reproduced": "tab:green", "exceeded": "tab:blue", "not reproduced": "tab:red", "n/a": "0.6"}
+    colour = VERDICT_COLOURS
     ax = axes[0]
     for i, (_, r) in enumerate(primary.iloc[::-1].iterrows()):
         col = colour.get(r["verdict"], "0.4")
         ax.plot([r["corrected_low"], r["corrected_high"]], [i, i], color=col, lw=0.9)
         ax.plot([r["low"], r["high"]], [i, i], color=col, lw=3.0, solid_capstyle="butt")
         ax.plot([r["value"]], [i], "o", color="black", ms=3)
+        if "threshold" in r and np.isfinite(r["threshold"]):
+            ax.plot([r["threshold"]], [i], "|", color="tab:red", ms=8, mew=1.2)
         ax.text(1.02, i, r["verdict"], transform=ax.get_yaxis_transform(), va="center", fontsize=6, color=col)
     ax.set_yticks(range(len(primary)), list(primary["claim"].iloc[::-1]))
+    seen = [v for v in colour if v in set(primary["verdict"])]
+    ax.legend([plt.Line2D([], [], color=colour[v], lw=3) for v in seen] + [plt.Line2D([], [], color="tab:red",
+              marker="|", ls="", ms=8)], seen + ["threshold tested"], fontsize=5, loc="lower left", frameon=False)
     ax.set_xlabel("pooled statistic at the worst rate (thick: 95%, thin: corrected)")
     ax.set_title("primary endpoints (domain)", loc="left")
     outcome = {"better": "tab:green", "worse": "tab:red", "no difference": "0.4", "n/a": "0.7"}

@@ -42,7 +42,8 @@ VERDICT_COLUMNS = [
 ]
 PRIMARY_COLUMNS = [
     "claim", "paper", "reading", "reference", "verdict", "n_units", "units", "at", "value", "low", "high",
-    "corrected_low", "corrected_high", "p", "p_adjusted", "correction", "level", "holds_at", "gap_samples",
+    "corrected_low", "corrected_high", "p", "p_adjusted", "correction", "level", "threshold", "holds_at",
+    "gap_samples",
     "fall_at", "plateau", "fall_value", "fall_drop", "fall_low", "fall_high",
 ]
 #: the secondary tables: the primary endpoints on a subset of the units (its name first)
@@ -260,7 +261,7 @@ def _judge(frames: Mapping[str, dict], corr: pd.DataFrame, gestures: pd.DataFram
         f = frames[claim.id]
         s = f["own"][keep(f["own"])] if len(f["own"]) else f["own"]
         row = {"claim": claim.id, "paper": claim.paper, "reading": claim.describe(), "reference": plan.reference,
-               "correction": plan.correction, "units": ", ".join(dict.fromkeys(s["unit"])) if len(s) else ""}
+               "correction": plan.correction, "threshold": claim.threshold, "units": ", ".join(dict.fromkeys(s["unit"])) if len(s) else ""}
         if not len(s):
             rows.append({**row, "verdict": "n/a", "n_units": 0, "p": np.nan, "holds_at": "none"})
             continue
