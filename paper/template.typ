@@ -58,7 +58,8 @@
 #let verdict-colours = (
   "reproduced": rgb("#1b7837"),
   "exceeded": rgb("#2166ac"),
-  "not reproduced": rgb("#b2182b"),
+  "inconclusive": rgb("#b35806"),
+  "contradicted": rgb("#b2182b"),
   "n/a": rgb("#6b6b6b"),
 )
 #let verdict(word) = text(fill: verdict-colours.at(word, default: black), weight: "bold", word)
@@ -70,7 +71,7 @@
 #let unit-cell(s) = {
   let parts = s.split("\n")
   let head = parts.at(0)
-  let word = ("not reproduced", "reproduced", "exceeded", "n/a").find(x => head.starts-with(x))
+  let word = ("reproduced", "exceeded", "inconclusive", "contradicted", "n/a").find(x => head.starts-with(x))
   let first = if word == none { head } else {
     text(fill: verdict-colours.at(word), word) + head.slice(word.len())
   }

@@ -41,15 +41,15 @@ def test_the_choice_keeps_the_filter_band_then_the_least_error():
 
 
 def test_the_sensitivity_table_names_what_flips():
-    primary = pd.DataFrame({"claim": ["velocity", "curvature"], "verdict": ["reproduced", "not reproduced"]})
+    primary = pd.DataFrame({"claim": ["velocity", "curvature"], "verdict": ["reproduced", "contradicted"]})
     table = pd.DataFrame({"sweep": "cutoff", "key": "filter.cutoff_hz", "value": ["6.0", "6.0", "8.0", "8.0"],
                           "claim": ["velocity", "curvature"] * 2,
-                          "verdict": ["reproduced", "reproduced", "reproduced", "not reproduced"]})
+                          "verdict": ["reproduced", "reproduced", "reproduced", "contradicted"]})
     t = flips(table, primary)
     assert t["flipped"].tolist() == [False, True, False, False]
     line = sensitivity_line(t)
     assert "1 of 4 primary verdicts differ" in line and "curvature at filter.cutoff_hz=6.0" in line
-    assert "(not reproduced -> reproduced)" in line
+    assert "(contradicted -> reproduced)" in line
 
 
 def test_the_time_scale_law_reports_its_collapse():

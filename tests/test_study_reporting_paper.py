@@ -85,31 +85,31 @@ def contains(text: str, sentence: str, gap: int = 2500) -> bool:
 
 
 def test_contains_allows_one_float_cut_and_no_other_change():
-    text = "the claim is not reproduced: pooled 0.983 at Figure 2. A caption. rate 0.95 (the worst). Next."
-    assert contains(text, "the claim is not reproduced: pooled 0.983 at rate 0.95 (the worst).")
-    assert not contains(text, "the claim is not reproduced: pooled 0.984 at rate 0.95 (the worst).")
+    text = "the claim is inconclusive: pooled 0.983 at Figure 2. A caption. rate 0.95 (the worst). Next."
+    assert contains(text, "the claim is inconclusive: pooled 0.983 at rate 0.95 (the worst).")
+    assert not contains(text, "the claim is inconclusive: pooled 0.984 at rate 0.95 (the worst).")
     assert not contains(text, "the claim is reproduced: pooled 0.983 at rate 0.95 (the worst).")
 
 
 # -- without a run ----------------------------------------------------------------------------
 
 ROW = {"claim": "velocity", "paper": "r close to 1 at every rate 0.50-0.95", "reading": "r >= 0.95 at every rate",
-       "reference": "estimated", "verdict": "not reproduced", "n_units": 2, "units": "a, b", "at": 0.95,
+       "reference": "estimated", "verdict": "inconclusive", "n_units": 2, "units": "a, b", "at": 0.95,
        "value": 0.98283, "low": -0.99371, "high": 0.99999, "corrected_low": -1.0, "corrected_high": 1.0,
        "p": 0.2, "p_adjusted": 0.59983, "correction": "holm", "level": 0.99}
 
 
 def test_the_abstract_sentence_reads_the_primary_row_as_the_summary_writes_it():
     s = pv.abstract_sentence(ROW, "Velocity", "r")
-    assert s == ("Velocity (r close to 1 at every rate 0.50-0.95): not reproduced, pooled r 0.983 at rate 0.95, "
+    assert s == ("Velocity (r close to 1 at every rate 0.50-0.95): inconclusive, pooled r 0.983 at rate 0.95, "
                  "95% interval [-0.994, 1.000] (corrected p 0.6).")
     assert pv.abstract_sentence({**ROW, "verdict": "n/a"}, "Velocity", "r").endswith("n/a, as no unit of the "
                                                                                     "domain has it.")
 
 
 def test_the_words():
-    assert words.plain("- **Velocity** (x): **not reproduced**: see `tables/a.csv`.") == \
-        "Velocity (x): not reproduced: see tables/a.csv."
+    assert words.plain("- **Velocity** (x): **contradicted**: see `tables/a.csv`.") == \
+        "Velocity (x): contradicted: see tables/a.csv."
     assert words.num(float("nan")) == "n/a" and words.num(None) == "n/a" and words.num(0.12345) == "0.123"
     assert words.span([0.3, 0.1, float("nan")]) == "0.100 to 0.300" and words.span([]) == "n/a"
     assert words.listing(["a", "b", "c"]) == "a, b and c" and words.plural(1, "family", "families") == "1 family"
@@ -121,7 +121,7 @@ def test_a_unit_table_groups_the_scopes_and_puts_both_references_side_by_side():
         {"unit": "reach-0.5mm", "scope": "domain", "source": "synthetic", "n_seeds": 2, "claim": "velocity",
          "reference": "estimated", "verdict": "reproduced", "at": 0.8, "value": 0.99, "low": 0.97, "high": 1.0},
         {"unit": "reach-0.5mm", "scope": "domain", "source": "synthetic", "n_seeds": 2, "claim": "velocity",
-         "reference": "exact", "verdict": "not reproduced", "at": 0.5, "value": 0.9, "low": 0.1, "high": 0.99},
+         "reference": "exact", "verdict": "inconclusive", "at": 0.5, "value": 0.9, "low": 0.1, "high": 0.99},
         {"unit": "salsa_09", "scope": "domain", "source": "recorded", "n_seeds": 1, "claim": "velocity",
          "reference": "estimated", "verdict": "exceeded", "at": 0.95, "value": 0.999, "low": 0.998, "high": 1.0},
         {"unit": "reach_cs-0.5mm", "scope": "control", "source": "synthetic", "n_seeds": 2, "claim": "velocity",
@@ -132,7 +132,7 @@ def test_a_unit_table_groups_the_scopes_and_puts_both_references_side_by_side():
     assert rows[0] == ["unit", "against the estimated measures", "against the exact truth"]
     assert rows[1][0].startswith(pv.GROUP) and rows[4][0] == pv.GROUP + "controls"
     assert rows[2] == ["reach-0.5mm\n2 seeds", "reproduced at 0.80\n0.990 [0.970, 1.000]",
-                       "not reproduced at 0.50\n0.900 [0.100, 0.990]"]
+                       "inconclusive at 0.50\n0.900 [0.100, 0.990]"]
     assert rows[3] == ["salsa_09\nrecording", "exceeded at 0.95\n0.999 [0.998, 1.000]", "\u2013"]
     assert rows[5][1] == "n/a\nn/a [n/a, n/a]"
 
@@ -274,7 +274,7 @@ def test_changing_a_table_changes_the_text_and_a_flipped_claim_the_abstract(buil
     primary = pv.claims.read_back(pd.read_csv(res / "tables" / "primary.csv"))
     k = 0
     old = built["values"]["claims"][primary.loc[k, "claim"]]
-    flipped = "reproduced" if old["verdict"] != "reproduced" else "not reproduced"
+    flipped = "reproduced" if old["verdict"] != "reproduced" else "contradicted"
     primary.loc[k, ["value", "low", "high", "verdict"]] = [0.1234, 0.0111, 0.2357, flipped]
     primary.to_csv(res / "tables" / "primary.csv", index=False)
     conf = _config(built["work"])
@@ -344,3 +344,19 @@ def test_the_readme_links_the_paper_and_shows_its_first_page():
     assert "![The first page of the reproduction paper](docs/paper-page1.png)" in text
     png = ROOT / "docs" / "paper-page1.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", "run `make readme` (after `make paper`)"
+
+
+def test_the_tally_the_abstract_and_the_limitations_name_the_five_levels():
+    assert pv.tally_phrase({"reproduced": 1, "contradicted": 2}) == \
+        "1 reproduced, 0 exceeded, 0 inconclusive, 2 contradicted and 0 n/a"
+    assert set(pv.SHORT) == set(pv.VERDICTS) and len(set(pv.SHORT.values())) == len(pv.VERDICTS)
+    a = pv.abstract_values(["a", "b"], {"a": {"verdict": "inconclusive", "abstract": "A."},
+                                        "b": {"verdict": "contradicted", "abstract": "B."}})
+    assert a["tally"] == ("Of the paper's 2 claims, 0 are reproduced, 0 exceeded, 1 inconclusive, 1 contradicted "
+                          "and 0 n/a.")
+    assert a["counts"]["inconclusive"] == "1" and a["counts"]["contradicted"] == "1"
+    drop = {**ROW, "verdict": "contradicted", "fall_at": 0.95, "plateau": 0.99, "fall_value": 0.84,
+            "fall_drop": 0.151, "fall_low": 0.08, "fall_high": 0.222}
+    assert pv._fall_phrase(drop) == ("the fall comes at rate 0.95: r 0.840 against a plateau of 0.990 over the "
+                                     "rates before, a drop of 0.151 [0.080, 0.222]")
+    assert pv._fall_phrase(ROW) == "" and "never falls" in pv._fall_phrase({**ROW, "plateau": 0.9, "fall_at": None})

@@ -42,7 +42,7 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
     assert "reach-0.5mm" in (res / "verdicts.md").read_text()  # the family
     assert not (res / "figures" / "fig1_targets" / "reach_s2-0.5mm.png").exists()  # figures: first seed only
     verdicts = pd.read_csv(res / "tables" / "verdicts.csv", keep_default_na=False)
-    assert set(verdicts["verdict"]) <= {"reproduced", "exceeded", "not reproduced", "n/a"}
+    assert set(verdicts["verdict"]) <= {"reproduced", "exceeded", "inconclusive", "contradicted", "n/a"}
     assert verdicts[verdicts["unit"] == "reach-0.5mm"]["n_seeds"].eq(2).all()
     primary = pd.read_csv(res / "tables" / "primary.csv", keep_default_na=False)
     assert list(primary["claim"]) == list(PLAN["claims"])  # one row per claim of the plan, in its order

@@ -1,7 +1,7 @@
 #import "../template.typ": *
 
 // the verdict words stand out (they come from values.json with the sentences)
-#show regex("\b(not reproduced|reproduced|exceeded)\b"): it => verdict(it.text)
+#show regex("\b(reproduced|exceeded|inconclusive|contradicted)\b"): it => verdict(it.text)
 
 We reproduce DPPLA @dppla-paper, a dynamic programme that keeps the samples ("targets") of
 a multidimensional trajectory whose time-linear interpolation has the least squared error,

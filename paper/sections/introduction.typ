@@ -29,13 +29,15 @@ glance, @sec-results one by one with their units and the baselines, @sec-compres
 @sec-repro how to rebuild this document from the study.
 
 #figure(
-  csv-table(v("files.claims"), columns: (1.05fr, 1.6fr, 1.6fr, 0.85fr, 1.35fr, 0.6fr), claim-col: 3),
+  csv-table(v("files.claims"), columns: (1.0fr, 1.5fr, 1.5fr, 0.85fr, 1.3fr, 0.6fr, 0.75fr), claim-col: 3),
   caption: [The claims at a glance. _The paper_: the claim in the paper's words; _read
-    as_: the test fixed before the data (@sec-plan); _verdict_: reproduced, exceeded (better
-    than the paper says), not reproduced, or n/a; _pooled_: the claim's statistic pooled
+    as_: the test fixed before the data (@sec-plan); _verdict_, read off the corrected interval: reproduced, exceeded (better
+    than the paper says), inconclusive (the interval contains the threshold), contradicted
+    (wholly below it), or n/a; _pooled_: the claim's statistic pooled
     over the #v("study.n_domain") units of the domain at the claim's worst rate, with its
     95% t interval over units; _corrected p_: the one-sided p value of the test,
-    #v("plan.correction")-corrected across the #v("plan.n_claims") claims.],
+    #v("plan.correction")-corrected across the #v("plan.n_claims") claims; _holds at_: the
+    rates of the whole grid where the corrected lower bound clears the threshold.],
   placement: top,
   scope: "parent",
 ) <tab-claims>

@@ -4,8 +4,9 @@
 
 #set par(justify: false)
 
-*Claims not reproduced.* By the rule of @sec-plan:
-#for s in v("limits.not_reproduced") [
+*Claims that do not hold.* By the rule of @sec-plan (inconclusive: the corrected
+interval contains the threshold; contradicted: it lies wholly below):
+#for s in v("limits.failing") [
   - #s
 ]
 

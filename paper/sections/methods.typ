@@ -23,8 +23,13 @@ A synthetic family is one _unit_ of the analysis (its seeds are replicates), and
 recording. The claims are judged on the _domain_ the paper speaks of, 3-D arm and hand
 end-points: the families #v("plan.families") and the recordings #v("plan.recordings") of
 the plan (in this study: #v("study.domain_families") and #v("study.domain_recordings")).
-The constant-speed controls (#v("plan.controls")), the 6-D and 9-D families and any other
-unit get verdicts of their own but never enter the paper's tallies.
+A generator counts once: a family that is the same generator at another length
+(#v("plan.lengths")) is a length check reported beside its sibling, not a unit of the
+domain; the primary endpoints are also recomputed on the recordings only, the synthetic
+families only, without each unit in turn and with each length check in place of its
+sibling (`tables/secondary.csv`). The constant-speed controls (#v("plan.controls")), the
+6-D and 9-D families and any other unit get verdicts of their own but never enter the
+paper's tallies.
 
 == DPPLA, its variants and the baselines
 
@@ -108,10 +113,18 @@ the statistic lies above the reading's threshold (the paper's level less the tol
 the claim's $p$ is the largest over its rates and its value the one at that, the _worst_,
 rate. The #v("plan.n_claims") claims' $p$ values are corrected together
 (#v("plan.correction"), family-wise $alpha$ = #v("plan.alpha"), each one-sided test at
-#v("plan.one_sided")): a claim is _reproduced_ when its corrected $p$ is below
-#v("plan.one_sided"), _exceeded_ when, besides, its corrected interval lies wholly above
-the paper's level plus the tolerance (the method does better than the paper says), _not
-reproduced_ otherwise, and _n/a_ when no unit has the statistic. A correlation of fewer
+#v("plan.one_sided") and its Holm steps), and each claim's interval is widened to the
+level matching its step. The verdict is read off these corrected intervals at every rate
+of the claim: _reproduced_ when they lie at or above the threshold (equivalently, the
+corrected $p$ is below #v("plan.one_sided")), _exceeded_ when, besides, they clear the
+paper's level plus the tolerance (the method does better than the paper says),
+_inconclusive_ when an interval contains the threshold (the data cannot tell),
+_contradicted_ when one lies wholly below it, and _n/a_ when no unit has the statistic.
+Beside the verdict the study reports the rates of its whole grid where the corrected lower
+bound clears the threshold, the mean gap between targets in samples at the worst rate (below
+4 samples the targets' curvature is quantised), and for the drop its shape: the first rate
+whose pooled $r$ falls below its plateau (the median $r$ of the rates before) by more than
+the drop's threshold. A correlation of fewer
 than #v("plan.min_pairs") pairs, or against a reference whose spread at the targets is below
 #v("plan.min_reference_sd"), is n/a. The reference is the #v("plan.reference") instantaneous
 measures, the only one the paper had; the synthetic families are also judged against their

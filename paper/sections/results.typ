@@ -44,7 +44,8 @@ and the comparisons; @fig-domain draws the correlations pooled over the domain a
 #study-figure("domain", [Figure 3 of the paper over the domain (#v("study.n_domain") units
   of 3-D end-points). Left: for each measure, the correlation of exact DPPLA (black) and of
   each baseline against the compression rate, pooled over the domain's units (band: 95%
-  $t$ interval over units), the paper's level dotted red, the claim's verdict in the title.
+  $t$ interval over units), the threshold the verdict tests dashed red and the paper's level
+  dotted grey, the claim's verdict in the title.
   Right: the paired difference $r$(DPPLA) $-$ $r$(baseline) on the same bootstrap windows
   (band: 95%).]) <fig-domain>
 
@@ -52,8 +53,8 @@ and the comparisons; @fig-domain draws the correlations pooled over the domain a
   ("units", [Every unit's correlation for exact DPPLA against the compression
   rate (rows: velocity, tangential acceleration, curvature): synthetic families (left; line:
   the mean over seeds, band: the range over seeds) and recordings (right; band: the
-  bootstrap 95% interval), against the estimated instantaneous measures; dotted red: the
-  paper's level over the rates of its claim. Controls and other dimensions
+  bootstrap 95% interval), against the estimated instantaneous measures; dashed red: the
+  threshold tested, dotted grey: the paper's level, over the rates of its claim. Controls and other dimensions
   included.], "fig-units"),
   ("geometry", [Geometry beyond speed: $r$ of $log K_"Tg"$ and $log kappa$, plain
   (left) and partial, given $log v$ (right), for exact DPPLA (solid) and uniform sampling
@@ -69,10 +70,14 @@ and the comparisons; @fig-domain draws the correlations pooled over the domain a
   heading(level: 2, cv(id, "title"))
   [*Verdict: #verdict(cv(id, "verdict")).* ]
   {
-    show regex("\b(not reproduced|reproduced|exceeded)\b"): it => verdict(it.text)
+    show regex("\b(reproduced|exceeded|inconclusive|contradicted)\b"): it => verdict(it.text)
     [#cv(id, "sentence") ]
   }
   if id in prose { prose.at(id) }
+  [ Over the whole grid of rates, the corrected lower bound clears the threshold at
+    #if cv(id, "holds_at") == "none" [no rate] else [rates #cv(id, "holds_at")]; at the worst
+    rate a target comes every #cv(id, "gap_samples") samples.]
+  if cv(id, "fall") != "" [ Its shape: #cv(id, "fall").]
   parbreak()
   [Unit by unit, the #cv(id, "domain_phrase") of the domain are #cv(id, "tally")\; their
     values at their worst rates range over #cv(id, "units_range").]
@@ -123,7 +128,7 @@ difference in #v("comparisons.no_difference") and #v("comparisons.na") cannot be
   #figure(
     csv-table(v("files.sensitivity"), size: 6.5pt),
     caption: [The primary verdict of each claim at each value of the sensitivity sweeps
-      (R: reproduced, E: exceeded, N: not reproduced; a star marks a verdict that differs
+      (R: reproduced, E: exceeded, I: inconclusive, C: contradicted; a star marks a verdict that differs
       from the study's, first row). Each value is one recomputation of every primary
       endpoint; the uncertainty is that of the endpoints themselves.],
   ) <tab-sensitivity>

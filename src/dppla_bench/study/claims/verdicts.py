@@ -341,7 +341,8 @@ def secondary_endpoints(corr: pd.DataFrame, seg: pd.DataFrame | None, plan: Plan
 
     Subsets: the domain's recordings only, its synthetic families only, the domain
     without each of its units in turn (leave one unit out), and the domain with each
-    length check in place of its sibling. Each subset is corrected on its own.
+    length check in place of its sibling (when the study has it). Each subset is
+    corrected on its own.
 
     Parameters
     ----------
@@ -363,7 +364,10 @@ def secondary_endpoints(corr: pd.DataFrame, seg: pd.DataFrame | None, plan: Plan
     ]
     for u in dom["unit"]:
         subsets.append((f"without {u}", lambda s, u=u: (s["scope"] == "domain") & (s["unit"] != u)))
+    checked = set(seen.loc[seen["scope"] == "length", "name"])
     for fam, sibling in plan.lengths.items():
+        if fam not in checked:  # not in this study
+            continue
         subsets.append((f"{fam} for {sibling}",
                         lambda s, f=fam, b=sibling: ((s["scope"] == "domain") & (s["name"] != b))
                         | ((s["scope"] == "length") & (s["name"] == f))))

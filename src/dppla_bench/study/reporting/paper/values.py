@@ -67,6 +67,8 @@ SCHEMES = {"dppla_linear": "DPPLA, linear", "dppla_bezier": "DPPLA, Bezier", "dp
            "blender_error": "Blender (error)"}
 #: the verdict words
 VERDICTS = claims.VERDICTS
+#: the verdicts where a claim does not hold (the limitations list them)
+FAILING = ("inconclusive", "contradicted")
 
 
 class MissingInput(DpplaError, FileNotFoundError):
@@ -242,8 +244,24 @@ def unit_table(verdicts: pd.DataFrame, claim_id: str, reference: str) -> list[li
     return rows
 
 
+def _text(x: Any, empty: str = "") -> str:
+    """A text cell of a table ("" or ``empty`` when missing)."""
+    return str(x) if isinstance(x, str) and x else empty
+
+
+def _fall_phrase(row: Mapping[str, Any]) -> str:
+    """A drop's shape in words: where the pooled r falls against its plateau ("" when not a drop)."""
+    if not w.finite(row.get("plateau")):
+        return ""
+    if not w.finite(row.get("fall_at")):
+        return f"r never falls below its plateau ({w.num(row['plateau'])}) by the drop's threshold"
+    return (f"the fall comes at rate {w.rate(row['fall_at'])}: r {w.num(row['fall_value'])} against a plateau of "
+            f"{w.num(row['plateau'])} over the rates before, a drop of {w.num(row['fall_drop'])} "
+            f"{w.bracket(row['fall_low'], row['fall_high'])}")
+
+
 def tally_phrase(counts: Mapping[str, int]) -> str:
-    """``0 reproduced, 0 exceeded, 2 not reproduced and 0 n/a``.
+    """``0 reproduced, 0 exceeded, 1 inconclusive, 1 contradicted and 0 n/a``.
 
     Parameters
     ----------
@@ -307,8 +325,11 @@ def claim_values(study: Study) -> tuple[list[str], dict[str, dict[str, Any]], di
     values : dict
         Per claim: ``title, paper, reading, verdict, statistic, value, at, interval,
         corrected, correction, p_adjusted, n_units, units, sentence`` (the summary's),
-        ``abstract``, ``tally``, ``tally_exact``, ``units_range``, ``not_reproduced_units``,
-        ``comparisons``, ``sensitivity`` and ``table`` (the path of its unit table).
+        ``abstract``, ``tally``, ``tally_exact``, ``units_range``, ``inconclusive_units`` and
+        ``contradicted_units`` (with their counts ``n_...``), ``holds_at`` (the rates where
+        the corrected lower bound clears the threshold), ``gap_samples``, ``fall`` (a
+        drop's shape, or ""), ``comparisons``, ``sensitivity`` and ``table`` (the path of
+        its unit table).
     tables : dict
         ``claim_<id>`` -> its unit table (:func:`unit_table`), and ``claims``: the
         claims at a glance (a row each: name, the paper, the reading, the verdict, the
@@ -326,7 +347,7 @@ def claim_values(study: Study) -> tuple[list[str], dict[str, dict[str, Any]], di
         prim = dom[dom["reference"] == row["reference"]]
         exact = dom[dom["reference"] == "exact"]
         counts = prim["verdict"].value_counts().to_dict()
-        bad = list(prim.loc[prim["verdict"] == "not reproduced", "unit"])
+        bad = {v: list(prim.loc[prim["verdict"] == v, "unit"]) for v in FAILING}
         stat_name = _claim_statistic(c) if c else None
         out[cid] = {
             "id": cid, "title": title, "paper": str(row["paper"]), "reading": str(row["reading"]),
@@ -342,8 +363,13 @@ def claim_values(study: Study) -> tuple[list[str], dict[str, dict[str, Any]], di
             "n_exact": str(len(exact)), "exact_phrase": w.plural(len(exact), "family", "families"),
             "domain_phrase": w.plural(len(prim), "unit"),
             "units_range": w.span(prim["value"]),
-            "not_reproduced_units": w.listing(bad, "no unit"),
-            "n_not_reproduced_units": str(len(bad)),
+            "inconclusive_units": w.listing(bad["inconclusive"], "no unit"),
+            "n_inconclusive_units": str(len(bad["inconclusive"])),
+            "contradicted_units": w.listing(bad["contradicted"], "no unit"),
+            "n_contradicted_units": str(len(bad["contradicted"])),
+            "holds_at": _text(row.get("holds_at"), "none"),
+            "gap_samples": w.num(row.get("gap_samples"), "{:.1f}"),
+            "fall": _fall_phrase(row),
             "comparisons": _compared(study, stat_name) if stat_name else "",
             "sensitivity": _sensitivity_of(study, cid),
             "table": f"/tables/claim_{cid}.csv",
@@ -352,11 +378,13 @@ def claim_values(study: Study) -> tuple[list[str], dict[str, dict[str, Any]], di
         }
         ids.append(cid)
         tables[f"claim_{cid}"] = unit_table(verdicts, cid, str(row["reference"]))
-    tables["claims"] = [["claim", "the paper", "read as", "verdict", "pooled [95%] at rate", "corrected p"]]
+    tables["claims"] = [["claim", "the paper", "read as", "verdict", "pooled [95%] at rate", "corrected p",
+                         "holds at"]]
     for cid in ids:
         c = out[cid]
         pooled = f"{c['value']} {c['interval']} at {c['at']}" if c["verdict"] != "n/a" else "\u2013"
-        tables["claims"].append([c["title"], c["paper"], c["reading"], c["verdict"], pooled, c["p_adjusted"]])
+        tables["claims"].append([c["title"], c["paper"], c["reading"], c["verdict"], pooled, c["p_adjusted"],
+                                 c["holds_at"]])
     return ids, out, tables
 
 
@@ -378,7 +406,8 @@ def abstract_values(ids: Sequence[str], cl: Mapping[str, Mapping[str, str]]) -> 
     n = {v: words.count(v) for v in VERDICTS}
     rep = n["reproduced"]
     tally = (f"Of the paper's {w.plural(len(ids), 'claim')}, {rep} {'is' if rep == 1 else 'are'} reproduced, "
-             f"{n['exceeded']} exceeded, {n['not reproduced']} not reproduced and {n['n/a']} n/a.")
+             f"{n['exceeded']} exceeded, {n['inconclusive']} inconclusive, {n['contradicted']} contradicted and "
+             f"{n['n/a']} n/a.")
     return {"tally": tally, "sentences": [cl[c]["abstract"] for c in ids],
             "counts": {k.replace(" ", "_").replace("/", ""): str(v) for k, v in n.items()}}
 
@@ -426,7 +455,7 @@ def comparison_values(study: Study) -> tuple[dict[str, Any], list[list[str]]]:
 
 
 #: abbreviations of the verdicts in the sensitivity table
-SHORT = {"reproduced": "R", "exceeded": "E", "not reproduced": "N", "n/a": "n/a"}
+SHORT = {"reproduced": "R", "exceeded": "E", "inconclusive": "I", "contradicted": "C", "n/a": "n/a"}
 
 
 def sensitivity_values(study: Study, ids: Sequence[str],
@@ -743,6 +772,7 @@ def plan_values(study: Study) -> tuple[dict[str, Any], list[list[str]]]:
         "baselines": w.listing(list(p.baselines)), "families": w.listing(list(p.families), "no family"),
         "recordings": w.listing(list(p.recordings), "no recording"),
         "controls": w.listing(list(p.controls), "no control"),
+        "lengths": w.listing([f"{f} (of {sib})" for f, sib in p.lengths.items()], "none"),
         "applications_rate": w.rate(p.applications_rate),
         "n_claims": str(len(p.claims)), "claims": w.listing([c.id for c in p.claims.values()]),
         "fs": w.num(conf.get("fs"), "{:g}"), "rates": ", ".join(w.rate(r) for r in rates),
@@ -807,7 +837,8 @@ def study_values(study: Study) -> dict[str, str]:
 
 def limitation_values(study: Study, ids: Sequence[str], cl: Mapping[str, Mapping[str, str]],
                       comp: Mapping[str, Any], sens: Mapping[str, Any], ts: Mapping[str, Any]) -> dict[str, list[str]]:
-    """The limitations: every claim not reproduced, every finding against the method.
+    """The limitations: every claim that does not hold (inconclusive, contradicted or n/a),
+    every finding against the method.
 
     Parameters
     ----------
@@ -821,18 +852,19 @@ def limitation_values(study: Study, ids: Sequence[str], cl: Mapping[str, Mapping
     Returns
     -------
     dict
-        ``not_reproduced`` and ``against`` (lists of sentences, never empty).
+        ``failing`` and ``against`` (lists of sentences, never empty).
     """
     not_rep = [f"{cl[c]['title']} ({cl[c]['paper']}): {cl[c]['verdict']}; pooled {cl[c]['statistic']} "
                f"{cl[c]['value']} at rate {cl[c]['at']}, 95% interval {cl[c]['interval']}, corrected p "
                f"{cl[c]['p_adjusted']}." if cl[c]["verdict"] != "n/a" else
                f"{cl[c]['title']} ({cl[c]['paper']}): n/a, no unit of the domain has it."
-               for c in ids if cl[c]["verdict"] in ("not reproduced", "n/a")]
+               for c in ids if cl[c]["verdict"] in (*FAILING, "n/a")]
     against = []
     for c in ids:
-        if int(cl[c]["n_not_reproduced_units"]):
-            against.append(f"{cl[c]['title']}: not reproduced on {cl[c]['n_not_reproduced_units']} of the "
-                           f"{cl[c]['n_domain']} units of the domain ({cl[c]['not_reproduced_units']}).")
+        for v in FAILING:
+            if int(cl[c][f"n_{v}_units"]):
+                against.append(f"{cl[c]['title']}: {v} on {cl[c][f'n_{v}_units']} of the "
+                               f"{cl[c]['n_domain']} units of the domain ({cl[c][f'{v}_units']}).")
     against += [f"A baseline does better: {x}." for x in comp["baseline_wins"]]
     if sens.get("available") == "yes" and int(sens["flipped"]):
         against.append(f"{sens['flipped']} of the {sens['n']} primary verdicts of the sensitivity sweeps differ "
@@ -841,7 +873,7 @@ def limitation_values(study: Study, ids: Sequence[str], cl: Mapping[str, Mapping
         against.append(f"The acceleration breakpoint does not collapse to one value in strokes: the mean target "
                        f"gap there is {ts['gap_mean']} strokes with a coefficient of variation of {ts['gap_cv']} "
                        f"(criterion {ts['max_cv']}).")
-    return {"not_reproduced": not_rep or ["Every claim of the paper is reproduced or exceeded."],
+    return {"failing": not_rep or ["Every claim of the paper is reproduced or exceeded."],
             "against": against or ["No finding of the study goes against the method."]}
 
 
