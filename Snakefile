@@ -27,4 +27,4 @@ include: "workflow/rules/paper.smk"
 rule all:
     default_target: True
     input:
-        study_outputs(),
+        RUNS.outputs(),

@@ -22,7 +22,7 @@ import pandas as pd
 import yaml
 
 from dppla_bench.study.analyses.compression_summary import compression_lines, write_compression_summary
-from dppla_bench.study.science.gestures import build_gesture, gesture_entries
+from dppla_bench.study.science.gestures import gesture_entries, gesture_from_config
 from dppla_bench.compression.rate_distortion import SCHEMES, WHOLE, rate_distortion
 from dppla_bench.study.pipeline.stages import whole_posture
 
@@ -36,8 +36,7 @@ def gestures(cfg, names, skeletons):
     chosen += [(f"{r}{WHOLE}", whole_posture(ents[r])) for r in skeletons]
     for label, e in chosen:
         path = os.path.join(ROOT, cfg["data_dir"], e["spec"]["file"]) if e["type"] == "recording" else None
-        yield label, build_gesture(e, fs=cfg["fs"], cutoff_hz=cfg["filter"]["cutoff_hz"],
-                                   order=cfg["filter"]["order"], max_gap_s=cfg["max_gap_s"], path=path)
+        yield label, gesture_from_config(e, cfg, path=path)
 
 
 def main(argv=None):

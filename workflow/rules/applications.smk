@@ -4,20 +4,20 @@
 
 rule synthesise_gesture:
     input:
-        **stage_inputs("synthesis"),
+        **RUNS.stage_inputs("synthesis"),
     output:
-        **stage_outputs("synthesis"),
+        **RUNS.stage_outputs("synthesis"),
     log:
-        stage_log("synthesis"),
+        RUNS.stage_log("synthesis"),
     params:
-        **stage_params("synthesis"),
+        **RUNS.stage_params("synthesis"),
     script:
         "../scripts/synthesise_gesture.py"
 
 
 rule aggregate_synthesis:
     input:
-        synthesis=gesture_tables("synthesis", "table", "synthesis"),
+        synthesis=RUNS.gesture_tables("synthesis", "table", "synthesis"),
     output:
         synthesis=report(
             "{study}/tables/synthesis.csv",

@@ -37,7 +37,7 @@ rule judge_claims:
     log:
         "{study}/logs/judge_claims.log",
     params:
-        plan=param("plan"),
+        plan=RUNS.param("plan"),
     script:
         "../scripts/judge_claims.py"
 
@@ -49,9 +49,9 @@ rule write_summary:
         verdicts=rules.judge_claims.output.verdicts,
         comparisons=rules.judge_claims.output.comparisons,
         breakpoints=rules.judge_claims.output.breakpoints,
-        sensitivity=full_only("aggregate_sensitivity", "table"),
-        timescale=full_only("timescale", "table"),
-        differentiation=full_only("aggregate_differentiation", "table"),
+        sensitivity=RUNS.full_only("aggregate_sensitivity", "table"),
+        timescale=RUNS.full_only("timescale", "table"),
+        differentiation=RUNS.full_only("aggregate_differentiation", "table"),
     output:
         summary=report(
             "{study}/summary.md",
@@ -61,8 +61,8 @@ rule write_summary:
     log:
         "{study}/logs/write_summary.log",
     params:
-        plan=param("plan"),
-        max_cv=param("timescale.max_cv"),
-        differentiation=param("differentiation"),
+        plan=RUNS.param("plan"),
+        max_cv=RUNS.param("timescale.max_cv"),
+        differentiation=RUNS.param("differentiation"),
     script:
         "../scripts/write_summary.py"

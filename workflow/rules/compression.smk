@@ -9,13 +9,13 @@
 
 rule rate_distortion_gesture:
     input:
-        **stage_inputs("compression"),
+        **RUNS.stage_inputs("compression"),
     output:
-        **stage_outputs("compression"),
+        **RUNS.stage_outputs("compression"),
     log:
-        stage_log("compression"),
+        RUNS.stage_log("compression"),
     params:
-        **stage_params("compression"),
+        **RUNS.stage_params("compression"),
     script:
         "../scripts/rate_distortion.py"
 
@@ -29,21 +29,21 @@ rule rate_distortion_skeleton:
         "{study}/logs/rate_distortion_skeleton/{skeleton}.log",
     params:
         entry=RUNS.skeleton_entry,
-        fs=param("fs"),
-        filter=param("filter"),
-        max_gap_s=param("max_gap_s"),
-        shares=param("rate_distortion.shares"),
-        schemes=param("rate_distortion.skeleton_schemes"),
-        blender=param("rate_distortion.blender"),
-        blender_ratios=param("rate_distortion.skeleton_blender_ratios"),
-        max_share=param("rate_distortion.max_share"),
+        fs=RUNS.param("fs"),
+        filter=RUNS.param("filter"),
+        max_gap_s=RUNS.param("max_gap_s"),
+        shares=RUNS.param("rate_distortion.shares"),
+        schemes=RUNS.param("rate_distortion.skeleton_schemes"),
+        blender=RUNS.param("rate_distortion.blender"),
+        blender_ratios=RUNS.param("rate_distortion.skeleton_blender_ratios"),
+        max_share=RUNS.param("rate_distortion.max_share"),
     script:
         "../scripts/rate_distortion_skeleton.py"
 
 
 rule rate_distortion:
     input:
-        tables=gesture_tables("compression", "table", "compression"),
+        tables=RUNS.gesture_tables("compression", "table", "compression"),
         skeletons=RUNS.skeleton_tables,
     output:
         table=report(

@@ -4,38 +4,38 @@
 
 rule analyse_gesture:
     input:
-        **stage_inputs("analysis"),
+        **RUNS.stage_inputs("analysis"),
     output:
-        **stage_outputs("analysis"),
+        **RUNS.stage_outputs("analysis"),
     log:
-        stage_log("analysis"),
+        RUNS.stage_log("analysis"),
     params:
-        **stage_params("analysis"),
+        **RUNS.stage_params("analysis"),
     script:
         "../scripts/analyse_gesture.py"
 
 
 rule evaluate_differentiation:
     input:
-        **stage_inputs("differentiation"),
+        **RUNS.stage_inputs("differentiation"),
     output:
-        **stage_outputs("differentiation"),
+        **RUNS.stage_outputs("differentiation"),
     log:
-        stage_log("differentiation"),
+        RUNS.stage_log("differentiation"),
     params:
-        **stage_params("differentiation"),
+        **RUNS.stage_params("differentiation"),
     script:
         "../scripts/evaluate_differentiation.py"
 
 
 rule aggregate_tables:
     input:
-        correlations=gesture_tables("analysis", "correlations"),
-        paired=gesture_tables("analysis", "paired"),
-        errors=gesture_tables("analysis", "errors"),
-        timings=gesture_tables("analysis", "timings"),
-        gestures=gesture_tables("analysis", "info"),
-        segmentation=gesture_tables("analysis", "segmentation"),
+        correlations=RUNS.gesture_tables("analysis", "correlations"),
+        paired=RUNS.gesture_tables("analysis", "paired"),
+        errors=RUNS.gesture_tables("analysis", "errors"),
+        timings=RUNS.gesture_tables("analysis", "timings"),
+        gestures=RUNS.gesture_tables("analysis", "info"),
+        segmentation=RUNS.gesture_tables("analysis", "segmentation"),
     output:
         correlations=report(
             "{study}/tables/correlations.csv",
@@ -63,7 +63,7 @@ rule aggregate_tables:
 
 rule aggregate_differentiation:
     input:
-        tables=gesture_tables("differentiation", "table", "checked"),
+        tables=RUNS.gesture_tables("differentiation", "table", "checked"),
     output:
         table=report(
             "{study}/tables/differentiation.csv",
@@ -78,6 +78,6 @@ rule aggregate_differentiation:
     log:
         "{study}/logs/aggregate_differentiation.log",
     params:
-        filter=param("filter"),
+        filter=RUNS.param("filter"),
     script:
         "../scripts/aggregate_differentiation.py"

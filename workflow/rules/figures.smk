@@ -4,10 +4,10 @@
 
 rule plot_gesture:
     input:
-        gesture=output_of("gesture"),
-        kinematics=output_of("kinematics"),
-        targets=output_of("targets"),
-        correlations=output_of("analysis", "correlations"),
+        gesture=RUNS.output_of("gesture"),
+        kinematics=RUNS.output_of("kinematics"),
+        targets=RUNS.output_of("targets"),
+        correlations=RUNS.output_of("analysis", "correlations"),
     output:
         fig1=report(
             "{study}/figures/fig1_targets/{gesture}.png",
@@ -43,16 +43,16 @@ rule plot_gesture:
     log:
         "{study}/logs/plot_gesture/{gesture}.log",
     params:
-        rate=param("figures.rate"),
-        target_curvature=param("target_curvature"),
-        plan=param("plan"),
+        rate=RUNS.param("figures.rate"),
+        target_curvature=RUNS.param("target_curvature"),
+        plan=RUNS.param("plan"),
     script:
         "../scripts/plot_gesture.py"
 
 
 rule plot_synthesis:
     input:
-        shown=output_of("synthesis", "shown"),
+        shown=RUNS.output_of("synthesis", "shown"),
     output:
         fig5=report(
             "{study}/figures/fig5_targets_error/{gesture}.png",
@@ -71,9 +71,9 @@ rule plot_synthesis:
     log:
         "{study}/logs/plot_synthesis/{gesture}.log",
     params:
-        rate=param("figures.rate"),
-        method=param("synthesis.methods"),
-        fs=param("fs"),
+        rate=RUNS.param("figures.rate"),
+        method=RUNS.param("synthesis.methods"),
+        fs=RUNS.param("fs"),
     script:
         "../scripts/plot_synthesis.py"
 
@@ -122,6 +122,6 @@ rule plot_summary:
     log:
         "{study}/logs/plot_summary.log",
     params:
-        plan=param("plan"),
+        plan=RUNS.param("plan"),
     script:
         "../scripts/plot_summary.py"

@@ -5,25 +5,25 @@
 
 rule make_gesture:
     input:
-        **stage_inputs("gesture"),
+        **RUNS.stage_inputs("gesture"),
     output:
-        **stage_outputs("gesture"),
+        **RUNS.stage_outputs("gesture"),
     log:
-        stage_log("gesture"),
+        RUNS.stage_log("gesture"),
     params:
-        **stage_params("gesture"),
+        **RUNS.stage_params("gesture"),
     script:
         "../scripts/make_gesture.py"
 
 
 rule estimate_kinematics:
     input:
-        **stage_inputs("kinematics"),
+        **RUNS.stage_inputs("kinematics"),
     output:
-        **stage_outputs("kinematics"),
+        **RUNS.stage_outputs("kinematics"),
     log:
-        stage_log("kinematics"),
+        RUNS.stage_log("kinematics"),
     params:
-        **stage_params("kinematics"),
+        **RUNS.stage_params("kinematics"),
     script:
         "../scripts/estimate_kinematics.py"

@@ -27,9 +27,9 @@ rule build_paper:
         segmentation=rules.aggregate_tables.output.segmentation,
         timings=rules.aggregate_tables.output.timings,
         synthesis=rules.aggregate_synthesis.output.synthesis,
-        sensitivity=full_only("aggregate_sensitivity", "table"),
-        timescale=full_only("timescale", "table"),
-        rate_distortion=full_only("rate_distortion", "table"),
+        sensitivity=RUNS.full_only("aggregate_sensitivity", "table"),
+        timescale=RUNS.full_only("timescale", "table"),
+        rate_distortion=RUNS.full_only("rate_distortion", "table"),
         differentiation=study_paper.differentiation_input(
             RUNS.configs, str(rules.aggregate_differentiation.output.table)
         ),

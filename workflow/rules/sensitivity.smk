@@ -2,26 +2,29 @@
 # `sensitivity`, one job per sweep on the domain's gestures), and the acceleration
 # breakpoint as a time-scale law (synthetic reaches at several stroke durations and
 # sampling rates). Both belong to the full study only.
+from dppla_bench.methods import exact_method
+
+EXACT = exact_method()
 
 
 rule sensitivity_sweep:
     input:
-        recordings=sensitivity_recordings,
+        recordings=RUNS.sensitivity_recordings,
     output:
         table="{study}/sensitivity/{sweep}.csv",
     log:
         "{study}/logs/sensitivity_sweep/{sweep}.log",
     params:
-        values=sensitivity_values,
-        n_resamples=param("sensitivity.n_resamples"),
-        seeds=param("sensitivity.seeds"),
+        values=RUNS.sensitivity_values,
+        n_resamples=RUNS.param("sensitivity.n_resamples"),
+        seeds=RUNS.param("sensitivity.seeds"),
     script:
         "../scripts/sensitivity_sweep.py"
 
 
 rule aggregate_sensitivity:
     input:
-        tables=sensitivity_files,
+        tables=RUNS.sensitivity_files,
         primary=rules.judge_claims.output.primary,
     output:
         table=report(
@@ -45,11 +48,14 @@ rule timescale:
     log:
         "{study}/logs/timescale.log",
     params:
-        timescale=param("timescale"),
-        rates=param("rates"),
-        filter=param("filter"),
-        differentiation=param("differentiation"),
-        target_curvature=param("target_curvature"),
-        seed=param("seed"),
+        timescale=RUNS.param("timescale"),
+        rates=RUNS.param("rates"),
+        filter=RUNS.param("filter"),
+        max_gap_s=RUNS.param("max_gap_s"),
+        differentiation=RUNS.param("differentiation"),
+        target_curvature=RUNS.param("target_curvature"),
+        seed=RUNS.param("seed"),
+        exact_method=EXACT,
+        exact_options=RUNS.param(f"methods.{EXACT}"),
     script:
         "../scripts/timescale.py"

@@ -3,7 +3,7 @@
 
 rule summarise_sweep:
     input:
-        correlations=sweep_tables,
+        correlations=RUNS.sweep_tables,
     output:
         table=report(
             "results/sweeps/{sweep}/summary.csv",
@@ -19,8 +19,8 @@ rule summarise_sweep:
     log:
         "results/sweeps/{sweep}/logs/summarise_sweep.log",
     params:
-        columns=sweep_columns,
-        families=sweep_families,
-        rates=sweep_rates,
+        columns=RUNS.sweep_columns,
+        families=RUNS.sweep_families,
+        rates=RUNS.sweep_rates,
     script:
         "../scripts/summarise_sweep.py"

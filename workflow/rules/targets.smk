@@ -4,14 +4,14 @@
 
 rule select_targets:
     input:
-        **stage_inputs("targets"),
+        **RUNS.stage_inputs("targets"),
     output:
-        **stage_outputs("targets"),
+        **RUNS.stage_outputs("targets"),
     log:
-        stage_log("targets"),
+        RUNS.stage_log("targets"),
     # memory and runtime: profiles/default
     threads: 2
     params:
-        **stage_params("targets"),
+        **RUNS.stage_params("targets"),
     script:
         "../scripts/select_targets.py"

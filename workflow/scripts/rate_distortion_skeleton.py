@@ -4,14 +4,13 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
-from dppla_bench.study import write_csv  # noqa: E402
-from dppla_bench.study.science.gestures import build_gesture  # noqa: E402
 from dppla_bench.compression.rate_distortion import WHOLE, rate_distortion  # noqa: E402
+from dppla_bench.study import write_csv  # noqa: E402
+from dppla_bench.study.science.gestures import gesture_from_config  # noqa: E402
 
 sm = snakemake  # noqa: F821
 p = sm.params
-g = build_gesture(p.entry, fs=p.fs, cutoff_hz=p.filter["cutoff_hz"], order=p.filter["order"], max_gap_s=p.max_gap_s,
-                  path=sm.input.recording)
+g = gesture_from_config(p.entry, dict(p.items()), path=sm.input.recording)
 df = rate_distortion(g.X, g.fs, gesture=f"{sm.wildcards.skeleton}{WHOLE}", shares=p.shares, schemes=p.schemes,
                      blender=p.blender, blender_ratios=p.blender_ratios, blender_errors=[], max_share=p.max_share)
 print(df.to_string(), file=sys.stderr)

@@ -8,10 +8,10 @@ from dppla_bench.study import write_csv  # noqa: E402
 from dppla_bench.study.analyses.timescale import timescale_table  # noqa: E402
 
 sm = snakemake  # noqa: F821
-p = sm.params
-ts = p.timescale
-table = timescale_table(strokes_s=ts["strokes_s"], rates_hz=ts["rates_hz"], seeds=ts["seeds"],
-                        duration_s=ts["duration_s"], rates=p.rates, noise_mm=ts["noise_mm"], filter_block=p.filter,
-                        differentiation=p.differentiation, target_curvature=p.target_curvature, seed=p.seed)
+p = dict(sm.params.items())
+ts = p.pop("timescale")
+p["methods"] = {p.pop("exact_method"): p.pop("exact_options")}
+table = timescale_table(p, strokes_s=ts["strokes_s"], rates_hz=ts["rates_hz"], seeds=ts["seeds"],
+                        duration_s=ts["duration_s"], noise_mm=ts["noise_mm"])
 write_csv(table, sm.output.table)
 print(table.to_string(), file=sys.stderr)

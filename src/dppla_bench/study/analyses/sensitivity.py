@@ -14,8 +14,6 @@ says which verdicts differ from the study's.
 
 from __future__ import annotations
 
-import json
-import os
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -23,12 +21,7 @@ import pandas as pd
 
 from ...methods import exact_method
 from .. import claims
-from ..science.applications import segment_gesture
-from ..science.correlations import analyse_gesture, tag
-from ..science.gestures import build_gesture
-from ..science.kinematics import estimate_kinematics
-from ..pipeline.stages import entries
-from ..science.targets import method_options, run_method
+from ..pipeline.stages import entries, run_gesture
 
 #: columns of the sensitivity table
 SENSITIVITY_COLUMNS = ["sweep", "key", "value", "claim", "verdict", "study_verdict", "flipped", "at", "pooled",
@@ -63,13 +56,34 @@ def domain_entries(conf: Mapping[str, Any], seeds: int | None = None) -> dict[st
     return out
 
 
-def _key(*parts: Any) -> str:
-    return json.dumps(parts, sort_keys=True, default=str)
+def one_method(conf: Mapping[str, Any], method: str, *, n_resamples: int | None = None) -> dict[str, Any]:
+    """A run's config narrowed to one selection method (no baseline), and its bootstrap's
+    resamples set: what the primary endpoints of that method read.
+
+    Parameters
+    ----------
+    conf : mapping
+        A run's config.
+    method : str
+        A method of ``conf["methods"]``.
+    n_resamples : int, optional
+        The bootstrap's resamples (the config's own by default).
+
+    Returns
+    -------
+    dict
+    """
+    boot = dict(conf["bootstrap"]) if n_resamples is None else dict(conf["bootstrap"], n_resamples=int(n_resamples))
+    return {**conf, "methods": {method: conf["methods"][method]}, "bootstrap": boot,
+            "plan": {**conf["plan"], "baselines": []}}
 
 
 def primary_of(conf: Mapping[str, Any], *, n_resamples: int = 0, seeds: int | None = None,
                cache: dict[str, Any] | None = None) -> pd.DataFrame:
     """The primary endpoints of one config, recomputed on its domain's gestures.
+
+    Each gesture goes through the study's own stages in process
+    (:func:`~dppla_bench.study.pipeline.stages.run_gesture`), for the exact method only.
 
     Parameters
     ----------
@@ -81,8 +95,8 @@ def primary_of(conf: Mapping[str, Any], *, n_resamples: int = 0, seeds: int | No
     seeds : int, optional
         The first seeds of each family only (the per-seed work coarsened).
     cache : dict, optional
-        Gestures, kinematics and targets already made for another value (keyed by
-        everything they depend on), reused and filled.
+        The stages' results already made for another value (keyed by everything they
+        depend on), reused and filled.
 
     Returns
     -------
@@ -91,27 +105,12 @@ def primary_of(conf: Mapping[str, Any], *, n_resamples: int = 0, seeds: int | No
     """
     cache = {} if cache is None else cache
     method = exact_method()
+    narrow = one_method(conf, method, n_resamples=n_resamples)
     corr, seg = [], []
-    options = method_options(method, conf["methods"][method], fs=conf["fs"], differentiation=conf["differentiation"])
-    for gid, e in domain_entries(conf, seeds).items():
-        path = os.path.join(conf["data_dir"], e["spec"]["file"]) if e["type"] == "recording" else None
-        kg = _key(e, conf["fs"], conf["filter"], conf["max_gap_s"], path)
-        if kg not in cache:
-            cache[kg] = build_gesture(e, fs=conf["fs"], cutoff_hz=conf["filter"]["cutoff_hz"],
-                                      order=conf["filter"]["order"], max_gap_s=conf["max_gap_s"], path=path)
-        g = cache[kg]
-        kk, kt = _key(kg, conf["differentiation"]), _key(kg, conf["rates"], options)
-        if kk not in cache:
-            cache[kk] = estimate_kinematics(g, differentiation=conf["differentiation"])
-        if kt not in cache:
-            cache[kt] = {method: run_method(g, method, conf["rates"], options)}
-        kin, sweeps = cache[kk], cache[kt]
-        boot = dict(conf["bootstrap"], n_resamples=n_resamples)
-        a = analyse_gesture(gid, g, kin, sweeps, target_curvature=conf["target_curvature"], bootstrap=boot,
-                            seed=conf["seed"])
-        corr.append(tag(a.correlations, e))
-        seg.append(tag(segment_gesture(gid, g, kin, sweeps, segmentation=conf["segmentation"],
-                                       target_curvature=conf["target_curvature"]), e))
+    for gid in domain_entries(conf, seeds):
+        tables = run_gesture(narrow, gid, upto="analysis", cache=cache)["analysis"]
+        corr.append(tables["correlations"])
+        seg.append(tables["segmentation"])
     plan = claims.load_plan(conf["plan"])
     return claims.primary_endpoints(pd.concat(corr, ignore_index=True), pd.concat(seg, ignore_index=True), plan,
                                     method=method)

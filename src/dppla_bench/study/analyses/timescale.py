@@ -21,24 +21,34 @@ import pandas as pd
 
 from ...methods import exact_method
 from ..science.breakpoints import breakpoints, stroke_duration
+from ..pipeline.stages import entries, run_gesture
 from ..science.correlations import analyse_gesture
-from ..science.gestures import build_gesture
-from ..science.kinematics import estimate_kinematics
-from ..science.targets import method_options, run_method
+
+#: no bootstrap: the breakpoint is read off the point estimates (with no resample,
+#: the block length and the level are not read)
+NO_BOOTSTRAP = {"n_resamples": 0, "block_s": 1.0, "level": 0.95}
 
 #: columns of the time-scale table (one row per condition and seed)
 TIMESCALE_COLUMNS = ["stroke_s", "fs", "seed", "n_samples", "mean_stroke_s", "rate_below", "gap_s_below",
                      "gap_over_stroke_below", "drop", "drop_from"]
 
 
-def timescale_table(*, strokes_s: Sequence[float], rates_hz: Sequence[float], seeds: Sequence[int],
-                    duration_s: float, rates: Sequence[float], noise_mm: float, filter_block: Mapping[str, Any],
-                    differentiation: Mapping[str, Any], target_curvature: str, seed: int,
+def timescale_table(conf: Mapping[str, Any], *, strokes_s: Sequence[float], rates_hz: Sequence[float],
+                    seeds: Sequence[int], duration_s: float, noise_mm: float,
                     threshold: float = 0.8) -> pd.DataFrame:
     """The acceleration breakpoint of synthetic reaches at each stroke duration and sampling rate.
 
+    Each reach goes through the study's stages in process
+    (:func:`~dppla_bench.study.pipeline.stages.run_gesture`: made, filtered,
+    differentiated and keyed as the study does it, by the exact method), then its
+    correlations are computed without the bootstrap (no interval is used).
+
     Parameters
     ----------
+    conf : mapping
+        What of the study's config the stages read: ``filter``, ``max_gap_s``,
+        ``rates``, ``differentiation``, ``target_curvature``, ``seed`` and the exact
+        method's block of ``methods``.
     strokes_s : sequence of float
         Stroke durations (s): each reach takes exactly this long.
     rates_hz : sequence of float
@@ -47,17 +57,8 @@ def timescale_table(*, strokes_s: Sequence[float], rates_hz: Sequence[float], se
         Seeds of the reaches (the same at every condition).
     duration_s : float
         Length of each gesture (s).
-    rates : sequence of float
-        Compression rates.
     noise_mm : float
         Measurement noise of the synthetic gestures.
-    filter_block : mapping
-        The config's ``filter`` block (``cutoff_hz``, ``order``).
-    differentiation : mapping
-        The config's differentiation block.
-    target_curvature : {"mean", "next"}
-    seed : int
-        The study's seed (the bootstrap is not used: no interval).
     threshold : float
         The breakpoint is the first rate whose r is below it.
 
@@ -68,21 +69,21 @@ def timescale_table(*, strokes_s: Sequence[float], rates_hz: Sequence[float], se
     """
     method = exact_method()
     rows = []
+    cache: dict[str, Any] = {}
     for stroke in strokes_s:
         for fs in rates_hz:
             for s in seeds:
                 n = int(round(duration_s * fs))
-                entry = {"type": "synthetic", "noise_mm": float(noise_mm),
-                         "spec": {"kind": "reach", "n_samples": n, "seed": int(s),
-                                  "params": {"move_s": [float(stroke), float(stroke)]}}}
-                g = build_gesture(entry, fs=float(fs), cutoff_hz=filter_block["cutoff_hz"],
-                                  order=filter_block["order"], max_gap_s=0.1)
-                kin = estimate_kinematics(g, differentiation=differentiation)
-                opts = method_options(method, {}, fs=g.fs, differentiation=differentiation)
-                sweeps = {method: run_method(g, method, rates, opts)}
-                boot = {"n_resamples": 0, "block_s": 1.0, "level": 0.95}
-                corr = analyse_gesture("timescale", g, kin, sweeps, target_curvature=target_curvature, bootstrap=boot,
-                                       seed=seed, partial=False).correlations
+                reach = {"name": "timescale", "kind": "reach", "n_samples": n, "seeds": [int(s)],
+                         "noise_mm": [float(noise_mm)], "params": {"move_s": [float(stroke), float(stroke)]}}
+                run = {**conf, "fs": float(fs), "synthetic": [reach], "recordings": [], "recordings_sheet": None,
+                       "synthetic_noise_mm": None, "data_dir": ".",
+                       "methods": {method: conf["methods"][method]}}
+                gid, = entries(run)
+                done = run_gesture(run, gid, upto="targets", cache=cache)
+                g, kin, sweeps = done["gesture"], done["kinematics"], done["targets"]
+                corr = analyse_gesture("timescale", g, kin, sweeps, target_curvature=conf["target_curvature"],
+                                       bootstrap=NO_BOOTSTRAP, seed=conf["seed"], partial=False).correlations
                 mean_stroke = stroke_duration(n, g.fs, g.boundaries)
                 info = pd.DataFrame([{"gesture": "timescale", "n_samples": n, "fs": g.fs, "stroke_s": mean_stroke}])
                 b = breakpoints(corr, info, reference="estimated", threshold=threshold).iloc[0]

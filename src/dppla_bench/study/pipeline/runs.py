@@ -19,7 +19,7 @@ from functools import lru_cache
 from typing import Any
 
 from . import config as cfgs
-from .stages import DERIVED, STAGES, entries, skeleton_entries
+from .stages import DERIVED, STAGES, entries, param_value, skeleton_entries
 from .sweeps import load_sweep, owner
 
 #: the rules a run builds (``"all"`` of their outputs, or the named ones), and when:
@@ -177,8 +177,7 @@ class Runs:
         return value
 
     def _value(self, spec: str, study: str, gesture: str) -> Any:
-        conf = self.configs[study]
-        return DERIVED[spec](conf, gesture) if spec in DERIVED else cfgs.get(conf, spec)
+        return param_value(self.configs[study], spec, gesture)
 
     def stage_params(self, stage: str) -> dict[str, Callable[[Any], Any]]:
         """The params of a stage's rule: name -> params function.

@@ -1,7 +1,10 @@
-"""The study's per-gesture stages, each said once: its outputs, its params, its inputs.
+"""The study's per-gesture stages, each said once: its outputs, its params, its inputs, its run.
 
 A stage is one job per run and gesture (make the gesture, estimate its
-kinematics, select targets, analyse, synthesise, ...). Its rule in
+kinematics, select targets, analyse, synthesise, ...). The job's script calls the
+stage's :attr:`Stage.run` on what it loaded, and :func:`run_gesture` chains the same
+runs in process (the sensitivity, the time-scale law, the benchmarks), so that a
+gesture goes through one pipeline wherever it is made. Its rule in
 ``workflow/rules/`` takes everything from :data:`STAGES` through
 :class:`~dppla_bench.study.pipeline.runs.Runs` (``output: **stage_outputs("kinematics")``,
 ``params: **stage_params("kinematics")``, ``input: **stage_inputs("kinematics")``),
@@ -22,10 +25,16 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+import pandas as pd
+
+from ...compression.rate_distortion import rate_distortion
 from ...errors import InputError
 from . import config as cfgs
-from ..science.gestures import gesture_entries
-from ..science.targets import method_options
+from ..science.applications import gesture_row, segment_gesture, synthesise_gesture
+from ..science.correlations import analyse_gesture, error_table, tag, timing_table
+from ..science.gestures import gesture_entries, gesture_from_config
+from ..science.kinematics import estimate_kinematics, evaluate_differentiation
+from ..science.targets import method_options, run_method
 
 
 @dataclass(frozen=True)
@@ -46,6 +55,11 @@ class Stage:
     files : dict
         Input name -> a name of :data:`DERIVED` giving a file outside the study
         (the recording), part of what the job depends on.
+    run : callable
+        ``run(gesture_id, inputs, params)``: the stage's work on one gesture, where
+        ``inputs`` maps each of :attr:`inputs` to that stage's result (and each of
+        :attr:`files` to its path, or None) and ``params`` each of :attr:`params` to
+        its value; its result is what the next stages receive.
     """
 
     rule: str
@@ -53,6 +67,7 @@ class Stage:
     params: dict[str, str] = field(default_factory=dict)
     inputs: tuple[str, ...] = ()
     files: dict[str, str] = field(default_factory=dict)
+    run: Callable[[str, Mapping[str, Any], Mapping[str, Any]], Any] | None = None
 
 
 def entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
@@ -115,6 +130,47 @@ DERIVED: dict[str, Callable[[Mapping[str, Any], str], Any]] = {
     "recording": _recording,
 }
 
+
+# -- what each stage does to one gesture ---------------------------------------------
+def _make(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> Any:
+    return gesture_from_config(p["entry"], p, path=inputs.get("recording") or None)
+
+
+def _kinematics(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> Any:
+    return estimate_kinematics(inputs["gesture"], differentiation=p["differentiation"])
+
+
+def _targets(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> dict[str, Any]:
+    return {m: run_method(inputs["gesture"], m, p["rates"], o) for m, o in p["options"].items()}
+
+
+def _analysis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> dict[str, pd.DataFrame]:
+    g, kin, sweeps = inputs["gesture"], inputs["kinematics"], inputs["targets"]
+    a = analyse_gesture(gid, g, kin, sweeps, target_curvature=p["target_curvature"], bootstrap=p["bootstrap"],
+                        seed=p["seed"], baselines=p["baselines"])
+    seg = segment_gesture(gid, g, kin, sweeps, segmentation=p["segmentation"],
+                          target_curvature=p["target_curvature"])
+    info = pd.DataFrame([gesture_row(gid, g, kin, segmentation=p["segmentation"])])
+    return {"correlations": tag(a.correlations, p["entry"]), "paired": tag(a.paired, p["entry"]),
+            "errors": error_table(gid, sweeps), "timings": timing_table(gid, g.n_samples, sweeps),
+            "segmentation": tag(seg, p["entry"]), "info": tag(info, p["entry"])}
+
+
+def _differentiation(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> pd.DataFrame:
+    return evaluate_differentiation(gid, inputs["gesture"], p["candidates"])
+
+
+def _synthesis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> tuple[pd.DataFrame, dict]:
+    return synthesise_gesture(gid, inputs["gesture"], inputs["targets"], synthesis=p["synthesis"])
+
+
+def _compression(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> pd.DataFrame:
+    g = inputs["gesture"]
+    return rate_distortion(g.X, g.fs, gesture=gid, shares=p["shares"], schemes=p["schemes"], blender=p["blender"],
+                           blender_ratios=p["blender_ratios"], blender_errors=p["blender_errors"],
+                           V=inputs["kinematics"].dX, max_share=p["max_share"])
+
+
 _GESTURE_TABLES = "tables/gestures/{gesture}"
 
 #: every per-gesture stage, in the order of the study
@@ -124,18 +180,21 @@ STAGES: dict[str, Stage] = {
         outputs={"gesture": "gestures/{gesture}.npz"},
         params={"entry": "entry", "fs": "fs", "filter": "filter", "max_gap_s": "max_gap_s"},
         files={"recording": "recording"},
+        run=_make,
     ),
     "kinematics": Stage(
         rule="estimate_kinematics",
         outputs={"kinematics": "kinematics/{gesture}.npz"},
         params={"differentiation": "differentiation"},
         inputs=("gesture",),
+        run=_kinematics,
     ),
     "targets": Stage(
         rule="select_targets",
         outputs={"targets": "targets/{gesture}/{method}.npz"},
         params={"rates": "rates", "options": "method_options"},
         inputs=("gesture",),
+        run=_targets,
     ),
     "analysis": Stage(
         rule="analyse_gesture",
@@ -150,18 +209,21 @@ STAGES: dict[str, Stage] = {
         params={"entry": "entry", "target_curvature": "target_curvature", "bootstrap": "bootstrap",
                 "seed": "seed", "segmentation": "segmentation", "baselines": "plan.baselines"},
         inputs=("gesture", "kinematics", "targets"),
+        run=_analysis,
     ),
     "differentiation": Stage(
         rule="evaluate_differentiation",
         outputs={"table": f"{_GESTURE_TABLES}/differentiation.csv"},
         params={"candidates": "differentiation_candidates"},
         inputs=("gesture",),
+        run=_differentiation,
     ),
     "synthesis": Stage(
         rule="synthesise_gesture",
         outputs={"table": f"{_GESTURE_TABLES}/synthesis.csv", "shown": "synthesis/{gesture}.npz"},
         params={"synthesis": "synthesis"},
         inputs=("gesture", "targets"),
+        run=_synthesis,
     ),
     "compression": Stage(
         rule="rate_distortion_gesture",
@@ -170,6 +232,7 @@ STAGES: dict[str, Stage] = {
                 "blender": "rate_distortion.blender", "blender_ratios": "rate_distortion.blender_ratios",
                 "blender_errors": "rate_distortion.blender_errors_m", "max_share": "rate_distortion.max_share"},
         inputs=("gesture", "kinematics"),
+        run=_compression,
     ),
 }
 
@@ -223,4 +286,103 @@ def skeleton_entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
             raise InputError(f"rate_distortion.skeletons: {name!r} is not a recording of the config; "
                              f"known: {', '.join(recordings) or 'none'}")
         out[name] = whole_posture({"type": "recording", "spec": dict(recordings[name])})
+    return out
+
+
+def stage_params(conf: Mapping[str, Any], stage: str, gesture: str) -> dict[str, Any]:
+    """The params one stage's job receives for one gesture of a run (as its rule gives them).
+
+    Parameters
+    ----------
+    conf : mapping
+        A run's config.
+    stage : str
+        A key of :data:`STAGES`.
+    gesture : str
+        A gesture id of the run (:func:`entries`).
+
+    Returns
+    -------
+    dict
+    """
+    return {name: param_value(conf, spec, gesture) for name, spec in STAGES[stage].params.items()}
+
+
+def param_value(conf: Mapping[str, Any], spec: str, gesture: str) -> Any:
+    """A stage param's value for one gesture of a run: a :data:`DERIVED` name or a dotted config key.
+
+    Parameters
+    ----------
+    conf : mapping
+        A run's config.
+    spec : str
+        A value of a :attr:`Stage.params`.
+    gesture : str
+        A gesture id of the run.
+
+    Returns
+    -------
+    object
+    """
+    return DERIVED[spec](conf, gesture) if spec in DERIVED else cfgs.get(conf, spec)
+
+
+def _needed(stage: str) -> list[str]:
+    """The stages ``stage`` depends on, itself last, in the order of :data:`STAGES`."""
+    want, todo = set(), [stage]
+    while todo:
+        s = todo.pop()
+        if s not in STAGES:
+            raise InputError(f"unknown stage {s!r}; known: {', '.join(STAGES)}")
+        if s not in want:
+            want.add(s)
+            todo.extend(STAGES[s].inputs)
+    return [s for s in STAGES if s in want]
+
+
+def run_gesture(conf: Mapping[str, Any], gesture: str, *, upto: str = "analysis",
+                cache: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Run one gesture's stages in process, from :data:`STAGES`, up to a named stage.
+
+    The same stage runs as the workflow's jobs, with the params their rules would
+    give (:func:`stage_params`), so that a config equal to the study's gives the
+    study's numbers.
+
+    Parameters
+    ----------
+    conf : mapping
+        A run's config (validated).
+    gesture : str
+        A gesture id of the run (:func:`entries`).
+    upto : str
+        The last stage: it and the stages it reads run, nothing else.
+    cache : dict, optional
+        Results of earlier calls, keyed by the stage, the params and the keys of its
+        inputs: a stage whose key is there is not run again (filled as it goes).
+
+    Returns
+    -------
+    dict
+        Stage name -> its result, for ``upto`` and every stage it reads.
+
+    Raises
+    ------
+    InputError
+        If ``upto`` or ``gesture`` is unknown.
+    """
+    if gesture not in entries(conf):
+        raise InputError(f"unknown gesture {gesture!r}; known: {', '.join(entries(conf))}")
+    cache = {} if cache is None else cache
+    out: dict[str, Any] = {}
+    keys: dict[str, str] = {}
+    for name in _needed(upto):
+        stage = STAGES[name]
+        params = stage_params(conf, name, gesture)
+        files = {f: (DERIVED[spec](conf, gesture) or None) for f, spec in stage.files.items()}
+        keys[name] = json.dumps([name, params, files, [keys[i] for i in stage.inputs]], sort_keys=True,
+                                default=str)
+        if keys[name] not in cache:
+            inputs = {i: out[i] for i in stage.inputs} | files
+            cache[keys[name]] = stage.run(gesture, inputs, params)
+        out[name] = cache[keys[name]]
     return out

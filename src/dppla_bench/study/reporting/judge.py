@@ -1,4 +1,4 @@
-"""Stage 5: the paper's claims judged on the study's tables, and the summary."""
+"""The paper's claims judged on the study's tables, and the summary."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Stage 4: the paper's applications, segmentation and IK synthesis, per gesture."""
+"""The paper's applications, segmentation and IK synthesis, per gesture."""
 
 from __future__ import annotations
 

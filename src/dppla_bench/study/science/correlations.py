@@ -1,4 +1,4 @@
-"""Stage 3: target-based vs instantaneous kinematics, errors and timings."""
+"""Target-based vs instantaneous kinematics, errors and timings."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Stage 1: the study's gestures, made or read, then preprocessed (docs/design.md 1)."""
+"""The study's gestures, made or read, then preprocessed (docs/design.md 1)."""
 
 from __future__ import annotations
 
@@ -107,3 +107,32 @@ def build_gesture(entry: Mapping[str, Any], *, fs: float, cutoff_hz: float, orde
     g.X = lowpass(g.X, g.fs, cutoff_hz=float(cutoff_hz), order=int(order))
     g.meta["filter"] = {"cutoff_hz": cutoff_hz, "order": order}
     return g
+
+
+def gesture_from_config(entry: Mapping[str, Any], conf: Mapping[str, Any], *,
+                        path: str | os.PathLike | None = None) -> Gesture:
+    """One gesture as a run's config makes it: the one place that reads ``fs``, the
+    ``filter`` block and ``max_gap_s`` for :func:`build_gesture`.
+
+    Parameters
+    ----------
+    entry : mapping
+        One value of :func:`gesture_entries`.
+    conf : mapping
+        A run's config, or any mapping with its ``fs``, ``filter`` (``cutoff_hz``,
+        ``order``) and ``max_gap_s`` (a rule's params, for instance).
+    path : path-like, optional
+        The recording's file (required for recordings).
+
+    Returns
+    -------
+    Gesture
+
+    Raises
+    ------
+    RecordingError
+        If a recording's file is missing or unusable.
+    """
+    block = conf["filter"]
+    return build_gesture(entry, fs=float(conf["fs"]), cutoff_hz=block["cutoff_hz"], order=block["order"],
+                         max_gap_s=conf["max_gap_s"], path=path)

@@ -1,4 +1,4 @@
-"""Stage 2b: a gesture's instantaneous kinematics, estimated once per differentiation setting.
+"""A gesture's instantaneous kinematics, estimated once per differentiation setting.
 
 The estimate (the filtered trajectory differentiated as configured) and, for a
 synthetic gesture, the exact ground truth. One job writes them

@@ -1,4 +1,4 @@
-"""Stage 2: the targets of every method at every compression rate."""
+"""The targets of every method at every compression rate."""
 
 from __future__ import annotations
 
