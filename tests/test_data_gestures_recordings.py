@@ -166,3 +166,43 @@ def test_whole_posture_keeps_every_point_and_its_name(data_dir, name, kw, origin
 def test_whole_posture_names_the_marker_with_a_long_gap(data_dir):
     with pytest.raises(GapError, match="Daphnee|boite"):
         load_recording(data_dir / "markers_analogs.c3d", endpoint="all", origin="Daphnee:ACRO_tip")
+
+
+#: the long takes of #29 (resources/mocap/README.md, files 9-12), read as the sheet rows
+#: proposed for them: the right wrist (or the hand's back) relative to the right shoulder
+LONG_TAKES = [
+    ("HDM_bd_05-01_01_120.c3d", 5920, 120.0,
+     dict(endpoint=["Bastian:RWRA", "Bastian:RWRB"], origin="Bastian:RSHO", frames=(1190, 5790)), (0.191, 0.549)),
+    ("CMU_135_02.c3d", 5202, 120.0, dict(endpoint=["male:RWRA", "male:RWRB"], origin="male:RSHO"), (0.224, 0.640)),
+    ("CMU_85_12.c3d", 4499, 120.0, dict(endpoint=["Male:RWRA", "Male:RWRB"], origin="Male:RSHO"), (0.222, 0.607)),
+    ("DFKI_hand_embodiment_recording.tsv", 6000, 100.0,
+     dict(endpoint=["hand_top", "hand_left", "hand_right"], origin="right_shoulder"), (0.393, 0.514)),
+]
+
+
+@pytest.mark.parametrize("name,frames,rate,kw,dist", LONG_TAKES)
+def test_long_takes_frame_count_rate_and_distance_range(data_dir, name, frames, rate, kw, dist):
+    m = read_markers(data_dir / name)
+    assert m.n_frames == frames and m.fs == rate
+    g = load_recording(data_dir / name, rate=120.0, max_gap_s=0.0, **kw)  # no gap to fill in these points
+    d = np.linalg.norm(g.X, axis=1)
+    assert abs(d.min() - dist[0]) < 0.006 and abs(d.max() - dist[1]) < 0.006
+    start, stop = kw.get("frames", (0, frames))
+    assert abs(g.X.shape[0] - (stop - start - 1) * 120.0 / rate - 1) <= 1
+
+
+def test_hdm05_stretch_leaves_out_the_t_poses_at_both_ends(data_dir):
+    """Frames [1190, 5790) of the HDM05 take: before and after, the arms are held out in a
+    T-pose (the wrists 1.30 m apart, still); the stretch starts and ends at the moves."""
+    P = read_markers(data_dir / "HDM_bd_05-01_01_120.c3d").positions
+    right = (P["Bastian:RWRA"] + P["Bastian:RWRB"]) / 2
+    left = (P["Bastian:LWRA"] + P["Bastian:LWRB"]) / 2
+    span = np.linalg.norm(right - left, axis=1)
+    speed = np.linalg.norm(np.diff(right, axis=0), axis=1) * 120.0
+    for pose in (slice(840, 1190), slice(5800, 5920)):
+        assert np.all(np.abs(span[pose] - 1.305) < 0.01), pose
+        assert np.median(speed[pose.start:pose.stop - 1]) < 0.1, pose
+    active = slice(1190, 5790)
+    assert span[active].min() < 0.3 and np.median(speed[active]) > 0.5
+    assert speed[1200:1260].min() > 0.1 and span[1240] < 1.1  # already moving 10 frames in
+    assert span[5780] < 1.26  # still moving into the closing T-pose 10 frames before the end
