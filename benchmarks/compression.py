@@ -23,7 +23,7 @@ import yaml
 
 from dppla_bench.study.analyses.compression_summary import compression_lines, write_compression_summary
 from dppla_bench.study.science.gestures import gesture_entries, gesture_from_config
-from dppla_bench.compression.rate_distortion import SCHEMES, WHOLE, rate_distortion
+from dppla_bench.compression.rate_distortion import SCHEMES, WHOLE, is_blender, rate_distortion
 from dppla_bench.study.pipeline.stages import whole_posture
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -77,7 +77,7 @@ def main(argv=None):
         print(f"{label} {g.X.shape}: {time.time() - t0:.0f} s", file=sys.stderr, flush=True)
         if old is not None:
             keep = ~((old["gesture"] == label) & (old["scheme"].isin(new["scheme"].unique())
-                                                  | old["scheme"].str.startswith("blender")
+                                                  | old["scheme"].map(is_blender)
                                                   & (not a.no_blender)))
             old = pd.concat([old[keep], new], ignore_index=True)
         else:

@@ -16,7 +16,13 @@ from dppla_bench.compression.rate_distortion import (
     WHOLE,
     rate_distortion,
 )
+from dppla_bench.compression.peers import uniform_lsq
+from dppla_bench.compression.rate_distortion import BLENDER, Scheme, is_blender
+from dppla_bench.errors import InputError
+from dppla_bench.study.pipeline import config as cfgs
 from dppla_bench.study.pipeline.stages import skeleton_entries, whole_posture
+
+SCHEMA_FILE = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -113,12 +119,46 @@ def test_whole_posture_entries_and_their_errors():
 
 
 def test_the_config_schema_knows_every_scheme():
-    schema = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
-    block = schema["properties"]["rate_distortion"]["properties"]
+    block = cfgs.load_schema(SCHEMA_FILE)["properties"]["rate_distortion"]["properties"]
     for key in ("schemes", "skeleton_schemes"):
         assert block[key]["items"]["enum"] == list(SCHEMES)
     conf = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["rate_distortion"]
     assert set(conf["schemes"]) <= set(SCHEMES) and set(conf["skeleton_schemes"]) <= set(SCHEMES)
+    with pytest.raises(InputError, match="rate_distortion.schemes"):
+        bad = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+        bad["rate_distortion"]["schemes"] = ["no_such_scheme"]
+        cfgs.validate(bad, cfgs.load_schema(SCHEMA_FILE))
+
+
+def test_every_scheme_says_what_it_is_and_blender_is_known_by_name():
+    for name, s in (SCHEMES | BLENDER).items():
+        assert s.family in ("DPPLA", "peer") and s.about and s.title(name), name
+    assert is_blender("blender_ratio") and not is_blender("blender_like") and not is_blender("dppla_linear")
+    assert all(s.needs == ("bpy",) for s in BLENDER.values())
+    assert not any(s.needs for s in SCHEMES.values())
+
+
+def test_a_toy_scheme_added_to_the_registry_reaches_the_schema_the_table_and_the_figure(monkeypatch):
+    """A new peer is one entry of the registry: nothing else names it."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from dppla_bench.figures import fig_rate_distortion_grid
+
+    toy = Scheme("peer", "budget", run=lambda c, b: uniform_lsq(c.X, b, k=3), label="toy peer",
+                 about="a least-squares cubic on evenly spaced knots, renamed", style=(9, "-.", "h"))
+    monkeypatch.setitem(SCHEMES, "toy_peer", toy)
+    enum = cfgs.load_schema(SCHEMA_FILE)["properties"]["rate_distortion"]["properties"]["schemes"]["items"]["enum"]
+    assert "toy_peer" in enum
+    g = db.make_gesture("reach", n_samples=300, seed=1, noise_mm=0.5)
+    df = rate_distortion(g.X, g.fs, gesture="reach", shares=(0.05, 0.2), schemes=["toy_peer", "dppla_linear"],
+                         blender=False, max_share=0.25)
+    assert set(df["scheme"]) == {"toy_peer", "dppla_linear"} and (df.loc[df["scheme"] == "toy_peer", "family"] == "peer").all()
+    fig, axes = fig_rate_distortion_grid(df)
+    labels = {t.get_text() for ax in fig.axes for leg in [ax.get_legend()] if leg for t in leg.get_texts()}
+    labels |= {lab for ax in fig.axes for lab in ax.get_legend_handles_labels()[1]}
+    labels |= {t.get_text() for leg in fig.legends for t in leg.get_texts()}
+    assert "toy peer" in labels
 
 
 def test_readme_compression_example_runs(tmp_path, monkeypatch):

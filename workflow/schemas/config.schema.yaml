@@ -288,7 +288,7 @@ properties:
         description: "Schemes compared (keys of dppla_bench.compression.rate_distortion.SCHEMES; benchmarks/compression.py runs them all)."
         default: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline]
         minItems: 1
-        items: {type: string, enum: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline, dppla_density3, dppla_density3_pc, dppla_density5, dppla_density5_pc, dppla_density5_l4, dppla_density3_pp, dppla_density5_pp, dppla_density5_pp_l4, dppla_knots3, dppla_linear_pc, dppla_bezier_pc, uniform_lsq3, uniform_lsq5, fitpack, fitpack_lsq, fitpack_channels]}
+        items: {type: string}  # the enum: the scheme registry's names (study.pipeline.config.load_schema)
       max_share:
         type: number
         description: The spline schemes (run at a float budget) run at the budgets up to this share of the raw floats.
@@ -305,7 +305,7 @@ properties:
         description: Schemes of the whole postures (keys of SCHEMES).
         default: [uniform_spline, dppla_density3]
         minItems: 1
-        items: {type: string, enum: [dppla_linear, dppla_bezier, dppla_hermite, douglas_peucker, curvature_extrema, uniform_spline, dppla_density3, dppla_density3_pc, dppla_density5, dppla_density5_pc, dppla_density5_l4, dppla_density3_pp, dppla_density5_pp, dppla_density5_pp_l4, dppla_knots3, dppla_linear_pc, dppla_bezier_pc, uniform_lsq3, uniform_lsq5, fitpack, fitpack_lsq, fitpack_channels]}
+        items: {type: string}  # the enum: the scheme registry's names (study.pipeline.config.load_schema)
       skeleton_blender_ratios:
         type: array
         description: Blender Decimate ratio mode for the whole postures (one F-curve per channel, so the slowest peer).

@@ -67,7 +67,11 @@ class Context:
 
 @dataclass(frozen=True)
 class Scheme:
-    """A compression scheme of the table.
+    """A compression scheme of the table: how it runs and how every output names it.
+
+    The registry (:data:`SCHEMES`, and :data:`BLENDER` for Blender's rows) is the one
+    place a scheme is said: the config schema's enums, the figures' styles, the
+    paper's rows and the README's explanations are all read from it.
 
     Attributes
     ----------
@@ -75,17 +79,43 @@ class Scheme:
     kind : str
         Keyed schemes: the reconstruction (``"linear"``, ``"bezier"``, ``"hermite"``,
         ``"spline"``: uniform keys and a cubic spline); ``"budget"`` for a scheme run at a
-        float budget (``run``).
+        float budget (``run``); ``"blender"`` for Blender's Decimate.
     method : str or None
         The keyed schemes' selection method.
     run : callable or None
         ``run(context, budget) -> Fit`` of a budget scheme.
+    label : str
+        Its name in figures and tables (the code's own name where empty).
+    about : str
+        What the code means, in one sentence (the README's and the docs' explanation).
+    style : (int, str, str) or None
+        The figures' colour index, line style and marker (a spare style where None).
+    needs : tuple of str
+        What it needs beyond the base install (``"bpy"``: Blender as a Python module).
     """
 
     family: str
     kind: str
     method: str | None = None
     run: Callable[[Context, float], Fit] | None = None
+    label: str = ""
+    about: str = ""
+    style: tuple[int, str, str] | None = None
+    needs: tuple[str, ...] = ()
+
+    def title(self, name: str) -> str:
+        """The scheme's label, or its code's words where it has none.
+
+        Parameters
+        ----------
+        name : str
+            Its key in the registry.
+
+        Returns
+        -------
+        str
+        """
+        return self.label or name.replace("_", " ")
 
 
 #: the density splines' options in the study: a coarser boundary grid and a shorter
@@ -121,35 +151,108 @@ def _fitpack(ctx, budget, *, which):
 
 
 def _spline_schemes() -> dict[str, Scheme]:
-    dp = {f"dppla_density{k}{'_pc' if pc else ''}": Scheme(DPPLA, "budget", run=partial(_density, k=k, per_channel=pc))
-          for k in (3, 5) for pc in (False, True)}
-    dp["dppla_density5_l4"] = Scheme(DPPLA, "budget", run=partial(_density, k=5, p=4.0))
+    dp = {}
+    for k in (3, 5):
+        deg = {3: "cubic", 5: "quintic"}[k]
+        dp[f"dppla_density{k}"] = Scheme(
+            DPPLA, "budget", run=partial(_density, k=k), label=f"DPPLA knot density, {deg}",
+            about=f"a least-squares {deg} spline whose knot density along time the DPPLA dynamic program "
+                  "chooses, the knots shared by every channel")
+        dp[f"dppla_density{k}_pc"] = Scheme(
+            DPPLA, "budget", run=partial(_density, k=k, per_channel=True), label=f"DPPLA knot density, {deg}, per channel",
+            about=f"as dppla_density{k}, with knots of its own for each channel (pc: per channel) and the float "
+                  "budget split between the channels")
+    dp["dppla_density5_l4"] = Scheme(
+        DPPLA, "budget", run=partial(_density, k=5, p=4.0), label="DPPLA knot density, quintic, L4",
+        about="dppla_density5's knots with coefficients of the least L4 norm of the per-sample error (l4), "
+              "which trades RMSE for a smaller largest error")
     for k in (3, 5):  # per point of three coordinates: a skeleton's joints
-        dp[f"dppla_density{k}_pp"] = Scheme(DPPLA, "budget", run=partial(_density, k=k, group_size=3))
-    dp["dppla_density5_pp_l4"] = Scheme(DPPLA, "budget", run=partial(_density, k=5, group_size=3, p=4.0))
-    dp["dppla_knots3"] = Scheme(DPPLA, "budget", run=lambda c, b: dppla_knot_spline(c.X, b))
+        deg = {3: "cubic", 5: "quintic"}[k]
+        dp[f"dppla_density{k}_pp"] = Scheme(
+            DPPLA, "budget", run=partial(_density, k=k, group_size=3), label=f"DPPLA knot density, {deg}, per point",
+            about=f"as dppla_density{k}, with knots of their own for each point of three coordinates (pp: per "
+                  "point, a skeleton's joint or marker)")
+    dp["dppla_density5_pp_l4"] = Scheme(
+        DPPLA, "budget", run=partial(_density, k=5, group_size=3, p=4.0), label="DPPLA knot density, quintic, per point, L4",
+        about="dppla_density5_pp's knots with the coefficients of least L4 error norm")
+    dp["dppla_knots3"] = Scheme(
+        DPPLA, "budget", run=lambda c, b: dppla_knot_spline(c.X, b), label="DPPLA knots, cubic",
+        about="a least-squares cubic spline on knots placed at DPPLA's optimal targets")
     for kind in ("linear", "bezier"):
-        dp[f"dppla_{kind}_pc"] = Scheme(DPPLA, "budget",
-                                        run=partial(lambda c, b, kind: per_channel_keys(c.X, b, kind=kind, fs=c.fs),
-                                                    kind=kind))
-    peers = {f"uniform_lsq{k}": Scheme("peer", "budget", run=partial(lambda c, b, k: uniform_lsq(c.X, b, k=k), k=k))
-             for k in (3, 5)}
-    peers["fitpack"] = Scheme("peer", "budget", run=partial(_fitpack, which=0))
-    peers["fitpack_lsq"] = Scheme("peer", "budget", run=partial(_fitpack, which=1))
-    peers["fitpack_channels"] = Scheme("peer", "budget", run=lambda c, b: fitpack_channels(c.X, b))
+        dp[f"dppla_{kind}_pc"] = Scheme(
+            DPPLA, "budget", run=partial(lambda c, b, kind: per_channel_keys(c.X, b, kind=kind, fs=c.fs), kind=kind),
+            label=f"DPPLA {kind} keys, per channel",
+            about=f"DPPLA's {kind} keys chosen for each channel alone, the float budget split between the channels")
+    peers = {f"uniform_lsq{k}": Scheme(
+        "peer", "budget", run=partial(lambda c, b, k: uniform_lsq(c.X, b, k=k), k=k),
+        label=f"uniform knots, {'cubic' if k == 3 else 'quintic'} LSQ",
+        about=f"the least-squares spline of degree {k} on evenly spaced knots") for k in (3, 5)}
+    peers["fitpack"] = Scheme("peer", "budget", run=partial(_fitpack, which=0), label="FITPACK smoothing spline",
+                              about="FITPACK's smoothing spline (scipy's splprep), whose knots it adds where the "
+                                    "error is largest")
+    peers["fitpack_lsq"] = Scheme("peer", "budget", run=partial(_fitpack, which=1), label="FITPACK knots, LSQ",
+                                  about="the least-squares cubic spline on FITPACK's adaptive knots")
+    peers["fitpack_channels"] = Scheme("peer", "budget", run=lambda c, b: fitpack_channels(c.X, b),
+                                       label="FITPACK per channel",
+                                       about="FITPACK's smoothing spline fitted to each channel alone")
     return dp | peers
 
 
 #: scheme name -> :class:`Scheme`: the keyed schemes of before, then the splines and
 #: per-channel keys (DPPLA) and the spline peers
 SCHEMES: dict[str, Scheme] = {
-    "dppla_linear": Scheme(DPPLA, "linear", exact_method()),
-    "dppla_bezier": Scheme(DPPLA, "bezier", exact_method()),
-    "dppla_hermite": Scheme(DPPLA, "hermite", exact_method()),
-    "douglas_peucker": Scheme("peer", "linear", "douglas_peucker"),
-    "curvature_extrema": Scheme("peer", "linear", "curvature_extrema"),
-    "uniform_spline": Scheme("peer", "spline", "uniform"),
+    "dppla_linear": Scheme(DPPLA, "linear", exact_method(), label="DPPLA, linear", style=(0, "-", "o"),
+                           about="DPPLA's optimal keys joined by straight lines (the paper's targets)"),
+    "dppla_bezier": Scheme(DPPLA, "bezier", exact_method(), label="DPPLA, Bezier", style=(1, "-", "s"),
+                           about="DPPLA's optimal keys joined by cubic Bezier segments whose handles it fits"),
+    "dppla_hermite": Scheme(DPPLA, "hermite", exact_method(), label="DPPLA, Hermite", style=(2, "-", "^"),
+                            about="DPPLA's optimal keys joined by cubic Hermite segments with the measured "
+                                  "velocity as tangents"),
+    "douglas_peucker": Scheme("peer", "linear", "douglas_peucker", label="Douglas-Peucker", style=(3, "--", "v"),
+                              about="Douglas-Peucker's greedy keys joined by straight lines"),
+    "curvature_extrema": Scheme("peer", "linear", "curvature_extrema", label="curvature extrema",
+                                style=(4, "--", "x"), about="the curvature's extrema as keys, joined by straight lines"),
+    "uniform_spline": Scheme("peer", "spline", "uniform", label="uniform keys + spline", style=(5, "--", "d"),
+                             about="evenly spaced keys through which a cubic spline passes"),
 } | _spline_schemes()
+
+#: Blender's Decimate rows (run where bpy imports; ``rate_distortion.blender``)
+BLENDER: dict[str, Scheme] = {
+    f"blender_{mode}": Scheme("peer", "blender", label=f"Blender Decimate ({mode})", style=(k, ":", mk),
+                              needs=("bpy",),
+                              about=f"Blender's F-curve Decimate in its {mode} mode, one F-curve per channel")
+    for mode, k, mk in (("ratio", 6, "P"), ("error", 7, "*"))
+}
+
+
+def scheme_of(name: str) -> Scheme | None:
+    """A table's scheme by its name (a runnable scheme or a Blender row), or None.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    Scheme or None
+    """
+    return SCHEMES.get(name) or BLENDER.get(name)
+
+
+def is_blender(name: str) -> bool:
+    """Whether a table's scheme is one of Blender's rows.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    bool
+    """
+    return name in BLENDER
+
+
 COLUMNS = ["gesture", "scheme", "setting", "n_keys", "stored_floats", "share", "sse", "rmse", "status",
            "max_euclid", "max_channel", "family", "even"]
 

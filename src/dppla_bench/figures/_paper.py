@@ -15,17 +15,28 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
     import numpy.typing as npt
 
-#: scheme -> (label, colour index, line style, marker); a scheme not listed gets a style of its own
-SCHEME_STYLE = {
-    "dppla_linear": ("DPPLA, linear", 0, "-", "o"),
-    "dppla_bezier": ("DPPLA, Bezier", 1, "-", "s"),
-    "dppla_hermite": ("DPPLA, Hermite", 2, "-", "^"),
-    "douglas_peucker": ("Douglas-Peucker", 3, "--", "v"),
-    "curvature_extrema": ("curvature extrema", 4, "--", "x"),
-    "uniform_spline": ("uniform keys + spline", 5, "--", "d"),
-    "blender_ratio": ("Blender Decimate (ratio)", 6, ":", "P"),
-    "blender_error": ("Blender Decimate (error)", 7, ":", "*"),
-}
+def scheme_styles() -> dict[str, tuple[str, int, str, str]]:
+    """Scheme -> (label, colour index, line style, marker), from the scheme registry
+    (:data:`dppla_bench.compression.rate_distortion.SCHEMES` and ``BLENDER``): the schemes
+    with a style of their own first; a scheme without one gets a spare style.
+
+    Returns
+    -------
+    dict
+    """
+    from ..compression.rate_distortion import BLENDER, SCHEMES
+
+    every = SCHEMES | BLENDER
+    return {n: (s.title(n), *s.style) for n, s in every.items() if s.style is not None}
+
+
+def _label(name: str) -> str:
+    from ..compression.rate_distortion import scheme_of
+
+    s = scheme_of(name)
+    return s.title(name) if s is not None else name.replace("_", " ")
+
+
 _SPARE = (("-.", "h"), ("-.", "p"), (":", "<"), (":", ">"), ("-.", "H"), (":", "8"))
 
 
@@ -64,15 +75,16 @@ def fig_rate_distortion_grid(table: pd.DataFrame, ncols: int = 4) -> tuple[Figur
     width = PAGE_IN if ncols > 2 else PAGE_IN * 0.62
     fig, axes = plt.subplots(nrows, ncols, figsize=(width, 1.6 * nrows + 0.7), sharex=True, squeeze=False)
     present = list(dict.fromkeys(d["scheme"]))
-    schemes = [s for s in SCHEME_STYLE if s in present] + [s for s in present if s not in SCHEME_STYLE]
+    styled = scheme_styles()
+    schemes = [s for s in styled if s in present] + [s for s in present if s not in styled]
     colours = sns.color_palette("colorblind", 10)
     style = {}
     for k, s in enumerate(schemes):
-        if s in SCHEME_STYLE:
-            label, c, ls, mk = SCHEME_STYLE[s]
+        if s in styled:
+            label, c, ls, mk = styled[s]
         else:
             ls, mk = _SPARE[k % len(_SPARE)]
-            label, c = s.replace("_", " "), 8 + k % 2
+            label, c = _label(s), 8 + k % 2
         style[s] = (label, colours[c % len(colours)], ls, mk)
     for k, g in enumerate(gestures):
         ax = axes[k // ncols, k % ncols]

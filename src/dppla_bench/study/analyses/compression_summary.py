@@ -27,7 +27,7 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from ...compression.rate_distortion import DPPLA, SCHEMES
+from ...compression.rate_distortion import DPPLA, SCHEMES, is_blender
 from ..pipeline.tables import write_csv
 
 #: the errors compared, as columns of the rate-distortion table
@@ -104,7 +104,7 @@ def compression_summary(rd: pd.DataFrame, shares: Sequence[float] = SHARES, *, m
             others = {e: float(peers[e].min()) for e in ERRORS}
             by = {e: str(peers.loc[peers[e].idxmin(), "scheme"]) for e in ERRORS}
             out.append(_verdict(g, "peers", s, _pick(dppla, others, 1.0), others, by, 1.0))
-        blender = sub[sub["scheme"].str.startswith("blender") & np.isfinite(sub["rmse"])
+        blender = sub[sub["scheme"].map(is_blender) & np.isfinite(sub["rmse"])
                       & (sub["share"] <= max_share + _EPS)]
         for _, b in blender.sort_values("share").iterrows():
             dppla, _ = _pools(sub, float(b["share"]))

@@ -19,6 +19,7 @@ import jsonschema
 import yaml
 
 from ... import methods
+from ...compression.rate_distortion import SCHEMES
 from ...errors import InputError
 from . import sheet
 
@@ -28,7 +29,9 @@ _SCALARS = {"integer", "number", "boolean", "null"}
 def load_schema(path: str | os.PathLike) -> dict[str, Any]:
     """The config's JSON Schema: the file, with the ``methods`` block's properties
     (one per registered method, :meth:`~dppla_bench.methods.base.MethodSpec.schema`)
-    and the method names of ``synthesis.methods`` filled in from the specs.
+    and the method names of ``synthesis.methods`` filled in from the specs, and the
+    scheme names of ``rate_distortion`` from the scheme registry
+    (:data:`dppla_bench.compression.rate_distortion.SCHEMES`).
 
     Parameters
     ----------
@@ -45,6 +48,8 @@ def load_schema(path: str | os.PathLike) -> dict[str, Any]:
     props = schema["properties"]
     props["methods"].update(additionalProperties=False, properties=methods.schema())
     props["synthesis"]["properties"]["methods"]["items"]["enum"] = list(methods.SPECS)
+    for key in ("schemes", "skeleton_schemes"):
+        props["rate_distortion"]["properties"][key]["items"]["enum"] = list(SCHEMES)
     return schema
 
 
