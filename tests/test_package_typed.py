@@ -66,8 +66,8 @@ def _reexported():
 
 def test_the_walk_sees_the_package():
     names = {str(m) for m in MODULES}
-    assert {"cli.py", "keys/reconstruct.py", "data/gestures/synthetic.py", "study/sweeps.py"} <= names
-    assert {"methods/dppla.py", "keys/selection.py", "study/bench.py", "study/report.py", "keys/core.py"} <= names
+    assert {"cli.py", "keys/reconstruct.py", "data/gestures/synthetic.py", "study/pipeline/sweeps.py"} <= names
+    assert {"methods/dppla.py", "keys/selection.py", "study/reporting/bench.py", "study/reporting/report.py", "keys/core.py"} <= names
     assert sum(1 for m in MODULES for _ in _public_functions(m)) > 100
 
 
