@@ -14,7 +14,8 @@ Four layers, each importing only those below it:
 - :mod:`.reporting`: summary, judge, README numbers, report, plots, benchmarks and the paper.
 """
 
-from .science.applications import gesture_row, segment_gesture, synthesise_gesture
+from .science.segmentation import gesture_row, segment_gesture
+from .science.synthesis import synthesise_gesture
 from .science.correlations import analyse_gesture, error_table, timing_table
 from .science.gestures import build_gesture, gesture_entries
 from .science.kinematics import GestureKinematics, choose_differentiation, estimate_kinematics, evaluate_differentiation

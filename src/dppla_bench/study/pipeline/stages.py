@@ -30,7 +30,8 @@ import pandas as pd
 from ...compression.rate_distortion import rate_distortion
 from ...errors import InputError
 from . import config as cfgs
-from ..science.applications import gesture_row, segment_gesture, synthesise_gesture
+from ..science.segmentation import gesture_row, segment_gesture
+from ..science.synthesis import synthesise_gesture
 from ..science.correlations import analyse_gesture, error_table, tag, timing_table
 from ..science.gestures import gesture_entries, gesture_from_config
 from ..science.kinematics import estimate_kinematics, evaluate_differentiation
