@@ -19,8 +19,8 @@ properties:
   file:
     type: string
     minLength: 1
-    pattern: "\\.(c3d|trc|bvh|C3D|TRC|BVH)$"
-    description: File inside data_dir (C3D, TRC or BVH), a relative path.
+    pattern: "\\.(c3d|trc|bvh|tsv|C3D|TRC|BVH|TSV)$"
+    description: File inside data_dir (C3D, TRC, BVH or a Qualisys TSV export), a relative path.
   endpoint:
     description: "End-point marker or joint (the wrist, the hand); a list (a;b) means their midpoint."
     oneOf:

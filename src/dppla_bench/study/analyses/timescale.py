@@ -80,7 +80,7 @@ def timescale_table(conf: Mapping[str, Any], *, strokes_s: Sequence[float], rate
                        "synthetic_noise_mm": None, "data_dir": ".",
                        "methods": {method: conf["methods"][method]}}
                 gid, = entries(run)
-                done = run_gesture(run, gid, upto="targets", cache=cache)
+                done = run_gesture(run, gid, upto=("kinematics", "targets"), cache=cache)
                 g, kin, sweeps = done["gesture"], done["kinematics"], done["targets"]
                 corr = analyse_gesture("timescale", g, kin, sweeps, target_curvature=conf["target_curvature"],
                                        bootstrap=NO_BOOTSTRAP, seed=conf["seed"], partial=False).correlations

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -328,9 +328,9 @@ def param_value(conf: Mapping[str, Any], spec: str, gesture: str) -> Any:
     return DERIVED[spec](conf, gesture) if spec in DERIVED else cfgs.get(conf, spec)
 
 
-def _needed(stage: str) -> list[str]:
-    """The stages ``stage`` depends on, itself last, in the order of :data:`STAGES`."""
-    want, todo = set(), [stage]
+def _needed(stages: Sequence[str]) -> list[str]:
+    """The named stages and those they read, in the order of :data:`STAGES`."""
+    want, todo = set(), list(stages)
     while todo:
         s = todo.pop()
         if s not in STAGES:
@@ -341,7 +341,7 @@ def _needed(stage: str) -> list[str]:
     return [s for s in STAGES if s in want]
 
 
-def run_gesture(conf: Mapping[str, Any], gesture: str, *, upto: str = "analysis",
+def run_gesture(conf: Mapping[str, Any], gesture: str, *, upto: str | Sequence[str] = "analysis",
                 cache: dict[str, Any] | None = None) -> dict[str, Any]:
     """Run one gesture's stages in process, from :data:`STAGES`, up to a named stage.
 
@@ -355,8 +355,8 @@ def run_gesture(conf: Mapping[str, Any], gesture: str, *, upto: str = "analysis"
         A run's config (validated).
     gesture : str
         A gesture id of the run (:func:`entries`).
-    upto : str
-        The last stage: it and the stages it reads run, nothing else.
+    upto : str or sequence of str
+        The stage (or stages) wanted: they and the stages they read run, nothing else.
     cache : dict, optional
         Results of earlier calls, keyed by the stage, the params and the keys of its
         inputs: a stage whose key is there is not run again (filled as it goes).
@@ -365,6 +365,12 @@ def run_gesture(conf: Mapping[str, Any], gesture: str, *, upto: str = "analysis"
     -------
     dict
         Stage name -> its result, for ``upto`` and every stage it reads.
+
+    Examples
+    --------
+    >>> from dppla_bench.study.pipeline.stages import _needed
+    >>> _needed(["targets"]), _needed(["kinematics", "targets"])
+    (['gesture', 'targets'], ['gesture', 'kinematics', 'targets'])
 
     Raises
     ------
@@ -376,7 +382,7 @@ def run_gesture(conf: Mapping[str, Any], gesture: str, *, upto: str = "analysis"
     cache = {} if cache is None else cache
     out: dict[str, Any] = {}
     keys: dict[str, str] = {}
-    for name in _needed(upto):
+    for name in _needed([upto] if isinstance(upto, str) else upto):
         stage = STAGES[name]
         params = stage_params(conf, name, gesture)
         files = {f: (DERIVED[spec](conf, gesture) or None) for f, spec in stage.files.items()}
