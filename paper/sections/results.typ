@@ -74,11 +74,6 @@ and the comparisons; @fig-domain draws the correlations pooled over the domain a
     [#cv(id, "sentence") ]
   }
   if id in prose { prose.at(id) }
-  [ Over the whole grid of rates, the corrected lower bound clears the threshold at
-    #if cv(id, "holds_at") == "none" [no rate] else [rates #cv(id, "holds_at")].]
-  if cv(id, "gap_samples") != "n/a" [ At the worst rate a target comes every
-    #cv(id, "gap_samples") samples.]
-  if cv(id, "fall") != "" [ Its shape: #cv(id, "fall").]
   parbreak()
   [Unit by unit, the #cv(id, "domain_phrase") of the domain are #cv(id, "tally")\; their
     values at their worst rates range over #cv(id, "units_range").]
