@@ -261,7 +261,8 @@ def _judge(frames: Mapping[str, dict], corr: pd.DataFrame, gestures: pd.DataFram
         f = frames[claim.id]
         s = f["own"][keep(f["own"])] if len(f["own"]) else f["own"]
         row = {"claim": claim.id, "paper": claim.paper, "reading": claim.describe(), "reference": plan.reference,
-               "correction": plan.correction, "threshold": claim.threshold, "units": ", ".join(dict.fromkeys(s["unit"])) if len(s) else ""}
+               "correction": plan.correction, "threshold": claim.threshold,
+               "units": ", ".join(dict.fromkeys(s["unit"])) if len(s) else ""}
         if not len(s):
             rows.append({**row, "verdict": "n/a", "n_units": 0, "p": np.nan, "holds_at": "none"})
             continue
@@ -355,8 +356,8 @@ def secondary_endpoints(corr: pd.DataFrame, seg: pd.DataFrame | None, plan: Plan
         :data:`SECONDARY_COLUMNS`: per subset, the rows of :func:`primary_endpoints`.
     """
     frames = _frames(corr, seg, plan, method)
-    seen = pd.concat([f[k] for f in frames.values() for k in ("own",) if len(f[k])], ignore_index=True) \
-        if any(len(f["own"]) for f in frames.values()) else pd.DataFrame(columns=SERIES_COLUMNS)
+    own = [f["own"] for f in frames.values() if len(f["own"])]
+    seen = pd.concat(own, ignore_index=True) if own else pd.DataFrame(columns=SERIES_COLUMNS)
     dom = seen[seen["scope"] == "domain"].drop_duplicates("unit")
     subsets: list[tuple[str, Keep]] = [
         ("recordings", lambda s: (s["scope"] == "domain") & (s["source"] == "recorded")),
