@@ -149,3 +149,76 @@ def test_max_kind_errors():
     with pytest.raises(db.InputError, match="max_error_kind must be one of rms, max"):
         db.select_targets(X, max_error=0.1, max_error_kind="mean")
     assert len(db.select_targets(X, max_error=0.0, max_error_kind="max")) == 2  # a straight line
+
+
+def _brute_errors(X, kind, V=None):
+    """The least SSE of each count, by trying every key set (the kind's reconstruction)."""
+    import itertools
+
+    n = len(X)
+    return {M: min(db.interpolation_error(X, (0, *inner, n - 1), kind, V=V, fs=1.0)
+                   for inner in itertools.combinations(range(1, n - 1), M - 2))
+            for M in range(2, n + 1)}
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+@pytest.mark.parametrize("seed", range(4))
+def test_smooth_kinds_certified_count_is_the_global_fewest(kind, seed):
+    """The exact method decides every count at once for the smooth kinds too (brute force)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(7, 10))
+    X = np.cumsum(rng.normal(size=(n, 2)), axis=0)
+    V = rng.normal(size=(n, 2)) if kind == "hermite" else None
+    errors = _brute_errors(X, kind, V)
+    for level in rng.uniform(0, max(errors.values()), size=4):
+        e = np.sqrt(level / n)
+        t, info = fewest_targets(X, e, kind=kind, V=V, fs=1.0)
+        fewest = min(M for M, v in errors.items() if v <= level * (1 + 1e-12))
+        assert info["n_targets"] == fewest == len(t) and info["certified"]
+        assert info["infeasible_up_to"] == fewest - 1
+        assert db.interpolation_error(X, t, kind, V=V, fs=1.0) <= level * (1 + 1e-9) + 1e-12
+
+
+@pytest.mark.parametrize("gesture,e", [("reach", 1e-3), ("draw", 5e-4)])
+def test_all_counts_search_agrees_with_the_search_and_certificate(gesture, e, monkeypatch):
+    """The one-search path and the older one (a search, the dual bound, then one exact solve
+    per open count: what runs when the segment set is too large) find the same count."""
+    from dppla_bench.methods import _engine
+
+    X = db.make_gesture(gesture, n_samples=500, seed=3, noise_mm=0.5).X
+    n = len(X)
+    t, info = fewest_targets(X, e)
+    assert info["certified"] and direct_error(X, t) <= e * e * n * (1 + 1e-9)
+    def too_large(*args):
+        raise _engine.TooLarge("forced")
+
+    monkeypatch.setattr(_engine, "fewest_within", too_large)  # the older path
+    t_old, info_old = fewest_targets(X, e)
+    assert info_old["certified"] and len(t_old) == len(t)
+    assert direct_error(X, t) == pytest.approx(direct_error(X, t_old), rel=1e-9, abs=1e-15)
+    assert direct_error(X, db.select_targets(X, len(t) - 1)) > e * e * n
+
+
+def test_all_counts_search_decides_counts_the_dual_leaves_open(monkeypatch):
+    """Where the least error per count is not convex, the dual leaves counts open below the
+    hull's vertex: the layered DP over all of them finds the fewest (brute force per count,
+    each count's own optimum as the bound, so that the answers off the hull occur)."""
+    from dppla_bench.methods import _engine
+    from dppla_bench.methods.costs import cost_args
+
+    runs = []
+    layered = _engine.layered_states
+    monkeypatch.setattr(_engine, "layered_states", lambda *a: runs.append(1) or layered(*a))
+    for seed in range(12):
+        rng = np.random.default_rng(seed)
+        n = int(rng.integers(7, 10))
+        X = rng.normal(size=(n, int(rng.integers(1, 3))))
+        errors = {M: brute_force(X, M)[0] for M in range(2, n + 1)}
+        args = cost_args(np.ascontiguousarray(X - X.mean(axis=0)))
+        for v in errors.values():
+            level = v * (1 + 1e-9)
+            t, err, proved = _engine.fewest_within(args, level)
+            fewest = min(M for M, w in errors.items() if w <= level)
+            assert len(t) == fewest and proved == fewest - 1
+            assert err == pytest.approx(errors[fewest], rel=1e-9, abs=1e-12) and direct_error(X, t) <= level
+    assert len(runs) >= 5  # the open counts were decided by the layered DP

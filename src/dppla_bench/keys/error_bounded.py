@@ -15,19 +15,28 @@ guarantee:
   bisection returns an ``M`` whose error is within the bound while ``M - 1`` keys
   (same method, same kind) are not. A smaller ``M`` that passes may exist below a
   failing one: not certified.
-- **certified** (the exact method, the one of spec kind ``"exact"``, linear kind):
-  for ``"rms"``, every ``M`` at or below ``M_c`` is proved infeasible for *any*
-  target set by the Lagrangian bound (:func:`dppla_bench.methods.costs.dual_bound`:
-  ``opt(M) >= h(lam) - lam (M - 1)`` for one ``lam >= 0``, which only grows as ``M``
-  falls, so a bound above the limit at ``M_c`` covers all ``M <= M_c``); the ``M``
-  between ``M_c`` and the search's answer are then solved exactly, in increasing
-  order, and the first within the bound is the global fewest. For ``"max"``, the
+- **certified** (the exact method, the one of spec kind ``"exact"``): for ``"rms"``,
+  any kind, every count is decided in one search
+  (:func:`dppla_bench.methods._engine.fewest_within`): over the segments whose fit
+  is within the limit (no solution within it uses another), the penalised DPs find
+  the two vertices of the lower convex hull of the least error per count around the
+  limit; the Lagrangian line through them proves every count below a ``k_min``
+  infeasible, and one layered DP over the segments whose reduced cost allows a
+  solution within the limit gives the least error of every count still open, the
+  first within the limit being the global fewest (its keys are optimal for their
+  count). Where that segment set would be too large (a handful of keys on a long
+  rough signal), the linear kind falls back to the search then the certificate:
+  every ``M`` at or below ``M_c`` is proved infeasible for *any* target set by the
+  Lagrangian bound (:func:`dppla_bench.methods.costs.dual_bound`, which only grows
+  as ``M`` falls), and the ``M`` between ``M_c`` and the search's answer are solved
+  exactly, in increasing order; the smooth kinds then fall back to the search. For
+  ``"max"`` (linear kind), the
   fewest keys are found directly by a shortest path over the feasible segments
   (:func:`dppla_bench.methods.costs.fewest_within_max`), the global minimum; the
   exact DPPLA keys of that count are returned when they are within the bound (the
   least squared error of the count), else the shortest path's. The exact method's
   options (``prune``) do not change its optimum, so they keep the certificate. The
-  smooth kinds (Bezier, Hermite) and the other methods are searched, not certified.
+  other methods, and the smooth kinds under ``"max"``, are searched, not certified.
 
 Built on the primitive (:mod:`.core`), not on the facade.
 """
@@ -106,8 +115,8 @@ def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = exact_metho
         Hermite derivative (units per second, default the study's estimate) and
         sampling rate (Hz), as in :func:`dppla_bench.select_targets`.
     certify : bool
-        For the exact method and the linear kind: prove the answer is the global
-        fewest (see the module).
+        For the exact method (any kind under ``"rms"``, the linear kind under
+        ``"max"``): prove the answer is the global fewest (see the module).
     max_error_kind : {"rms", "max"}
         The error bounded (:data:`MAX_ERROR_KINDS`).
     **options

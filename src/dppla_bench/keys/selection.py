@@ -89,8 +89,8 @@ def select_targets(X: npt.ArrayLike, n_targets: int | None = None, method: str =
         Instead of ``n_targets``: the fewest targets whose error (units of X, of the
         ``kind``'s reconstruction) is at most this: the RMS error per sample
         (``sqrt(E / n_samples)``), or with ``max_error_kind="max"`` the largest
-        Euclidean error of a sample. With the exact method and the linear kind the
-        count is certified the global fewest (for either error); otherwise it is the
+        Euclidean error of a sample. With the exact method the count is certified
+        the global fewest (the RMS error: any kind; the largest: the linear kind); otherwise it is the
         least found by a search, one fewer (same method and kind) being above the
         bound (see :func:`dppla_bench.keys.error_bounded.fewest_targets`).
     kind : {"linear", "bezier", "hermite"}
