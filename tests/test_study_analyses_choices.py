@@ -57,8 +57,56 @@ def test_the_time_scale_law_reports_its_collapse():
                       "rate_below": [0.7, 0.8, 0.85, 0.9], "gap_over_stroke_below": [0.20, 0.21, 0.19, 0.20]})
     c = collapse(t)
     assert c["gap_over_stroke_cv"] < 0.05 and c["never"] == 0
-    assert "collapses to one value" in timescale_line(t, 0.25)
+    assert "collapses among them" in timescale_line(t, 0.25)
     assert "does not collapse" in timescale_line(t.assign(gap_over_stroke_below=[0.1, 0.4, 0.2, 0.8]), 0.25)
+
+
+def _censored_table():
+    """Six uncensored reaches at one gap in strokes, two censored (one bound below it, one above)."""
+    return pd.DataFrame({
+        "stroke_s": [0.4, 0.4, 0.8, 0.8, 1.2, 1.2, 2.0, 2.0], "fs": [60, 120] * 4, "seed": 1,
+        "delta": 0.1, "plateau_rates": 3,
+        "rate_below": [0.80, 0.85, 0.90, 0.92, 0.94, 0.95, np.nan, np.nan],
+        "gap_over_stroke_below": [0.20, 0.21, 0.19, 0.20, 0.22, 0.20, np.nan, np.nan],
+        "censored": [False] * 6 + [True, True], "last_rate": 0.99,
+        "gap_over_stroke_last": [0.6, 0.6, 0.5, 0.5, 0.4, 0.4, 0.15, 0.18]})
+
+
+def test_censored_conditions_are_excluded_from_the_collapse_and_counted():
+    t = _censored_table()
+    c = collapse(t, 0.25)
+    assert c["censored"] == c["never"] == 2 and c["uncensored"] == 6 and c["n"] == 8
+    # the statistic is over the uncensored rows only (a NaN would not enter it anyway: no 0 is
+    # read in for a censored breakpoint)
+    assert c["gap_over_stroke_mean"] == pytest.approx(np.mean([0.20, 0.21, 0.19, 0.20, 0.22, 0.20]))
+    assert c["outcome"] == "collapses" and c["passed"] == 0 and c["strokes_uncensored"] == 3
+    line = timescale_line(t, 0.25)
+    assert "collapses among them (CV <= 0.25)" in line and "over the 6 uncensored reaches" in line
+    assert "2 of 8 reaches censored (r never falls by rate 0.99" in line
+    assert "more than 0.1 below its plateau, the median r of the first 3 rates" in line
+    # a censored reach that reaches 0.30 strokes without falling passes every uncensored breakpoint
+    passed = t.assign(gap_over_stroke_last=[0.6] * 6 + [0.15, 0.30])
+    c = collapse(passed, 0.25)
+    assert c["outcome"] == "does not collapse" and c["passed"] == 1
+    assert "1 censored reaches pass 0.22 strokes" in timescale_line(passed, 0.25)
+    # a censored row read back from a CSV (censored as text) counts the same
+    assert collapse(t.assign(censored=t["censored"].astype(str)), 0.25)["censored"] == 2
+
+
+def test_too_few_uncensored_conditions_are_inconclusive():
+    t = _censored_table()
+    few = t.assign(censored=[False, False, False] + [True] * 5,
+                   rate_below=[0.8, 0.85, 0.9] + [np.nan] * 5,
+                   gap_over_stroke_below=[0.2, 0.21, 0.19] + [np.nan] * 5)
+    c = collapse(few, 0.25)
+    assert c["outcome"] == "inconclusive" and c["uncensored"] == 3 and c["censored"] == 5
+    line = timescale_line(few, 0.25)
+    assert "inconclusive: too few uncensored reaches (3, at least 4 needed)" in line
+    assert "collapses" not in line and "5 of 8 reaches censored" in line
+    # enough of them, but all of one stroke duration: the law is not tested across strokes
+    one = t.assign(stroke_s=[0.4] * 6 + [2.0, 2.0])
+    assert "all of one stroke duration" in timescale_line(one, 0.25)
+    assert collapse(one, 0.25)["outcome"] == "inconclusive"
 
 
 def test_the_summary_says_whether_the_configured_differentiation_is_the_choice():

@@ -4,7 +4,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from dppla_bench.study.science.breakpoints import breakpoints, gesture_info, mean_target_gap, stroke_duration
+from dppla_bench.study.science.breakpoints import (
+    breakpoints, gesture_info, mean_target_gap, plateau_break, stroke_duration, stroke_gaps,
+)
 
 RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
 
@@ -70,3 +72,75 @@ def test_gesture_info_from_known_or_given_boundaries():
     rec = Gesture(X=g.X, fs=120.0)
     assert np.isnan(gesture_info("r", rec)["stroke_s"])
     assert gesture_info("r", rec, boundaries=[600, 1200, 1800])["stroke_s"] == 5.0
+
+
+def test_a_plateau_relative_breakpoint_ignores_a_low_plateau_and_censors_a_curve_that_never_falls():
+    """A plateau near 0.8 wobbling across it (an absolute 0.8 would break at 0.60) falls at 0.85."""
+    rates = [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90]
+    r = [0.81, 0.80, 0.79, 0.80, 0.78, 0.76, 0.74, 0.65, 0.40]
+    assert breakpoints(_table(r + [0.3])).iloc[0]["rate_below"] == 0.60
+    b = plateau_break(rates, r, delta=0.10)
+    assert b["plateau"] == 0.80 and b["rate_below"] == 0.85 and b["r_below"] == 0.65
+    assert not b["censored"] and b["k"] == 7 and b["last_rate"] == 0.90
+    # order does not matter, a NaN is left out, the plateau takes plateau_rates rates
+    b = plateau_break(rates[::-1] + [0.95], r[::-1] + [np.nan], delta=0.10, plateau_rates=1)
+    assert b["plateau"] == 0.81 and b["rate_below"] == 0.85 and b["n_rates"] == 9
+    c = plateau_break(rates, np.linspace(0.99, 0.92, 9), delta=0.10)
+    assert c["censored"] and np.isnan(c["rate_below"]) and c["k"] is None and c["last_rate"] == 0.90
+    with pytest.raises(ValueError, match="delta"):
+        plateau_break(rates, r, delta=0.0)
+
+
+def test_the_stroke_gap_table_per_unit():
+    """Two seeds of a family (strokes 0.4 and 0.6 s) and a recording of 0.3 s strokes."""
+    rates = [0.5, 0.9, 0.95]
+    rows = []
+    for gid, r in (("f_s1", [0.99, 0.97, 0.96]), ("f_s2", [0.99, 0.97, 0.90]), ("rec", [0.99, 0.93, 0.80])):
+        for rate, v in zip(rates, r):
+            rows += [{"gesture": gid, "method": "dppla", "rate": rate, "n_targets": round((1 - rate) * 1201),
+                      "measure": "velocity", "reference": "estimated", "pearson": v, "n_used": 100},
+                     {"gesture": gid, "method": "uniform", "rate": rate, "n_targets": 3, "measure": "velocity",
+                      "reference": "estimated", "pearson": 0.0, "n_used": 100}]
+    corr = pd.DataFrame(rows)
+    gestures = pd.DataFrame({"gesture": ["f_s1", "f_s2", "rec"], "family": ["f", "f", np.nan],
+                             "source": ["synthetic", "synthetic", "recorded"], "n_samples": 1201,
+                             "fs": [120.0, 120.0, 100.0], "stroke_s": [0.4, 0.6, 0.3]})
+    t = stroke_gaps(corr, gestures, method="dppla", threshold=0.95, scope=lambda name, source: source)
+    assert len(t) == 6 and list(t["unit"].unique()) == ["f", "rec"]
+    f, rec = t[t["unit"] == "f"].set_index("rate"), t[t["unit"] == "rec"].set_index("rate")
+    assert f["stroke_s"].iloc[0] == pytest.approx(0.5) and f["n_gestures"].iloc[0] == 2
+    assert rec["stroke_s"].iloc[0] == 0.3 and rec["scope"].iloc[0] == "recorded" and rec["name"].iloc[0] == "rec"
+    gap = 1200 / (round(0.1 * 1201) - 1) / 120.0
+    assert f.loc[0.9, "gap_s"] == pytest.approx(gap)
+    assert f.loc[0.9, "gap_over_stroke"] == pytest.approx(np.median([gap / 0.4, gap / 0.6]))
+    # the family's r: the seeds' mean on Fisher's z; it fails at 0.95 (0.96 and 0.90 -> 0.936)
+    assert f.loc[0.95, "pearson"] == pytest.approx(np.tanh(np.mean(np.arctanh([0.96, 0.90]))))
+    assert f["rate_fails"].iloc[0] == 0.95 and not f.loc[0.9, "below"] and f.loc[0.95, "below"]
+    # the recording fails first at 0.90, where its gap is already a third of a stroke
+    rgap = 1200 / (round(0.1 * 1201) - 1) / 100.0
+    assert rec["rate_fails"].iloc[0] == 0.9 and rec["gap_over_stroke_fails"].iloc[0] == pytest.approx(rgap / 0.3)
+    # too few pairs: left out, so the recording never fails
+    few = corr.assign(n_used=np.where((corr["gesture"] == "rec") & (corr["rate"] > 0.6), 5, 100))
+    t = stroke_gaps(few, gestures, method="dppla", threshold=0.95, min_pairs=20)
+    assert t.loc[t["unit"] == "rec", "rate_fails"].isna().all() and t["scope"].isna().all()
+    with pytest.raises(ValueError, match="lacks the column"):
+        stroke_gaps(corr.drop(columns="n_targets"), gestures, method="dppla", threshold=0.95)
+
+
+def test_the_stroke_gap_figure_draws(tmp_path):
+    from dppla_bench.figures import fig_stroke_gaps, save
+
+    t = pd.DataFrame({"unit": ["a"] * 3 + ["b"] * 3, "source": ["recorded"] * 3 + ["synthetic"] * 3,
+                      "scope": ["domain"] * 5 + ["other"], "stroke_s": [0.3] * 3 + [0.8] * 3,
+                      "rate": [0.5, 0.9, 0.95] * 2, "gap_over_stroke": [0.05, 0.3, 0.6, 0.02, 0.1, 0.2],
+                      "pearson": [0.99, 0.96, 0.9, 0.99, 0.98, 0.97], "threshold": 0.95,
+                      "below": [False, False, True, False, False, False]})
+    fig, ax = fig_stroke_gaps(t)
+    assert len(ax.get_legend().get_texts()) == 3  # a, b and the threshold
+    assert ax.get_xlabel() and ax.get_ylabel() and ax.get_xscale() == "log"
+    save(fig, str(tmp_path / "stroke_gaps"))
+    import matplotlib.image as mpimg
+
+    assert mpimg.imread(tmp_path / "stroke_gaps.png").shape[1] <= 3000
+    fig, ax = fig_stroke_gaps(t, scopes=None)
+    assert len(ax.get_legend().get_texts()) == 3

@@ -125,3 +125,15 @@ rule plot_summary:
         plan=RUNS.param("plan"),
     script:
         "../scripts/plot_summary.py"
+
+
+rule plot_stroke_gaps:
+    input:
+        table=rules.stroke_gaps.output.table,
+    output:
+        figure="{study}/figures/stroke_gaps.png",
+        svg="{study}/figures/stroke_gaps.svg",
+    log:
+        "{study}/logs/plot_stroke_gaps.log",
+    script:
+        "../scripts/plot_stroke_gaps.py"

@@ -1,7 +1,9 @@
 # The sensitivity of the primary verdicts (every value of the sweeps listed under
 # `sensitivity`, one job per sweep on the domain's gestures), and the acceleration
 # breakpoint as a time-scale law (synthetic reaches at several stroke durations and
-# sampling rates). Both belong to the full study only.
+# sampling rates, over the law's own grid of rates). Both belong to the full study only.
+# The stroke gaps: each unit's velocity r against the gap between targets in strokes,
+# from the study's tables (any run).
 from dppla_bench.methods import exact_method
 
 EXACT = exact_method()
@@ -49,7 +51,7 @@ rule timescale:
         "{study}/logs/timescale.log",
     params:
         timescale=RUNS.param("timescale"),
-        rates=RUNS.param("rates"),
+        rates=RUNS.param("timescale.rates"),
         filter=RUNS.param("filter"),
         max_gap_s=RUNS.param("max_gap_s"),
         differentiation=RUNS.param("differentiation"),
@@ -59,3 +61,18 @@ rule timescale:
         exact_options=RUNS.param(f"methods.{EXACT}"),
     script:
         "../scripts/timescale.py"
+
+
+rule stroke_gaps:
+    input:
+        correlations=rules.aggregate_tables.output.correlations,
+        gestures=rules.aggregate_tables.output.gestures,
+    output:
+        table="{study}/tables/stroke_gaps.csv",
+    log:
+        "{study}/logs/stroke_gaps.log",
+    params:
+        plan=RUNS.param("plan"),
+        exact_method=EXACT,
+    script:
+        "../scripts/stroke_gaps.py"

@@ -393,6 +393,9 @@ properties:
       duration_s: {type: number, exclusiveMinimum: 0, description: Length of each gesture (s)., default: 40.0}
       noise_mm: {type: number, minimum: 0, description: Measurement noise (mm)., default: 0.5}
       max_cv: {type: number, exclusiveMinimum: 0, description: "The breakpoint in strokes collapses when its coefficient of variation is at most this.", default: 0.25}
+      rates: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}, minItems: 2, uniqueItems: true, description: "The law's own grid of compression rates (beyond the study's rates, so that fewer reaches are censored).", default: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 0.97, 0.98, 0.99]}
+      delta: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "The breakpoint is the first rate whose r is more than this below its plateau.", default: 0.10}
+      plateau_rates: {type: integer, minimum: 1, description: "The plateau is the median r of this many of the first rates.", default: 3}
   figures:
     type: object
     description: Figure options.

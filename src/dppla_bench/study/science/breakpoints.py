@@ -3,7 +3,10 @@
 Per gesture and method: the first rate where ``r`` drops below a threshold, the
 largest one-step drop and where it happens, and both rates also as the mean time
 between targets over the gesture's mean stroke duration, so that recordings at
-different sampling rates and tempi compare.
+different sampling rates and tempi compare. :func:`plateau_break` reads a
+breakpoint relative to the curve's own plateau (censored when the curve never
+falls), and :func:`stroke_gaps` puts each unit's velocity correlation against the
+gap between targets in strokes.
 """
 
 from __future__ import annotations
@@ -162,3 +165,164 @@ def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, mea
                      "threshold": float(threshold), **b, **gaps, "stroke_s": stroke,
                      **{c: s[c].iloc[0] for c in extra}})
     return pd.DataFrame(rows, columns=BREAKPOINT_COLUMNS + extra)
+
+
+def plateau_break(rates: npt.ArrayLike, r: npt.ArrayLike, *, delta: float, plateau_rates: int = 3
+                  ) -> dict[str, Any]:
+    """The first rate where ``r`` falls more than ``delta`` below its plateau.
+
+    The plateau is the median ``r`` over the first ``plateau_rates`` rates (an absolute
+    threshold would put a curve whose plateau already sits near it at its first
+    wobble). A curve that never falls is *censored*: its breakpoint lies beyond the
+    last rate measured, and only that is known.
+
+    Parameters
+    ----------
+    rates, r : float array
+        The rates and the correlation at each (any order; NaN r left out).
+    delta : float
+        How far below the plateau counts as fallen (> 0).
+    plateau_rates : int
+        How many of the first rates make the plateau (>= 1).
+
+    Returns
+    -------
+    dict
+        ``plateau``, ``k`` (index of the breakpoint in the sorted finite series, None
+        when censored), ``rate_below``, ``r_below`` (NaN when censored),
+        ``censored``, ``last_rate`` (the last rate with a finite r) and ``n_rates``.
+
+    Raises
+    ------
+    InputError
+        If ``delta`` is not positive or ``plateau_rates`` is below 1.
+    """
+    if not delta > 0:
+        raise InputError(f"delta must be > 0; got {delta!r}")
+    if int(plateau_rates) < 1:
+        raise InputError(f"plateau_rates must be >= 1; got {plateau_rates!r}")
+    rates, r = np.asarray(rates, float), np.asarray(r, float)
+    ok = np.isfinite(r) & np.isfinite(rates)
+    order = np.argsort(rates[ok], kind="stable")
+    rates, r = rates[ok][order], r[ok][order]
+    out: dict[str, Any] = {"plateau": np.nan, "k": None, "rate_below": np.nan, "r_below": np.nan,
+                           "censored": True, "last_rate": float(rates[-1]) if len(rates) else np.nan,
+                           "n_rates": int(len(r))}
+    if not len(r):
+        return out
+    plateau = float(np.median(r[: int(plateau_rates)]))
+    below = np.flatnonzero(r < plateau - float(delta))
+    out["plateau"] = plateau
+    if len(below):
+        k = int(below[0])
+        out.update(k=k, rate_below=float(rates[k]), r_below=float(r[k]), censored=False)
+    return out
+
+
+#: columns of :func:`stroke_gaps` (one row per unit and rate)
+STROKE_GAP_COLUMNS = [
+    "unit", "name", "source", "scope", "n_gestures", "stroke_s", "rate", "gap_s", "gap_over_stroke",
+    "pearson", "threshold", "below", "rate_fails", "gap_over_stroke_fails",
+]
+
+
+def _fisher_mean(r: pd.Series) -> float:
+    v = r.to_numpy(float)
+    v = v[np.isfinite(v)]
+    if not len(v):
+        return np.nan
+    return float(np.tanh(np.mean(np.arctanh(np.clip(v, -1 + 1e-12, 1 - 1e-12)))))
+
+
+def stroke_gaps(corr: pd.DataFrame, gestures: pd.DataFrame, *, method: str, threshold: float,
+                reference: str = "estimated", measure: str = "velocity", min_pairs: int = 0,
+                scope: Any = None) -> pd.DataFrame:
+    """Each unit's correlation against the mean gap between targets in strokes.
+
+    A unit is a synthetic family (its seeds together) or a recording: its stroke
+    duration is the median over its gestures of ``stroke_s``
+    (:func:`stroke_duration`); at each rate, its gap is the median over its gestures
+    of the mean time between targets (:func:`mean_target_gap`) and its r the mean of
+    its gestures' Pearson r on Fisher's z (the units' value of the verdicts). The
+    unit *fails* at the first rate whose r is below ``threshold``.
+
+    Parameters
+    ----------
+    corr : pandas.DataFrame
+        ``results/tables/correlations.csv`` (``gesture, method, rate, n_targets,
+        measure, reference, pearson``; ``n_used`` when ``min_pairs`` is used).
+    gestures : pandas.DataFrame
+        ``results/tables/gestures.csv`` (``gesture, n_samples, fs, stroke_s``;
+        ``family``, ``name`` and ``source`` when known).
+    method : str
+        The method whose targets are read (the exact one in the study).
+    threshold : float
+        The claim's threshold (the velocity claim's level less its tolerance).
+    reference, measure : str
+        Which correlation rows.
+    min_pairs : int
+        An r of fewer pairs (``n_used``) is left out, as the verdicts do.
+    scope : callable or None
+        ``scope(name, source) -> str`` (e.g. :meth:`dppla_bench.study.claims.Plan.scope`);
+        without it the ``scope`` column is empty.
+
+    Returns
+    -------
+    pandas.DataFrame
+        :data:`STROKE_GAP_COLUMNS`: ``below`` says whether r is below the threshold at
+        that rate; ``rate_fails`` and ``gap_over_stroke_fails`` (the unit's, repeated
+        on its rows) are NaN when the unit never fails.
+
+    Raises
+    ------
+    InputError
+        If a table lacks a needed column.
+    """
+    need = {"gesture", "method", "rate", "n_targets", "measure", "reference", "pearson"}
+    if min_pairs:
+        need.add("n_used")
+    missing = need - set(corr.columns)
+    if missing:
+        raise InputError(f"corr lacks the column(s) {sorted(missing)}")
+    missing = {"gesture", "n_samples", "fs", "stroke_s"} - set(gestures.columns)
+    if missing:
+        raise InputError(f"gestures lacks the column(s) {sorted(missing)}")
+    info = gestures.drop_duplicates("gesture").set_index("gesture")
+    d = corr[(corr["method"] == method) & (corr["measure"] == measure) & (corr["reference"] == reference)]
+    d = d[d["gesture"].isin(info.index)].copy()
+    if min_pairs:
+        d["pearson"] = d["pearson"].where(d["n_used"] >= min_pairs)
+    g = info.reindex(d["gesture"].to_numpy())
+    ids = d["gesture"].to_numpy(object)
+
+    def column(name, default):
+        v = g[name].to_numpy(object) if name in g else np.full(len(g), None, object)
+        return np.where(pd.isna(v), default, v)
+
+    d["unit"] = column("family", ids)
+    stem = pd.Series(d["unit"].astype(str).to_numpy()).str.replace(r"-[0-9.]+mm$", "", regex=True).to_numpy()
+    d["name"] = column("name", stem)
+    d["source"] = column("source", "recorded")
+    d["stroke_s"] = g["stroke_s"].to_numpy(float)
+    d["gap_s"] = mean_target_gap(g["n_samples"].to_numpy(float), d["n_targets"].to_numpy(float), 1.0) \
+        / g["fs"].to_numpy(float)
+    d["gap_over_stroke"] = np.where(d["stroke_s"] > 0, d["gap_s"] / d["stroke_s"].where(d["stroke_s"] > 0), np.nan)
+    rows = []
+    for unit, u in d.groupby("unit", sort=False):
+        first = u.iloc[0]
+        base = {"unit": unit, "name": first["name"], "source": first["source"],
+                "scope": scope(first["name"], first["source"]) if scope is not None else None,
+                "n_gestures": int(u["gesture"].nunique()),
+                "stroke_s": float(u.drop_duplicates("gesture")["stroke_s"].median())}
+        per = []
+        for rate, s in u.groupby("rate", sort=True):
+            r = _fisher_mean(s["pearson"])
+            per.append({**base, "rate": float(rate), "gap_s": float(s["gap_s"].median()),
+                        "gap_over_stroke": float(s["gap_over_stroke"].median()), "pearson": r,
+                        "threshold": float(threshold), "below": bool(np.isfinite(r) and r < threshold)})
+        fails = [p for p in per if p["below"]]
+        for p in per:
+            p["rate_fails"] = fails[0]["rate"] if fails else np.nan
+            p["gap_over_stroke_fails"] = fails[0]["gap_over_stroke"] if fails else np.nan
+        rows += per
+    return pd.DataFrame(rows, columns=STROKE_GAP_COLUMNS)
