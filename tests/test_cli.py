@@ -2,9 +2,11 @@
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -172,6 +174,326 @@ def test_whole_posture_to_gltf_and_c3d(data_dir, tmp_path):
     m = db.read_markers(tmp_path / "recon.c3d")
     assert list(m.positions) == g.meta["names"] and abs(m.fs - g.meta["original_rate"]) < 1e-3
     src = db.read_markers(bvh, units="cm")
-    assert abs(m.n_frames - src.n_frames) <= 1  # the recording's own frames, beside the original
-    wrist = m.positions["Hand_R"] - (src.positions["Hand_R"] - src.positions["Hips"])[: m.n_frames]
+    assert m.n_frames == src.n_frames  # every frame of the recording, beside the original
+    wrist = m.positions["Hand_R"] - src.positions["Hand_R"]  # both in the lab frame
     assert np.abs(wrist).max() < 0.05  # the reconstruction at 90 % compression, within centimetres
+
+
+# ---- #31: names in every output, strict JSON, C3D frames and frame of reference -------------
+
+def run_main(capsys, *args):
+    """The command in this process (``main([...])``): exit status, stdout, stderr lines."""
+    from dppla_bench.cli import main
+
+    code = main([str(a) for a in args])
+    out, err = capsys.readouterr()
+    return code, out, [ln for ln in err.splitlines() if ln.strip()]
+
+
+def strict_json(path):
+    def refuse(const):
+        raise ValueError(f"not JSON: {const}")
+    return json.loads(path.read_text(), parse_constant=refuse)
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+def test_whole_posture_csv_and_json_columns_are_named_after_point_and_axis(kind, recording, tmp_path, capsys):
+    common = ["targets", recording, "--endpoint", "all", "--origin", "ac", "--rate", "0.95", "--kind", kind,
+              "--frames", "0", "600"]
+    assert run_main(capsys, *common, "--out", tmp_path / "k.csv")[0] == 0
+    assert run_main(capsys, *common, "--out", tmp_path / "k.json")[0] == 0
+    names = db.load_recording(str(recording), endpoint="all", origin="ac").meta["names"]
+    xyz = [f"{nm}_{a}" for nm in names for a in "xyz"]
+    extra = ([f"p1_{c}" for c in xyz] + [f"p2_{c}" for c in xyz]) if kind == "bezier" else [f"v_{c}" for c in xyz]
+    meta, header, rows = read_csv(tmp_path / "k.csv")
+    assert header == ["sample", "time_s", *xyz, *extra] and "EpL_x" in header and "x0" not in header
+    doc = strict_json(tmp_path / "k.json")  # NaN or Infinity would raise
+    assert doc["columns"] == header and len(doc["rows"]) == len(rows) == doc["n_targets"]
+    assert doc["frame"] == meta["frame"] == "relative to ac (--origin)"
+    last = doc["rows"][-1]
+    if kind == "bezier":  # the last key starts no segment: its handles are missing, null in JSON
+        assert last[2 + len(xyz):] == [None] * (2 * len(xyz)) and np.isnan(rows[-1, 2 + len(xyz):]).all()
+        assert all(v is not None for r in doc["rows"][:-1] for v in r)
+    else:
+        assert all(v is not None for r in doc["rows"] for v in r)
+    assert np.allclose(np.array(doc["rows"][:-1], dtype=float), rows[:-1], rtol=1e-9, atol=1e-12)
+
+
+def test_single_endpoint_columns_and_strict_json_on_stdout_and_file(recording, tmp_path, capsys):
+    code, out, _ = run_main(capsys, "targets", recording, *ARGS, "--rate", "0.9", "--kind", "bezier")
+    assert code == 0
+    header = [ln for ln in out.splitlines() if not ln.startswith("#")][0].split(",")
+    assert header[:5] == ["sample", "time_s", "centusrs_x", "centusrs_y", "centusrs_z"]
+    assert header[5] == "p1_centusrs_x" and header[-1] == "p2_centusrs_z"
+    assert run_main(capsys, "reconstruct", recording, *ARGS, "--rate", "0.9", "--out", tmp_path / "r.json")[0] == 0
+    doc = strict_json(tmp_path / "r.json")
+    assert doc["columns"] == ["sample", "time_s", "centusrs_x", "centusrs_y", "centusrs_z"]
+
+
+def test_arrays_keep_numbered_columns(tmp_path, capsys):
+    np.save(tmp_path / "a.npy", db.make_gesture("reach", n_samples=200, seed=2).X)
+    code, out, _ = run_main(capsys, "targets", tmp_path / "a.npy", "--rate", "0.9")
+    assert code == 0 and "sample,time_s,x0,x1,x2" in out.splitlines()
+
+
+@pytest.mark.parametrize("fs,frames", [(100.0, None), (120.0, (100, 900))])
+def test_reconstruct_c3d_has_every_frame_in_the_lab_frame(fs, frames, recording, tmp_path, capsys):
+    """--rate 0 keeps every sample: the C3D is the recording itself, frame for frame, in the
+    lab frame (the origin's trajectory added back); --c3d-frame origin relative to the origin."""
+    import ezc3d
+
+    sel = ["--frames", *frames] if frames else []
+    base = ["reconstruct", recording, "--endpoint", "all", "--origin", "ac", "--rate", "0", "--fs", fs, *sel]
+    assert run_main(capsys, *base, "--out", tmp_path / "lab.c3d")[0] == 0
+    assert run_main(capsys, *base, "--c3d-frame", "origin", "--out", tmp_path / "rel.c3d")[0] == 0
+    src = db.read_markers(str(recording))
+    a, b = frames or (0, src.n_frames)
+    lab, rel = db.read_markers(tmp_path / "lab.c3d"), db.read_markers(tmp_path / "rel.c3d")
+    assert lab.n_frames == rel.n_frames == b - a and lab.fs == rel.fs == src.fs
+    assert list(lab.positions) == list(src.positions)
+    tol = 1e-4 if fs == src.fs else 2e-3  # float32 mm, or the spline's round trip 100 -> 120 -> 100 Hz
+    # past the last sample at --fs (the frame 7.99 s, after 958 / 120 s), the curve continued
+    keyed = np.arange(b - a) / src.fs <= (np.floor((b - a - 1) / src.fs * fs + 1e-9)) / fs + 1e-12
+    assert keyed.sum() >= b - a - 1
+    O = src.positions["ac"][a:b]
+    for nm, P in src.positions.items():
+        ok = np.isfinite(P[a:b]).all(axis=1) & np.isfinite(O).all(axis=1)  # the file's own gaps are filled
+        for out, want in ((lab, P[a:b]), (rel, P[a:b] - O)):
+            err = np.abs(out.positions[nm] - want).max(axis=1)
+            assert err[ok & keyed].max() < tol and (err[ok & ~keyed] < 0.01).all()
+    c = ezc3d.c3d(str(tmp_path / "lab.c3d"))
+    assert c["parameters"]["DPPLA_BENCH"]["FRAME"]["value"][0].startswith("lab")
+    assert c["header"]["points"]["first_frame"] == a
+    assert ezc3d.c3d(str(tmp_path / "rel.c3d"))["parameters"]["DPPLA_BENCH"]["FRAME"]["value"] == ["relative to ac"]
+
+
+def test_help_states_the_c3d_frame_and_the_units_accepted():
+    r = cli("reconstruct", "--help")
+    assert r.returncode == 0
+    text = " ".join(r.stdout.split())
+    assert "--c3d-frame" in text and "lab (default" in text and "every frame" in text
+    assert "one of m, dm, cm, mm, in" in text
+
+
+# ---- #31: every message in the command line's words -----------------------------------------
+
+#: the API's keywords that an error of the command line must not name
+API_WORDS = re.compile(r"\b\w+=|frames=\(|max_gap_s|give V|ignoreBadFormatting|n_samples|\bX has\b")
+
+
+#: a progress line: a step starting ("reading x ...") or its time ("reading x: 2.1 s")
+PROGRESS = re.compile(r"dppla-bench: (?!error: |warning: ).*( \.\.\.|: [\d.]+ s| s in all)")
+
+
+@pytest.fixture(scope="module")
+def bad_files(tmp_path_factory, data_dir):
+    d = tmp_path_factory.mktemp("bad")
+    X = np.cumsum(np.ones((200, 3)), axis=0)
+    X[50:120] = np.nan
+    np.save(d / "gap.npy", X)
+    np.save(d / "short.npy", np.random.default_rng(0).random((8, 3)))
+    np.save(d / "cube.npy", np.zeros((4, 4, 4)))
+    (d / "empty.csv").write_text("")
+    (d / "words.csv").write_text("a,b\nc,d\n")
+    (d / "x.txt").write_text("1,2,3\n")
+    raw = (data_dir / "markers_analogs.c3d").read_bytes()
+    (d / "trunc.c3d").write_bytes(raw[:600])  # ezc3d: "... set ignoreBadFormatting to true ..."
+    (d / "noise.c3d").write_bytes(bytes(range(256)) * 2)
+    trc = (data_dir / TRC).read_text().splitlines(keepends=True)
+    body = [ln.split("\t") for ln in trc[5:]]
+    for row in body[300:500]:  # the origin marker missing for 2 s
+        i = trc[3].split("\t").index("ac")
+        row[i:i + 3] = ["", "", ""]
+    (d / "gap.trc").write_text("".join(trc[:5]) + "".join("\t".join(r) for r in body))
+    return d
+
+
+REC, BVH = f"{{data}}/{TRC}", "{data}/60_01_scaled.bvh"
+CASES = [  # (arguments, the option (or words) the message must name)
+    (["targets", REC, *ARGS, "--rate", "0.5", "--units", "furlong"], "--units"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--units", "yd"], "--units"),
+    (["targets", BVH, "--endpoint", "rHand", "--origin", "rShldr", "--rate", "0.5"], "--units"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--frames", "5", "99999"], "--frames"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--frames", "5", "2"], "--frames"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--frames", "-3", "10"], "--frames"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--frames", "5", "2"], "--frames"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--frames", "2", "50"], "--frames"),
+    (["targets", "{bad}/gap.npy", "--rate", "0.5"], "--max-gap"),
+    (["targets", "{bad}/gap.trc", *ARGS, "--rate", "0.5"], "--max-gap"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--max-gap", "-1"], "--max-gap"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--max-gap", "inf"], "--max-gap"),
+    (["targets", "{bad}/short.npy", "--rate", "0.1", "--kind", "hermite"], "--kind"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--fs", "1e7"], "--fs"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--fs", "0"], "--fs"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--fs", "nan"], "--fs"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--fs", "1e7"], "--fs"),
+    (["targets", "{bad}/short.npy", "--rate", "1.5"], "--rate"),
+    (["targets", "{bad}/short.npy", "--rate", "nan"], "--rate"),
+    (["targets", "{bad}/short.npy", "--max-error", "-1"], "--max-error"),
+    (["targets", "{bad}/short.npy", "--max-error", "inf"], "--max-error"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--out", "{bad}/k.txt"], "--out"),
+    (["targets", "{bad}/short.npy", "--rate", "0.5", "--out", "{bad}/k.c3d"], "--out"),
+    (["reconstruct", "{bad}/short.npy", "--rate", "0.5", "--out", "{bad}/k.glb"], "--out"),
+    (["targets", "{bad}/empty.csv", "--rate", "0.5"], "empty"),
+    (["targets", "{bad}/words.csv", "--rate", "0.5"], "cannot read the array"),
+    (["targets", "{bad}/cube.npy", "--rate", "0.5"], "2-D"),
+    (["targets", "{bad}/x.txt", "--rate", "0.5"], "unknown file type"),
+    (["targets", "{bad}/trunc.c3d", "--endpoint", "a", "--origin", "b", "--rate", "0.5"], "C3D"),
+    (["targets", "{bad}/noise.c3d", "--endpoint", "a", "--origin", "b", "--rate", "0.5"], "C3D"),
+    (["targets", REC, "--endpoint", "nowhere", "--origin", "ac", "--rate", "0.5"], "nowhere"),
+    (["targets", REC, "--rate", "0.5"], "--endpoint and --origin"),
+    (["targets", "{bad}/missing.c3d", *ARGS, "--rate", "0.5"], "no such file"),
+    (["targets", REC, *ARGS], "--rate --max-error"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--method", "magic"], "--method"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--kind", "spline"], "--kind"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--fs", "fast"], "--fs"),
+    (["reconstruct", REC, *ARGS, "--rate", "0.5", "--c3d-frame", "world"], "--c3d-frame"),
+    (["sheet", "{bad}/nowhere"], "nowhere"),
+    (["sheet", "{data}", "--max-gap", "-1"], "--max-gap"),
+    (["bake"], "invalid choice"),
+]
+
+
+@pytest.mark.parametrize("args,names", CASES, ids=[f"{i}" for i in range(len(CASES))])
+def test_every_error_speaks_the_command_line(args, names, bad_files, data_dir, capsys):
+    args = [a.format(data=data_dir, bad=bad_files) for a in map(str, args)]
+    try:
+        code, _, err = run_main(capsys, *args)
+    except SystemExit as exc:  # argparse's own errors
+        code, err = exc.code, [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
+    assert code == 2, err
+    err = [ln for ln in err if not PROGRESS.fullmatch(ln)]  # a slow read (C3D) shows its step first
+    assert len(err) == 1 and err[0].startswith("dppla-bench: error: "), err
+    assert names in err[0], err[0]
+    assert not API_WORDS.search(err[0].replace(str(bad_files), "").replace(str(data_dir), "")), err[0]
+
+
+def test_library_errors_keep_the_api_words(data_dir):
+    """The library's own messages are unchanged for API users; the command line rephrases them."""
+    from dppla_bench.cli import cli_message
+    from dppla_bench.signals.preprocess import fill_gaps
+
+    X = np.ones((200, 3))
+    X[50:120] = np.nan
+    calls = [
+        lambda: db.load_recording(str(data_dir / TRC), endpoint="centusrs", origin="ac", frames=(5, 99999)),
+        lambda: db.read_markers(data_dir / "60_01_scaled.bvh"),
+        lambda: fill_gaps(X, 120.0, max_gap_s=0.1),
+        lambda: db.reconstruct(np.random.default_rng(0).random((8, 3)), np.array([0, 4, 7]), "hermite"),
+    ]
+    for call in calls:
+        with pytest.raises(db.DpplaError) as info:
+            call()
+        api = str(info.value)
+        assert API_WORDS.search(api), api  # the API's words for API users
+        assert not API_WORDS.search(cli_message(api)) and "--" in cli_message(api), cli_message(api)
+
+
+def test_fs_is_bounded_before_any_allocation(tmp_path):
+    np.save(tmp_path / "a.npy", np.zeros((10, 3)))
+    r = cli("targets", tmp_path / "a.npy", "--rate", "0.5", "--fs", "1e7", "--kind", "hermite")
+    assert r.returncode == 2 and r.stderr.strip().splitlines() == [
+        "dppla-bench: error: --fs must be a rate in Hz above 0 and at most 10000; got 1e+07"]
+
+
+def test_empty_csv_gives_one_line_without_numpys_warning(tmp_path):
+    (tmp_path / "e.csv").write_text("")
+    r = cli("targets", tmp_path / "e.csv", "--rate", "0.5")
+    lines = r.stderr.strip().splitlines()
+    assert r.returncode == 2 and len(lines) == 1 and "empty" in lines[0]
+    assert "Warning" not in r.stderr and "loadtxt" not in r.stderr
+
+
+def test_third_party_warnings_become_one_line(monkeypatch, capsys, tmp_path):
+    import warnings
+
+    from dppla_bench import cli as cli_module
+
+    def run(args, progress):
+        for _ in range(3):  # the same place: shown once
+            warnings.warn("a library's\n   two-line warning", RuntimeWarning)
+    monkeypatch.setattr(cli_module, "run", run)
+    np.save(tmp_path / "a.npy", np.zeros((10, 3)))
+    code, _, err = run_main(capsys, "targets", tmp_path / "a.npy", "--rate", "0.5")
+    assert code == 0 and err == ["dppla-bench: warning: a library's two-line warning"]
+
+
+def test_progress_lines_give_each_steps_own_time():
+    import io
+    import time
+
+    from dppla_bench.cli import Progress
+
+    buf = io.StringIO()
+    p = Progress(after=0.0, stream=buf)
+    p("reading")
+    time.sleep(0.3)
+    p("choosing keys")
+    time.sleep(0.05)  # the timer fired long before: every step is shown as it starts and ends
+    p("writing")
+    p.done()
+    lines = buf.getvalue().splitlines()
+    steps = dict(re.fullmatch(r"dppla-bench: (.*): ([\d.]+) s", ln).groups() for ln in lines
+                 if re.fullmatch(r"dppla-bench: (.*): ([\d.]+) s", ln))
+    assert float(steps["reading"]) >= 0.3 and float(steps["choosing keys"]) < 0.3  # its own, not since the start
+    assert "dppla-bench: writing ..." in lines and re.fullmatch(r"dppla-bench: done: [\d.]+ s in all", lines[-1])
+
+
+# ---- #31: a plain install runs every subcommand ---------------------------------------------
+
+def test_every_subcommand_runs_with_only_the_base_dependencies(data_dir, tmp_path):
+    """A plain ``pip install .``, simulated: every module of a distribution outside the base
+    dependencies of pyproject.toml (and theirs) fails to import, as it would be missing;
+    `sheet`, `targets` and `reconstruct` still run (jsonschema, which `sheet` needs, was an extra)."""
+    import tomllib
+    from importlib import metadata
+
+    from packaging.requirements import Requirement
+    from packaging.utils import canonicalize_name
+
+    root = Path(__file__).resolve().parents[1]
+    project = tomllib.loads((root / "pyproject.toml").read_text())["project"]
+    base, todo = set(), [Requirement(r).name for r in project["dependencies"]]
+    while todo:  # the base dependencies and theirs (without extras)
+        name = canonicalize_name(todo.pop())
+        if name in base:
+            continue
+        base.add(name)
+        for req in metadata.requires(name) or []:
+            r = Requirement(req)
+            if r.marker is None or r.marker.evaluate({"extra": ""}):
+                todo.append(r.name)
+    keep = base | {"dppla-bench", "pip", "setuptools", "wheel"}
+    blocked = sorted(m for m, ds in metadata.packages_distributions().items()
+                     if not any(canonicalize_name(d) in keep for d in ds))
+    assert {"snakemake", "pytest", "pygltflib"} <= set(blocked) and "jsonschema" not in blocked
+    code = f"""
+import importlib.abc, sys
+BLOCKED = set({blocked!r})
+class Missing(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in BLOCKED:
+            raise ModuleNotFoundError(f"No module named {{name!r}}", name=name)
+sys.meta_path.insert(0, Missing())
+import numpy as np
+from dppla_bench.cli import main
+np.save({str(tmp_path / 'a.npy')!r}, np.cumsum(np.ones((100, 3)), axis=0))
+runs = [["--help"], ["targets", "--help"], ["reconstruct", "--help"], ["sheet", "--help"],
+        ["sheet", {str(data_dir)!r}, "--out", {str(tmp_path / 's.tsv')!r}],
+        ["targets", {str(data_dir / TRC)!r}, "--endpoint", "all", "--origin", "ac", "--rate", "0.95",
+         "--kind", "hermite", "--out", {str(tmp_path / 'k.gltf')!r}],
+        ["targets", {str(tmp_path / 'a.npy')!r}, "--max-error", "0.01", "--kind", "bezier",
+         "--out", {str(tmp_path / 'k.json')!r}],
+        ["reconstruct", {str(data_dir / TRC)!r}, "--endpoint", "centusrs", "--origin", "ac", "--rate", "0.9",
+         "--frames", "0", "300", "--out", {str(tmp_path / 'r.c3d')!r}]]
+for args in runs:
+    try:
+        code = main(args)
+    except SystemExit as exc:
+        code = exc.code
+    assert code == 0, (args, code)
+assert "jsonschema" in sys.modules and not BLOCKED & {{m.split(".")[0] for m in sys.modules}}
+"""
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert (tmp_path / "s.tsv").is_file() and (tmp_path / "r.c3d").is_file() and (tmp_path / "k.gltf").is_file()

@@ -341,6 +341,62 @@ def test_c3d_default_names(X, tmp_path):
     assert list(m.positions) == ["point_0", "point_1"] and m.fs == 100.0
 
 
+def test_c3d_writes_every_frame_and_states_its_frame_of_reference(X, tmp_path):
+    import ezc3d
+
+    path = export.write_c3d(str(tmp_path / "lab.c3d"), X[:97], NAMES, fs=FS, units="mm",
+                            frame="lab (the recording's laboratory frame)", first_frame=40)
+    c = ezc3d.c3d(path)
+    assert c["data"]["points"].shape == (4, 3, 97) and db.read_markers(path).n_frames == 97
+    assert c["header"]["points"]["first_frame"] == 40 and c["header"]["points"]["last_frame"] == 136
+    assert c["parameters"]["DPPLA_BENCH"]["FRAME"]["value"] == ["lab (the recording's laboratory frame)"]
+    assert c["parameters"]["POINT"]["DESCRIPTIONS"]["value"] == ["lab (the recording's laboratory frame)"] * 3
+    plain = ezc3d.c3d(export.write_c3d(str(tmp_path / "plain.c3d"), X, NAMES, fs=FS))
+    assert "DPPLA_BENCH" not in plain["parameters"] and plain["data"]["points"].shape[2] == len(X)
+
+
+# ---- tables (CSV, JSON) ---------------------------------------------------------------------
+
+def _strict(text):
+    def refuse(const):
+        raise ValueError(f"not JSON: {const}")
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_column_names_per_point_and_axis():
+    assert export.column_names(["LWRI", "RWRI"], 6) == ["LWRI_x", "LWRI_y", "LWRI_z", "RWRI_x", "RWRI_y", "RWRI_z"]
+    assert export.column_names(None, 4) == ["x0", "x1", "x2", "x3"]
+    with pytest.raises(db.InputError, match="one name per point"):
+        export.column_names(["a"], 6)
+    with pytest.raises(db.InputError, match="d = 3 p"):
+        export.column_names(["a"], 4)
+
+
+def test_json_table_is_strict_with_null_for_missing_values(tmp_path):
+    rows = np.array([[0, 0.0, 1.5, np.nan], [7, 0.5, np.inf, -np.inf]])
+    meta = {"sse": np.float64(0.25), "gap": float("nan"), "n": np.int64(3), "keys": np.array([0, 7])}
+    export.write_table(tmp_path / "t.json", rows, ["sample", "time_s", "a_x", "a_y"], meta)
+    doc = _strict((tmp_path / "t.json").read_text())  # NaN / Infinity would raise
+    assert doc["columns"] == ["sample", "time_s", "a_x", "a_y"]
+    assert doc["rows"] == [[0.0, 0.0, 1.5, None], [7.0, 0.5, None, None]]
+    assert doc["sse"] == 0.25 and doc["gap"] is None and doc["n"] == 3 and doc["keys"] == [0, 7]
+
+
+def test_csv_table_header_meta_and_values(tmp_path):
+    rows = np.array([[0, 0.0, 1.25, np.nan], [7, 7 / 120, -2.0, 3.0]])
+    export.write_table(tmp_path / "t.csv", rows, ["sample", "time_s", "a_x", "a_y"], {"gap": float("nan")})
+    lines = (tmp_path / "t.csv").read_text().splitlines()
+    assert lines[0] == "# gap: null" and lines[1] == "sample,time_s,a_x,a_y"
+    assert lines[2] == "0,0,1.25,nan" and lines[3].startswith("7,0.05833333333,-2,3")
+    back = np.genfromtxt(tmp_path / "t.csv", delimiter=",", skip_header=2)
+    assert np.allclose(back, rows, equal_nan=True, rtol=1e-9)
+    with pytest.raises(db.InputError, match="rows must have shape"):
+        export.write_table(tmp_path / "u.csv", rows, ["sample", "a"])
+    with pytest.raises(db.InputError, match="path must end in .csv or .json"):
+        export.write_table(tmp_path / "u.txt", rows, ["sample", "time_s", "a_x", "a_y"])
+    assert not (tmp_path / "u.csv").exists() and not (tmp_path / "u.txt").exists()
+
+
 # ---- bad input -------------------------------------------------------------------------------
 
 def test_bad_input_names_the_argument(X, tmp_path):
@@ -371,6 +427,8 @@ def test_bad_input_names_the_argument(X, tmp_path):
         (lambda: export.write_c3d(str(tmp_path / "a.c3d"), X, fs=-1), r"fs must be a positive"),
         (lambda: export.write_c3d(str(tmp_path / "a.c3d"), X, fs=FS, units="in"), r"units must be one of m, cm, mm"),
         (lambda: export.write_c3d(str(tmp_path / "a.trc"), X, fs=FS), r"path must end in .c3d"),
+        (lambda: export.write_c3d(str(tmp_path / "a.c3d"), X, fs=FS, frame=""), r"frame must be a non-empty"),
+        (lambda: export.write_c3d(str(tmp_path / "a.c3d"), X, fs=FS, first_frame=-1), r"first_frame must be"),
     ]
     for call, message in cases:
         with pytest.raises(db.InputError, match=message):
