@@ -140,6 +140,13 @@ segmentation:
   tolerance_s: 0.1
   velocity_threshold: 0.1
   angle_deg: 45.0
+  # The primary reading, stated before the run: the codings of v kappa and V_Tg K_Tg are compared
+  # at the targets in motion only (estimated speed above gate_speed times the gesture's
+  # 95th-percentile speed, the velocity baseline's own threshold), since v kappa at rest is
+  # noise. kappa_w, share_same, spearman, n_used, kappa_low/high read this gate; the tables also
+  # carry both gates (*_all, *_gated) and the turning and density proxies.
+  gate: moving
+  gate_speed: 0.1
 synthesis:
   methods: [dppla, curvature_extrema, douglas_peucker, uniform]
   rates: [0.50, 0.80, 0.90, 0.95]

@@ -238,6 +238,8 @@ properties:
       tolerance_s: {type: number, exclusiveMinimum: 0, description: Tolerance of a boundary match (s)., default: 0.1}
       velocity_threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: Movement threshold of the velocity baseline (fraction of the 95th percentile speed)., default: 0.1}
       angle_deg: {type: number, minimum: 0, maximum: 180, description: Direction change of the velocity baseline (degrees)., default: 45.0}
+      gate: {type: string, enum: [moving, all], description: "The primary reading of the codings' agreement (kappa_w, share_same, spearman, n_used, kappa_low, kappa_high): at the targets in motion only (moving: estimated speed above gate_speed times the 95th-percentile speed; v kappa at rest is noise) or at every target (all). Both are also reported (*_gated, *_all).", default: moving}
+      gate_speed: {type: number, minimum: 0, exclusiveMaximum: 1, description: "The speed gate of the moving reading, a fraction of the gesture's 95th-percentile estimated speed (0: every sample of positive speed).", default: 0.1}
   synthesis:
     type: object
     description: Inverse-kinematics synthesis from the trajectory and from the targets.

@@ -114,13 +114,19 @@ def fig2_zscored(t_all: npt.ArrayLike, inst: pd.DataFrame, t_tg: npt.ArrayLike, 
 
 def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike, P_tg: npt.ArrayLike,
                       title: str = "", *, fs: float = 120.0, boundaries: npt.ArrayLike | None = None,
-                      window_s: tuple[float, float] | None = (0.0, 20.0), n_levels: int = 7) -> FigAxes:
-    """The 7-level coding as time series (the paper's figure 4, without overlapping paths).
+                      window_s: tuple[float, float] | None = (0.0, 20.0), n_levels: int = 7,
+                      moving: npt.ArrayLike | None = None) -> FigAxes:
+    """The 7-level codings the segmentation statistic compares, as time series (the
+    paper's figure 4, without overlapping paths).
 
     Top: the coordinates of ``X`` with the targets; middle: the level of
-    ``P = v kappa`` at every sample; bottom: the level of ``P_Tg = V_Tg K_Tg`` at the
-    targets. Known stroke boundaries are dashed in every panel. ``window_s`` is the
-    stretch shown, in seconds (None: all); levels are those of the whole gesture.
+    ``P = v kappa`` at the targets; bottom: the level of ``P_Tg = V_Tg K_Tg`` at the
+    targets. Both are coded by :func:`dppla_bench.signals.segmentation.codings` at
+    the targets ``moving`` keeps (all when None): the septile edges, the samples
+    and the codes of the weighted kappa of the segmentation table. Stretches
+    ``moving`` leaves out are shaded grey; known stroke boundaries are dashed in
+    every panel. ``window_s`` is the stretch shown, in seconds (None: all); the
+    levels are those of the whole gesture.
 
     Parameters
     ----------
@@ -134,18 +140,24 @@ def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike
     boundaries : int array or None
     window_s : (float, float) or None
     n_levels : int
+    moving : bool array (n_samples,) or None
+        The samples the statistic compares
+        (:func:`dppla_bench.study.science.segmentation.moving_samples`).
 
     Returns
     -------
     fig : matplotlib.figure.Figure
     axes : array (3,) of Axes
     """
-    from ..signals.segmentation import LEVELS, quantize
+    from ..signals.segmentation import LEVELS, codings
 
     plt, _ = plt_sns()
-    targets = np.asarray(targets)
+    X = np.asarray(X, float)
+    targets = np.asarray(targets, np.int64)
     t = np.arange(len(X)) / fs
     ws, wt = _window(t, window_s), _window(targets / fs, window_s)
+    keep = None if moving is None else np.asarray(moving, bool)[targets]
+    coded = codings(np.asarray(P, float)[targets], P_tg, keep, n_levels)
     colours = [c for c, _, _ in LEVELS][:n_levels]
     fig, axes = plt.subplots(3, 1, figsize=(COLUMN_IN, 4.2), sharex=True,
                              gridspec_kw={"height_ratios": [1.2, 1, 1]})
@@ -154,25 +166,36 @@ def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike
     axes[0].plot(targets[wt] / fs, X[targets[wt], 0], ".", ms=2, color="black", label="targets")
     axes[0].set_ylabel("position (m)")
     axes[0].legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, frameon=False)
-    for ax, pos, values, name in ((axes[1], np.arange(len(X)), P, r"$v\,\kappa$"),
-                                  (axes[2], targets, P_tg, r"$V_{Tg}\,K_{Tg}$")):
-        codes = quantize(values, n_levels)
-        w = _window(pos / fs, window_s) & (codes >= 0)
-        ax.step(pos[w] / fs, codes[w], where="post", lw=0.5, color="0.6")
-        ax.scatter(pos[w] / fs, codes[w], c=[colours[c] for c in codes[w]], s=4 if ax is axes[2] else 1,
-                   zorder=3, linewidths=0)
+    for ax, codes, name in ((axes[1], coded[0], r"$v\,\kappa$"), (axes[2], coded[1], r"$V_{Tg}\,K_{Tg}$")):
+        w = wt & (codes >= 0)
+        ax.step(targets[w] / fs, codes[w], where="post", lw=0.5, color="0.6")
+        ax.scatter(targets[w] / fs, codes[w], c=[colours[c] for c in codes[w]], s=4, zorder=3, linewidths=0)
         ax.set_yticks(range(n_levels))
         ax.set_yticklabels([code for _, code, _ in LEVELS][:n_levels])
         ax.set_ylim(-0.6, n_levels - 0.4)
         ax.set_ylabel(f"level of {name}")
+    if moving is not None:
+        for lo, hi in _runs(~np.asarray(moving, bool) & ws):
+            for ax in axes:
+                ax.axvspan(t[lo], t[hi - 1], color="0.85", lw=0, zorder=0)
     for ax in axes:
         for b in (np.asarray(boundaries) / fs if boundaries is not None else []):
             if window_s is None or window_s[0] <= b <= window_s[1]:
                 ax.axvline(b, color="tab:purple", ls="--", lw=0.5, zorder=1)
-    axes[-1].set_xlabel("time $t$ (s)" + ("" if boundaries is None else "; dashed: stroke boundaries"))
+    notes = ["levels at the targets" + ("" if moving is None else " in motion (grey: at rest, not coded)")]
+    if boundaries is not None:
+        notes.append("dashed: stroke boundaries")
+    axes[-1].set_xlabel("time $t$ (s); " + "; ".join(notes))
     fig.suptitle(title)
     fig.tight_layout()
     return fig, axes
+
+
+def _runs(mask):
+    """``(start, stop)`` of each run of True in a bool array (stop exclusive)."""
+    m = np.r_[False, np.asarray(mask, bool), False].astype(np.int8)
+    d = np.flatnonzero(np.diff(m))
+    return list(zip(d[::2], d[1::2]))
 
 
 def fig5_targets_error(n: int, targets: npt.ArrayLike, error: npt.ArrayLike, fs: float,

@@ -304,10 +304,21 @@ def kappa_replicates(codes_a: npt.ArrayLike, codes_b: npt.ArrayLike, times: npt.
     b = np.asarray(codes_b, np.int64)
     t = np.asarray(times, float)
     ok = (a >= 0) & (b >= 0)
-    onehot = np.zeros((int(ok.sum()), n_levels * n_levels))
-    onehot[np.arange(len(onehot)), a[ok] * n_levels + b[ok]] = 1.0
-    O = blocks.sums(t[ok], onehot).reshape(-1, n_levels, n_levels)
-    return _weighted_kappa_tables(O, n_levels)
+    a, b, m = a[ok], b[ok], int(ok.sum())
+    idx = np.arange(n_levels)
+    # what a linearly weighted kappa needs: the count, the summed disagreement weight, the margins
+    cols = np.zeros((m, 2 + 2 * n_levels))
+    cols[:, 0] = 1.0
+    cols[:, 1] = np.abs(a - b) / (n_levels - 1)
+    cols[np.arange(m), 2 + a] = 1.0
+    cols[np.arange(m), 2 + n_levels + b] = 1.0
+    S = blocks.sums(t[ok], cols)
+    n, dis, rows, colm = S[:, 0], S[:, 1], S[:, 2: 2 + n_levels], S[:, 2 + n_levels:]
+    W = np.abs(idx[:, None] - idx[None, :]) / (n_levels - 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        expected = np.einsum("bi,ij,bj->b", rows, W, colm) / n
+        k = 1.0 - dis / expected
+    return np.where((n > 0) & (expected > 0), k, np.nan)
 
 
 def _interval(reps: np.ndarray, level: float) -> tuple[float, float]:

@@ -150,7 +150,7 @@ def _analysis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> dict
     a = analyse_gesture(gid, g, kin, sweeps, target_curvature=p["target_curvature"], bootstrap=p["bootstrap"],
                         seed=p["seed"], baselines=p["baselines"])
     seg = segment_gesture(gid, g, kin, sweeps, segmentation=p["segmentation"],
-                          target_curvature=p["target_curvature"])
+                          target_curvature=p["target_curvature"], bootstrap=p["bootstrap"], seed=p["seed"])
     info = pd.DataFrame([gesture_row(gid, g, kin, segmentation=p["segmentation"])])
     return {"correlations": tag(a.correlations, p["entry"]), "paired": tag(a.paired, p["entry"]),
             "errors": error_table(gid, sweeps), "timings": timing_table(gid, g.n_samples, sweeps),
