@@ -168,7 +168,8 @@ def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike
     axes[0].legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, frameon=False)
     for ax, codes, name in ((axes[1], coded[0], r"$v\,\kappa$"), (axes[2], coded[1], r"$V_{Tg}\,K_{Tg}$")):
         w = wt & (codes >= 0)
-        ax.step(targets[w] / fs, codes[w], where="post", lw=0.5, color="0.6")
+        ax.step(targets[wt] / fs, np.where(codes[wt] >= 0, codes[wt], np.nan), where="post", lw=0.5,
+                color="0.6")  # broken where a target is not coded
         ax.scatter(targets[w] / fs, codes[w], c=[colours[c] for c in codes[w]], s=4, zorder=3, linewidths=0)
         ax.set_yticks(range(n_levels))
         ax.set_yticklabels([code for _, code, _ in LEVELS][:n_levels])
@@ -182,10 +183,9 @@ def fig4_segmentation(X: npt.ArrayLike, P: npt.ArrayLike, targets: npt.ArrayLike
         for b in (np.asarray(boundaries) / fs if boundaries is not None else []):
             if window_s is None or window_s[0] <= b <= window_s[1]:
                 ax.axvline(b, color="tab:purple", ls="--", lw=0.5, zorder=1)
-    notes = ["levels at the targets" + ("" if moving is None else " in motion (grey: at rest, not coded)")]
-    if boundaries is not None:
-        notes.append("dashed: stroke boundaries")
-    axes[-1].set_xlabel("time $t$ (s); " + "; ".join(notes))
+    notes = ([] if moving is None else ["grey: at rest, not coded"]) + (
+        [] if boundaries is None else ["dashed: stroke boundaries"])
+    axes[-1].set_xlabel("time $t$ (s)" + ("\n" + "; ".join(notes) if notes else ""))
     fig.suptitle(title)
     fig.tight_layout()
     return fig, axes
