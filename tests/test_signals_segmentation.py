@@ -100,8 +100,9 @@ def test_target_product_is_key_density_times_straightness():
     prod = (tk["speed"] * tk["curvature"]).to_numpy()
     ident = key_density(tg, g.fs) * straightness(g.X, tg)
     t = tg / g.fs
-    by_hand = 2.0 / (t[2:] - t[:-2]) * np.linalg.norm(g.X[tg[2:]] - g.X[tg[:-2]], axis=1) / (
-        np.linalg.norm(g.X[tg[1:-1]] - g.X[tg[:-2]], axis=1) + np.linalg.norm(g.X[tg[2:]] - g.X[tg[1:-1]], axis=1))
+    P = g.X[tg]
+    arc = np.linalg.norm(P[1:-1] - P[:-2], axis=1) + np.linalg.norm(P[2:] - P[1:-1], axis=1)
+    by_hand = 2.0 / (t[2:] - t[:-2]) * np.linalg.norm(P[2:] - P[:-2], axis=1) / arc
     assert np.isnan(prod[0]) and np.isnan(ident[0]) and np.isnan(prod[-1]) and np.isnan(ident[-1])
     np.testing.assert_allclose(prod[1:-1], ident[1:-1], rtol=1e-12)
     np.testing.assert_allclose(ident[1:-1], by_hand, rtol=1e-12)
@@ -134,7 +135,8 @@ def test_gate_removes_rest_samples():
     g, X, k = _reach()
     speed = k["speed"].to_numpy()
     m = moving(speed, 0.1)
-    assert np.all(speed[m] > 0.1 * np.quantile(speed, 0.95)) and not np.any(m & (speed <= 0.1 * np.quantile(speed, 0.95)))
+    scale = np.quantile(speed, 0.95)
+    assert np.array_equal(m, speed > 0.1 * scale)
     # every pause of the reach (exact speed 0 between strokes) is left out
     rest = np.linalg.norm(g.dX, axis=1) < 1e-9
     assert rest.sum() > 100 and m[rest].mean() < 0.02
@@ -176,7 +178,8 @@ def test_kappa_interval_from_the_block_bootstrap():
     blocks = TimeBlocks.draw(g.n_samples / g.fs, 1.0, 300, seed=11)
     d = agreement(P[tg], Pt, keep=keep, times=tg / g.fs, blocks=blocks)
     assert d["kappa_low"] < d["kappa_w"] < d["kappa_high"] and d["kappa_high"] - d["kappa_low"] > 0.005
-    again = agreement(P[tg], Pt, keep=keep, times=tg / g.fs, blocks=TimeBlocks.draw(g.n_samples / g.fs, 1.0, 300, 11))
+    same_seed = TimeBlocks.draw(g.n_samples / g.fs, 1.0, 300, seed=11)
+    again = agreement(P[tg], Pt, keep=keep, times=tg / g.fs, blocks=same_seed)
     assert again == d  # deterministic with the seed
     none = agreement(P[tg], Pt, keep=keep)
     assert np.isnan(none["kappa_low"]) and none["kappa_w"] == d["kappa_w"]

@@ -77,8 +77,8 @@ def test_figure_codes_what_the_statistic_codes(reach):
     tk = target_kinematics(g.X, tg, g.fs)
     P_tg = (tk["speed"] * tk["curvature"]).to_numpy()
     m = moving_samples(kin, SEG)
-    fig, axes = figures.fig4_segmentation(g.X, kin.product(), tg, P_tg, "f4", fs=g.fs, boundaries=g.boundaries,
-                                          window_s=None, moving=m)
+    fig, axes = figures.fig4_segmentation(g.X, kin.product(), tg, P_tg, "f4", fs=g.fs,
+                                          boundaries=g.boundaries, window_s=None, moving=m)
     shown = [ax.collections[0].get_offsets() for ax in axes[1:]]
     ci, ct = codings(kin.product()[tg], P_tg, m[tg])
     ok = ci >= 0

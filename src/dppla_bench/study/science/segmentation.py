@@ -56,7 +56,8 @@ DEFAULT_GATE = "moving"
 DEFAULT_GATE_SPEED = 0.1
 
 
-def moving_samples(kin: GestureKinematics, segmentation: Mapping[str, Any], gate: str | None = None) -> np.ndarray:
+def moving_samples(kin: GestureKinematics, segmentation: Mapping[str, Any],
+                   gate: str | None = None) -> np.ndarray:
     """The samples the primary (or the named) reading compares.
 
     Parameters
