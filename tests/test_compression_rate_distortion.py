@@ -1,6 +1,8 @@
 """The compression benchmark: the new schemes' rows, the verdicts against the peers and
 Blender (evenly spaced knots count as a peer), the Markdown lines, the whole postures."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -21,6 +23,8 @@ from dppla_bench.compression.rate_distortion import BLENDER, Scheme, is_blender
 from dppla_bench.errors import InputError
 from dppla_bench.study.pipeline import config as cfgs
 from dppla_bench.study.pipeline.stages import skeleton_entries, whole_posture
+
+from dppla_bench.study.reporting.paper.values import compression_values
 
 SCHEMA_FILE = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -138,7 +142,7 @@ def test_every_scheme_says_what_it_is_and_blender_is_known_by_name():
     assert not any(s.needs for s in SCHEMES.values())
 
 
-def test_a_toy_scheme_added_to_the_registry_reaches_the_schema_the_table_and_the_figure(monkeypatch):
+def test_a_toy_scheme_added_to_the_registry_reaches_the_schema_the_table_the_figure_and_the_paper(monkeypatch):
     """A new peer is one entry of the registry: nothing else names it."""
     import matplotlib
 
@@ -159,6 +163,10 @@ def test_a_toy_scheme_added_to_the_registry_reaches_the_schema_the_table_and_the
     labels |= {lab for ax in fig.axes for lab in ax.get_legend_handles_labels()[1]}
     labels |= {t.get_text() for leg in fig.legends for t in leg.get_texts()}
     assert "toy peer" in labels
+    study = SimpleNamespace(table=lambda name: df if name == "rate_distortion" else None, method="dppla",
+                            config={"rate_distortion": {"shares": [0.05, 0.2]}})
+    values, rows = compression_values(study)
+    assert "toy peer" in [r[0] for r in rows[1:]] and values["available"] == "yes"
 
 
 def test_readme_compression_example_runs(tmp_path, monkeypatch):

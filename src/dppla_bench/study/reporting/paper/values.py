@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 
 from .... import methods
+from ....compression import rate_distortion
 from ....errors import DpplaError
 from ... import claims
 from .. import summary
@@ -60,11 +61,6 @@ COMPARED = {"velocity": "velocity r", "acceleration": "acceleration r", "curvatu
             "endpoint_rmse_targets": "end-point RMSE (m)"}
 #: an outcome of a comparison, in words (the exact method's point of view)
 OUTCOME = {"better": "DPPLA better", "worse": "baseline better", "no difference": "no difference", "n/a": "n/a"}
-#: the display names of the rate-distortion schemes (others keep their table name)
-SCHEMES = {"dppla_linear": "DPPLA, linear", "dppla_bezier": "DPPLA, Bezier", "dppla_hermite": "DPPLA, Hermite",
-           "douglas_peucker": "Douglas-Peucker", "curvature_extrema": "curvature extrema",
-           "uniform_spline": "uniform keys + spline", "blender_ratio": "Blender (ratio)",
-           "blender_error": "Blender (error)"}
 #: the verdict words
 VERDICTS = claims.VERDICTS
 #: the verdicts where a claim does not hold (the limitations list them)
@@ -646,6 +642,18 @@ def synthesis_values(study: Study) -> tuple[dict[str, str], list[list[str]] | No
     return values, rows
 
 
+def _scheme_label(name: str) -> str:
+    """A scheme's label from the registry (an unknown one keeps its table name)."""
+    s = rate_distortion.scheme_of(name)
+    return s.title(name) if s is not None else name
+
+
+def _dppla(name: str) -> bool:
+    """Whether a table's scheme is one of DPPLA's (the registry's family)."""
+    s = rate_distortion.scheme_of(name)
+    return s is not None and s.family == rate_distortion.DPPLA
+
+
 def compression_values(study: Study) -> tuple[dict[str, str], list[list[str]] | None]:
     """The rate-distortion benchmark: median RMSE over gestures per scheme at the config's shares.
 
@@ -675,14 +683,15 @@ def compression_values(study: Study) -> tuple[dict[str, str], list[list[str]] | 
                 continue
             near = near.loc[np.abs(near["share"] - x).groupby(near["gesture"]).idxmin()]
             med[(scheme, x)] = float(near["rmse"].median())
-    schemes = [s for s in SCHEMES if any((s, x) in med for x in shares)]
+    registry = rate_distortion.SCHEMES | rate_distortion.BLENDER
+    schemes = [s for s in registry if any((s, x) in med for x in shares)]
     schemes += [s for s in dict.fromkeys(ok["scheme"]) if s not in schemes and any((s, x) in med for x in shares)]
     if not schemes:
         return {"available": "no"}, None
     rows = [["scheme"] + [w.share(x) for x in shares]]
-    rows += [[SCHEMES.get(s, s)] + [w.mm(med[(s, x)], 3) if (s, x) in med else "\u2013" for x in shares]
+    rows += [[_scheme_label(s)] + [w.mm(med[(s, x)], 3) if (s, x) in med else "\u2013" for x in shares]
              for s in schemes]
-    blender = rd[rd["scheme"].astype(str).str.startswith("blender")]
+    blender = rd[rd["scheme"].astype(str).map(rate_distortion.is_blender)]
     bl = str(blender["status"].iloc[0]) if len(blender) else "not in the table"
     values = {"available": "yes", "n_gestures": str(int(rd["gesture"].nunique())),
               "gestures": w.listing(list(dict.fromkeys(rd["gesture"]))), "shares": w.listing([w.share(x) for x in shares]),
@@ -690,17 +699,17 @@ def compression_values(study: Study) -> tuple[dict[str, str], list[list[str]] | 
     both = [x for x in shares if ("dppla_linear", x) in med and ("dppla_bezier", x) in med]
     if both:
         ref = min(both, key=lambda x: abs(np.log(x / 0.1)))
-        peers = {s: med[(s, ref)] for s in schemes if (s, ref) in med and not s.startswith(study.method + "_")}
+        peers = {s: med[(s, ref)] for s in schemes if (s, ref) in med and not _dppla(s)}
         best = min((s for s in schemes if (s, ref) in med), key=lambda s: med[(s, ref)])
         values.update({"share": w.share(ref), "linear": w.mm(med[("dppla_linear", ref)], 3),
                        "bezier": w.mm(med[("dppla_bezier", ref)], 3),
                        "hermite": w.mm(med.get(("dppla_hermite", ref), np.nan), 3),
                        "factor": w.num(med[("dppla_linear", ref)] / med[("dppla_bezier", ref)], "{:.1f}"),
-                       "best": SCHEMES.get(best, best), "best_rmse": w.mm(med[(best, ref)], 3)})
+                       "best": _scheme_label(best), "best_rmse": w.mm(med[(best, ref)], 3)})
         if peers:
             bp = min(peers, key=peers.get)
-            values.update({"best_peer": SCHEMES.get(bp, bp), "best_peer_rmse": w.mm(peers[bp], 3)})
-            values["dppla_best"] = "yes" if best.startswith(study.method + "_") else "no"
+            values.update({"best_peer": _scheme_label(bp), "best_peer_rmse": w.mm(peers[bp], 3)})
+            values["dppla_best"] = "yes" if _dppla(best) else "no"
     return values, rows
 
 
