@@ -98,3 +98,33 @@ def test_benchmark_rows_are_optimal_where_they_must_be(table):
     exact = df[(df["n"] == 70) & (df["method"] == "dppla")].iloc[0]
     assert np.isclose(exact["error"], db.interpolation_error(X, db.select_targets(X, exact["n_targets"])),
                       rtol=1e-5)
+
+
+def test_extra_runs_rows_are_right():
+    """The error-bounded rows meet their bound with keys optimal for their count (RMS);
+    the random walk's rows are the exact method's own. No timing is asserted."""
+    cfg = {"bounded_sizes": [300], "bounded_error": 0.001, "bounded_kinds": ["rms", "max"],
+           "smooth_bounded_sizes": [200], "smooth_kinds": ["bezier"], "walk_sizes": [150], "walk_rates": [0.9]}
+    df = bench.extra_runs(cfg, log=open("/dev/null", "w")).set_index("method")
+    assert list(df.index) == ["dppla_fewest_rms", "dppla_fewest_max", "dppla_fewest_rms_bezier", "dppla_walk"]
+    X = bench.gesture(300, 3)
+    for label, kind in (("dppla_fewest_rms", "rms"), ("dppla_fewest_max", "max")):
+        r = df.loc[label]
+        t = db.select_targets(X, max_error=0.001, max_error_kind=kind)
+        assert r["n_targets"] == len(t) and np.isnan(r["rate"]) and r["max_error_kind"] == kind
+        assert np.isclose(r["error"], db.interpolation_error(X, t))
+    assert df.loc["dppla_fewest_rms", "error"] <= 0.001**2 * 300 * (1 + 1e-9)
+    assert np.isclose(df.loc["dppla_fewest_rms", "error_ratio"], 1.0) and df.loc["dppla_fewest_max", "error_ratio"] >= 1 - 1e-9
+    assert np.isclose(df.loc["dppla_fewest_rms_bezier", "error_ratio"], 1.0)
+    w = df.loc["dppla_walk"]
+    assert w["n_targets"] == bench.budget(150, 0.9)
+    assert w["error_ratio"] == 1.0 and np.isclose(w["error"], db.interpolation_error(bench.walk(150), db.select_targets(bench.walk(150), int(w["n_targets"]))))
+
+
+def test_extra_runs_defaults_follow_the_section():
+    full = bench.with_extra_runs({"sizes": [1000, 10000], "large_sizes": [100000], "bounded_error": 0.002})
+    assert full["bounded_sizes"] == [10000, 30000, 100000] and full["bounded_error"] == 0.002
+    small = bench.with_extra_runs({"sizes": [300, 600], "large_sizes": [3000]})
+    assert small["bounded_sizes"] == [600, 3000] and small["smooth_bounded_sizes"] == [600]
+    assert small["walk_sizes"] == [3000]
+    assert bench.extra_runs({}).empty  # a section without those keys (the tests' TINY) has no extra rows

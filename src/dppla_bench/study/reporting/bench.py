@@ -132,6 +132,11 @@ def timed(X: npt.NDArray[np.float64], M: int, method: str, repeats: int, min_sec
         run = partial(lower_bound, X, M)
     else:
         run = partial(select_targets, X, M, method, **options)
+    return timed_call(run, repeats, min_seconds)
+
+
+def timed_call(run: Any, repeats: int, min_seconds: float = 0.2) -> tuple[Any, float, float]:
+    """:func:`timed` for any call ``run()``: its result, median seconds and peak memory growth (MB)."""
     with PeakMemory() as mem:
         t0 = time.perf_counter()
         t = run()
@@ -230,6 +235,68 @@ def run(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: the runs beyond the rates (keys of the config's ``benchmark`` section; the workflow
+#: takes these defaults for the keys the config leaves out, :func:`with_extra_runs`):
+#: the error-bounded mode of the exact method (the fewest keys within ``bounded_error``,
+#: RMS and largest error, linear keys; RMS for the smooth kinds at their own sizes), and
+#: the exact method on a rough signal (a random walk) at ``walk_rates``
+EXTRA_RUNS: dict[str, Any] = {"bounded_sizes": [10000, 30000, 100000], "bounded_error": 0.001,
+                              "bounded_kinds": ["rms", "max"], "smooth_bounded_sizes": [30000],
+                              "smooth_kinds": ["bezier", "hermite"], "walk_sizes": [100000], "walk_rates": [0.9]}
+
+
+def with_extra_runs(cfg: Mapping[str, Any]) -> dict[str, Any]:
+    """The ``benchmark`` section with defaults for the keys of :data:`EXTRA_RUNS` it lacks:
+    those of :data:`EXTRA_RUNS` for a full benchmark (its ``large_sizes`` reach 100000),
+    else sizes of the section's own (a small config: the CI's), the largest regular size
+    and the large ones for the error-bounded runs, the largest regular size for the
+    smooth kinds, the large sizes for the random walk."""
+    large = list(cfg.get("large_sizes", []))
+    if max(large, default=0) >= 100_000:
+        return {**EXTRA_RUNS, **cfg}
+    top = [max(cfg["sizes"])]
+    own = {**EXTRA_RUNS, "bounded_sizes": top + large, "smooth_bounded_sizes": top, "walk_sizes": large}
+    return {**own, **cfg}
+
+
+def walk(n: int, seed: int = 0) -> npt.NDArray[np.float64]:
+    """The rough benchmark signal: a 3-D Gaussian random walk of 1 mm steps (metres)."""
+    return np.cumsum(np.random.default_rng(seed).normal(scale=1e-3, size=(n, 3)), axis=0)
+
+
+def extra_runs(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame:
+    """The error-bounded and random-walk rows (:data:`EXTRA_RUNS`; none where the section
+    has none of its keys), in the columns of :func:`run`.
+
+    Error-bounded rows (``method`` ``dppla_fewest_<error>[_<kind>]``) have no rate (NaN:
+    the count is the answer, ``n_targets``) and give the bound (``max_error``,
+    ``max_error_kind``); their error ratio is to the exact optimum of their count for
+    their kind. The random walk's rows are ``dppla_walk`` (their own optimum: ratio 1).
+    """
+    rows = []
+    e = cfg.get("bounded_error", 0.001)
+    cases = [(n, k, "linear") for n in cfg.get("bounded_sizes", []) for k in cfg.get("bounded_kinds", [])]
+    cases += [(n, "rms", kind) for n in cfg.get("smooth_bounded_sizes", []) for kind in cfg.get("smooth_kinds", [])]
+    for n, bound_kind, kind in cases:
+        X = gesture(n, 3)
+        t, sec, mb = timed_call(partial(select_targets, X, max_error=e, max_error_kind=bound_kind, kind=kind), 1)
+        M = len(t)
+        err = interpolation_error(X, t, kind)
+        ref = interpolation_error(X, select_targets(X, M, kind=kind), kind)
+        label = f"{REFERENCE}_fewest_{bound_kind}" + ("" if kind == "linear" else f"_{kind}")
+        rows.append({**_row(label, n, 3, np.nan, M, sec, mb, err, ref), "max_error": e, "max_error_kind": bound_kind})
+        print(f"{label} n={n}: {M} keys, {sec:.3g} s", file=log, flush=True)
+    for n in cfg.get("walk_sizes", []):
+        X = walk(n)
+        for rate in cfg.get("walk_rates", []):
+            M = budget(n, rate)
+            t, sec, mb = timed_call(partial(select_targets, X, M), 1)
+            err = interpolation_error(X, t)
+            rows.append(_row(f"{REFERENCE}_walk", n, 3, rate, M, sec, mb, err, err))
+            print(f"{REFERENCE}_walk n={n} rate={rate}: {sec:.3g} s", file=log, flush=True)
+    return pd.DataFrame(rows)
+
+
 def _row(method, n, d, rate, M, sec, mb, err, ref):
     return {"method": method, "n": n, "d": d, "rate": rate, "n_targets": M, "seconds": sec, "peak_mb": mb,
             "error": err, "error_ratio": err / ref if ref > 0 else 1.0, "reference": "exact"}
@@ -325,7 +392,8 @@ def benchmark(cfg: Mapping[str, Any], out: str | os.PathLike, log: TextIO = sys.
     Parameters
     ----------
     cfg : mapping
-        As in :func:`plan`, plus optional ``ruptures_sizes`` and ``ruptures_rate``.
+        As in :func:`plan`, plus optional ``ruptures_sizes`` and ``ruptures_rate``, and the
+        keys of :data:`EXTRA_RUNS` (:func:`extra_runs`).
     out : path
         The CSV table; the figure goes beside it (``<out>_time``).
     log : file
@@ -340,6 +408,9 @@ def benchmark(cfg: Mapping[str, Any], out: str | os.PathLike, log: TextIO = sys.
         The table written.
     """
     df = run(cfg, log)
+    extra = extra_runs(cfg, log)
+    if not extra.empty:
+        df = pd.concat([df, extra], ignore_index=True)
     if cfg.get("ruptures_sizes"):
         ours = max(5, cfg["repeats"])  # ours is cheap: a steadier median
         rup = ruptures_comparison(cfg["ruptures_sizes"], cfg.get("ruptures_rate", 0.9), ours, log=log)
