@@ -4,13 +4,13 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: reproduce paper test bench report ci-report compare sweep readme clean
+.PHONY: reproduce paper test docs bench report ci-report compare sweep readme clean
 
 $(STAMP): pyproject.toml Makefile
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "needs $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade "pip>=24"
-	$(BIN)/python -m pip install --quiet -e ".[workflow,test]"
+	$(BIN)/python -m pip install --quiet -e ".[workflow,test,docs]"
 	@# the comparison peers the study reports (Blender's bpy), where PyPI has a wheel for
 	@# this platform; elsewhere the study says on each Blender row that it was not run
 	@if $(BIN)/python -m dppla_bench.compression.peers.wheels; then \
@@ -42,6 +42,17 @@ sweep: $(STAMP)
 TEST_WORKERS ?= auto
 test: $(STAMP)
 	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup
+
+# the documentation site into site/ (mkdocs-material, mkdocstrings; offline, --strict: a broken
+# link or reference is an error); the schemes' table, the command-line reference and the plan's
+# tables are generated from the code at build time (docs/hooks.py)
+DOCS_STAMP := $(VENV)/.installed-docs
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e ".[docs]"
+	touch $(DOCS_STAMP)
+
+docs: $(DOCS_STAMP)
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --site-dir site
 
 bench: $(STAMP)
 	$(BIN)/snakemake --cores all results/benchmarks/engine.csv
