@@ -239,3 +239,14 @@ def test_a_toy_method_is_one_module_and_one_registry_line(tmp_path):
     assert probe["schema"][-1] == "every_kth"
     assert [300, "every_kth"] in probe["bench"] and [3000, "every_kth"] not in probe["bench"]
     assert [3000, "uniform"] in probe["bench"]
+
+
+def test_kernels_cached_sees_an_empty_cache(tmp_path):
+    """A fresh numba cache folder has no compiled kernels: the first run will compile."""
+    import subprocess
+    import sys
+
+    code = "from dppla_bench.methods import kernels_cached; print(kernels_cached())"
+    env = {**__import__("os").environ, "NUMBA_CACHE_DIR": str(tmp_path)}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"

@@ -119,3 +119,31 @@ def warm_up() -> None:
     args = cost_args(Xc)
     _engine.solve(args, 40, len(Xc))
     _engine.dual_bound(args, 40, len(Xc))
+
+
+#: the kernels every selection of the exact method runs: where they are on disk, so is the
+#: rest (the package clears the caches all together when a kernel source changes)
+CACHE_PROBES = (("exact", "layered_dp"), ("lagrange", "forward"), ("lagrange", "extend_set"),
+                ("sparse", "sparse_layered"), ("relaxed", "adjust_count"))
+
+
+def kernels_cached() -> bool | None:
+    """Whether the methods' kernels have compiled copies in numba's disk cache.
+
+    False on a first run (a fresh install, or after a kernel's source changed): the
+    first selection then compiles them (about 30 s, once); a command line can say so
+    before it starts. None when numba's cache cannot be inspected (its internals moved).
+    Looks at the kernels of :data:`CACHE_PROBES` (the helpers inlined into them have
+    no cache of their own).
+    """
+    import os
+
+    try:
+        for module, name in CACHE_PROBES:
+            kernel = getattr(import_module(f"{__name__}._kernels.{module}"), name)
+            index = kernel._cache._cache_file._index_path
+            if not os.path.exists(index):
+                return False
+    except AttributeError:
+        return None
+    return True
