@@ -46,6 +46,7 @@ rule plot_gesture:
         rate=RUNS.param("figures.rate"),
         target_curvature=RUNS.param("target_curvature"),
         plan=RUNS.param("plan"),
+        segmentation=RUNS.param("segmentation"),
     script:
         "../scripts/plot_gesture.py"
 

@@ -16,6 +16,6 @@ p = sm.params
 figs = gesture_figures(sm.wildcards.gesture, load_gesture(sm.input.gesture),
                        GestureKinematics.load(sm.input.kinematics), load_sweeps(sm.input.targets),
                        pd.read_csv(sm.input.correlations), rate=p.rate, target_curvature=p.target_curvature,
-                       plan=p.plan)
+                       plan=p.plan, segmentation=p.segmentation)
 for name, fig in figs.items():
     save(fig, sm.output[name][: -len(".png")])

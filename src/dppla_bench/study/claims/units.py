@@ -67,7 +67,10 @@ def _per_gesture(t: pd.DataFrame, claim: Claim, plan: Plan) -> pd.DataFrame:
     lo, hi = claim.rates
     if claim.statistic == "kappa_w":
         d = t[np.isclose(t["rate"], lo)]
-        return d.assign(value=d["kappa_w"], low=d["kappa_w"], high=d["kappa_w"], n_pairs=d["n_used"])
+        # the block bootstrap's interval of the kappa (a table without one: the point)
+        low = d["kappa_low"].fillna(d["kappa_w"]) if "kappa_low" in d else d["kappa_w"]
+        high = d["kappa_high"].fillna(d["kappa_w"]) if "kappa_high" in d else d["kappa_w"]
+        return d.assign(value=d["kappa_w"], low=low, high=high, n_pairs=d["n_used"])
     ok = _trusted(t, plan)
     d = t.assign(value=t["pearson"].where(ok), low=t["ci_low"].where(ok), high=t["ci_high"].where(ok),
                  n_pairs=t["n_used"])

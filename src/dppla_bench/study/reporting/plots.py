@@ -14,6 +14,7 @@ from ...data.gestures import Gesture
 from ...signals.kinematics import target_kinematics
 from ..claims import domain_curves, load_plan, read_back, units
 from ..science.kinematics import GestureKinematics
+from ..science.segmentation import moving_samples
 from ..science.targets import TargetSweep, figure_targets
 
 if TYPE_CHECKING:
@@ -22,7 +23,7 @@ if TYPE_CHECKING:
 
 def gesture_figures(gid: str, gesture: Gesture, kin: GestureKinematics, sweeps: Mapping[str, TargetSweep],
                     corr: pd.DataFrame, *, rate: float, target_curvature: str,
-                    plan: Mapping[str, Any]) -> dict[str, Figure]:
+                    plan: Mapping[str, Any], segmentation: Mapping[str, Any]) -> dict[str, Figure]:
     """Figures 1-4 of one gesture: targets, z-scored logs, correlation vs rate, 7-level coding.
 
     Parameters
@@ -41,6 +42,9 @@ def gesture_figures(gid: str, gesture: Gesture, kin: GestureKinematics, sweeps: 
     target_curvature : {"mean", "next"}
     plan : mapping
         The config's ``plan`` block (the paper's levels drawn in figure 3).
+    segmentation : mapping
+        The config's ``segmentation`` block: figure 4 codes the samples its reading
+        compares (:func:`~dppla_bench.study.science.segmentation.moving_samples`).
 
     Returns
     -------
@@ -58,7 +62,9 @@ def gesture_figures(gid: str, gesture: Gesture, kin: GestureKinematics, sweeps: 
                                          f"{gid}: correlation vs compression rate", load_plan(plan).levels())[0],
         "fig4": figures.fig4_segmentation(gesture.X, kin.product(), tg, P_tg,
                                           f"{gid}: 7-level coding, rate {rate:.2f}", fs=gesture.fs,
-                                          boundaries=gesture.boundaries)[0],
+                                          boundaries=gesture.boundaries,
+                                          n_levels=int(segmentation["n_levels"]),
+                                          moving=moving_samples(kin, segmentation))[0],
     }
 
 
