@@ -80,10 +80,15 @@ def test_censored_conditions_are_excluded_from_the_collapse_and_counted():
     # read in for a censored breakpoint)
     assert c["gap_over_stroke_mean"] == pytest.approx(np.mean([0.20, 0.21, 0.19, 0.20, 0.22, 0.20]))
     assert c["outcome"] == "collapses" and c["passed"] == 0 and c["strokes_uncensored"] == 3
+    assert np.isnan(c["gap_s_cv"])  # no gap in seconds in this table
+    secs = collapse(t.assign(gap_s_below=t["gap_over_stroke_below"] * t["stroke_s"]), 0.25)
+    assert secs["gap_s_cv"] > c["gap_over_stroke_cv"] and np.isfinite(secs["gap_samples_cv"])
     line = timescale_line(t, 0.25)
     assert "collapses among them (CV <= 0.25)" in line and "over the 6 uncensored reaches" in line
     assert "2 of 8 reaches censored (r never falls by rate 0.99" in line
     assert "more than 0.1 below its plateau, the median r of the first 3 rates" in line
+    assert "r stays more than" in timescale_line(t.assign(fall="sustained"), 0.25)
+    assert "no reach censored (each falls by rate 0.99)" in timescale_line(t.iloc[:6], 0.25)
     # a censored reach that reaches 0.30 strokes without falling passes every uncensored breakpoint
     passed = t.assign(gap_over_stroke_last=[0.6] * 6 + [0.15, 0.30])
     c = collapse(passed, 0.25)

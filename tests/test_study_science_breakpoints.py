@@ -89,6 +89,13 @@ def test_a_plateau_relative_breakpoint_ignores_a_low_plateau_and_censors_a_curve
     assert c["censored"] and np.isnan(c["rate_below"]) and c["k"] is None and c["last_rate"] == 0.90
     with pytest.raises(ValueError, match="delta"):
         plateau_break(rates, r, delta=0.0)
+    # a dip that recovers (the 2 s strokes near a 0.06 s gap) is a first fall but not a sustained one
+    dip = [0.90, 0.88, 0.85, 0.78, 0.75, 0.85, 0.86, 0.70, 0.50]
+    assert plateau_break(rates, dip, delta=0.10)["rate_below"] == 0.70  # plateau 0.88: 0.75 < 0.78
+    s = plateau_break(rates, dip, delta=0.10, sustained=True)
+    assert s["rate_below"] == 0.85 and s["r_below"] == 0.70 and not s["censored"]
+    # recovered at the last rate: no sustained fall, censored
+    assert plateau_break(rates, dip[:-1] + [0.86], delta=0.10, sustained=True)["censored"]
 
 
 def test_the_stroke_gap_table_per_unit():

@@ -14,6 +14,6 @@ p["methods"] = {p.pop("exact_method"): p.pop("exact_options")}
 # `rates` is the law's own grid (timescale.rates), not the study's
 table = timescale_table(p, strokes_s=ts["strokes_s"], rates_hz=ts["rates_hz"], seeds=ts["seeds"],
                         duration_s=ts["duration_s"], noise_mm=ts["noise_mm"], rates=p["rates"],
-                        delta=ts["delta"], plateau_rates=ts["plateau_rates"])
+                        delta=ts["delta"], plateau_rates=ts["plateau_rates"], fall=ts["fall"])
 write_csv(table, sm.output.table)
 print(table.to_string(), file=sys.stderr)

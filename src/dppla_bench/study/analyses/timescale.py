@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from ...errors import InputError
 from ...methods import exact_method
 from ..science.breakpoints import breakpoints, mean_target_gap, plateau_break, stroke_duration
 from ..pipeline.stages import entries, run_gesture
@@ -35,7 +36,8 @@ NO_BOOTSTRAP = {"n_resamples": 0, "block_s": 1.0, "level": 0.95}
 #: columns of the time-scale table (one row per condition and seed): ``rate_below`` is the
 #: plateau-relative breakpoint (NaN when ``censored``: r never falls by ``last_rate``), and
 #: ``gap_over_stroke_last`` the gap in strokes at the last rate (a censored breakpoint's bound)
-TIMESCALE_COLUMNS = ["stroke_s", "fs", "seed", "n_samples", "mean_stroke_s", "delta", "plateau_rates", "plateau",
+TIMESCALE_COLUMNS = ["stroke_s", "fs", "seed", "n_samples", "mean_stroke_s", "delta", "plateau_rates", "fall",
+                     "plateau",
                      "rate_below", "r_below",
                      "gap_s_below", "gap_over_stroke_below", "censored", "last_rate", "gap_over_stroke_last",
                      "drop", "drop_from"]
@@ -45,12 +47,15 @@ TIMESCALE_COLUMNS = ["stroke_s", "fs", "seed", "n_samples", "mean_stroke_s", "de
 DELTA = 0.10
 PLATEAU_RATES = 3
 MIN_UNCENSORED = 4
+#: how a fall is read (:func:`~dppla_bench.study.science.breakpoints.plateau_break`): the first rate
+#: below the level, or the first from which r stays below it (a dip that recovers is not a fall)
+FALLS = ("first", "sustained")
 
 
 def timescale_table(conf: Mapping[str, Any], *, strokes_s: Sequence[float], rates_hz: Sequence[float],
                     seeds: Sequence[int], duration_s: float, noise_mm: float,
                     rates: Sequence[float] | None = None, delta: float = DELTA,
-                    plateau_rates: int = PLATEAU_RATES) -> pd.DataFrame:
+                    plateau_rates: int = PLATEAU_RATES, fall: str = "sustained") -> pd.DataFrame:
     """The acceleration breakpoint of synthetic reaches at each stroke duration and sampling rate.
 
     Each reach goes through the study's stages in process
@@ -80,12 +85,21 @@ def timescale_table(conf: Mapping[str, Any], *, strokes_s: Sequence[float], rate
         The breakpoint is the first rate whose r is more than ``delta`` below the
         median r of the first ``plateau_rates`` rates
         (:func:`~dppla_bench.study.science.breakpoints.plateau_break`).
+    fall : {"first", "sustained"}
+        With ``sustained``, the first rate from which r stays below that level.
 
     Returns
     -------
     pandas.DataFrame
         :data:`TIMESCALE_COLUMNS`.
+
+    Raises
+    ------
+    InputError
+        If ``fall`` is not one of :data:`FALLS`.
     """
+    if fall not in FALLS:
+        raise InputError(f"fall must be one of {FALLS}; got {fall!r}")
     method = exact_method()
     grid = [float(x) for x in (conf["rates"] if rates is None else rates)]
     rows = []
@@ -108,12 +122,12 @@ def timescale_table(conf: Mapping[str, Any], *, strokes_s: Sequence[float], rate
                 rows.append({"stroke_s": float(stroke), "fs": float(fs), "seed": int(s), "n_samples": n,
                              "mean_stroke_s": mean_stroke,
                              **condition_break(corr, n, g.fs, mean_stroke, delta=delta,
-                                               plateau_rates=plateau_rates)})
+                                               plateau_rates=plateau_rates, fall=fall)})
     return pd.DataFrame(rows, columns=TIMESCALE_COLUMNS)
 
 
 def condition_break(corr: pd.DataFrame, n_samples: int, fs: float, stroke_s: float, *, delta: float = DELTA,
-                    plateau_rates: int = PLATEAU_RATES) -> dict[str, Any]:
+                    plateau_rates: int = PLATEAU_RATES, fall: str = "sustained") -> dict[str, Any]:
     """The breakpoint columns of one condition's row from its correlations.
 
     Parameters
@@ -125,7 +139,7 @@ def condition_break(corr: pd.DataFrame, n_samples: int, fs: float, stroke_s: flo
     fs : float
     stroke_s : float
         Mean stroke duration (s).
-    delta, plateau_rates : float, int
+    delta, plateau_rates, fall : float, int, str
         As :func:`timescale_table`.
 
     Returns
@@ -135,7 +149,8 @@ def condition_break(corr: pd.DataFrame, n_samples: int, fs: float, stroke_s: flo
     """
     d = corr[(corr["measure"] == "acceleration") & (corr["reference"] == "estimated")
              & np.isfinite(corr["pearson"])].sort_values("rate")
-    p = plateau_break(d["rate"], d["pearson"], delta=delta, plateau_rates=plateau_rates)
+    p = plateau_break(d["rate"], d["pearson"], delta=delta, plateau_rates=plateau_rates,
+                      sustained=fall == "sustained")
 
     def gap(k):
         if k is None or not len(d):
@@ -146,7 +161,7 @@ def condition_break(corr: pd.DataFrame, n_samples: int, fs: float, stroke_s: flo
     info = pd.DataFrame([{"gesture": "timescale", "n_samples": n_samples, "fs": fs, "stroke_s": stroke_s}])
     b = breakpoints(corr, info, reference="estimated").iloc[0] if len(d) else {"drop": np.nan, "drop_from": np.nan}
     ok = stroke_s > 0
-    return {"delta": float(delta), "plateau_rates": int(plateau_rates), "plateau": p["plateau"],
+    return {"delta": float(delta), "plateau_rates": int(plateau_rates), "fall": fall, "plateau": p["plateau"],
             "rate_below": p["rate_below"], "r_below": p["r_below"], "gap_s_below": below,
             "gap_over_stroke_below": below / stroke_s if ok else np.nan, "censored": bool(p["censored"]),
             "last_rate": p["last_rate"], "gap_over_stroke_last": last / stroke_s if ok else np.nan,
@@ -187,7 +202,8 @@ def collapse(table: pd.DataFrame, max_cv: float | None = None, min_uncensored: i
         over the stroke duration at the breakpoint and ``rate_mean``, ``rate_cv`` of
         the breakpoint's rate, all over the uncensored conditions; ``never`` and
         ``censored`` (the censored count), ``uncensored``, ``n``, ``strokes_uncensored``
-        (how many stroke durations the uncensored span), ``last_rate`` (the grid's
+        (how many stroke durations the uncensored span), ``gap_s_cv`` and
+        ``gap_samples_cv`` (the same gaps in seconds and in samples), ``last_rate`` (the grid's
         last rate), ``passed`` (censored conditions whose bound exceeds the largest
         uncensored breakpoint) and ``outcome``: ``collapses``, ``does not collapse``,
         ``inconclusive`` or None (no ``max_cv``).
@@ -209,6 +225,10 @@ def collapse(table: pd.DataFrame, max_cv: float | None = None, min_uncensored: i
            "strokes_uncensored": int(u.loc[u["gap_over_stroke_below"].notna(), "stroke_s"].nunique()),
            "last_rate": float(last) if np.isfinite(last) else np.nan, "passed": passed,
            "gap_over_stroke_max": float(g.max()) if len(g) else np.nan, "outcome": None}
+    # the same gaps in seconds and in samples: the law says strokes are the unit that collapses best
+    gs = u.loc[u["gap_over_stroke_below"].notna(), "gap_s_below"] if "gap_s_below" in u else pd.Series(dtype=float)
+    out["gap_s_cv"] = cv(gs.dropna())
+    out["gap_samples_cv"] = cv((gs * u.loc[gs.index, "fs"]).dropna()) if "fs" in u else np.nan
     if max_cv is not None:
         if out["uncensored"] < max(2, int(min_uncensored)) or out["strokes_uncensored"] < 2:
             out["outcome"] = "inconclusive"
@@ -245,13 +265,14 @@ def timescale_line(table: pd.DataFrame, max_cv: float, min_uncensored: int = MIN
     strokes = ", ".join(f"{s:g}" for s in sorted(set(table["stroke_s"])))
     fss = ", ".join(f"{f:g}" for f in sorted(set(table["fs"])))
     if "delta" in table and len(table):
-        fall = (f"r first more than {table['delta'].iloc[0]:g} below its plateau, the median r of the first "
+        stays = "stays" if "fall" in table and table["fall"].iloc[0] == "sustained" else "first falls"
+        fall = (f"r {stays} more than {table['delta'].iloc[0]:g} below its plateau, the median r of the first "
                 f"{int(table['plateau_rates'].iloc[0])} rates")
     else:
         fall = "r first below the threshold"
     last = f"{c['last_rate']:.2f}" if np.isfinite(c["last_rate"]) else "the last rate"
     censored = (f"{c['censored']} of {c['n']} reaches censored (r never falls by rate {last}: "
-                "their breakpoint lies beyond it)")
+                "their breakpoint lies beyond it)" if c["censored"] else f"no reach censored (each falls by rate {last})")
     head = f"- Time-scale law (reaches of {strokes} s strokes at {fss} Hz, {c['n']} reaches; `tables/timescale.csv`): "
     if c["outcome"] == "inconclusive":
         why = (f"too few uncensored reaches ({c['uncensored']}, at least {max(2, int(min_uncensored))} needed)"
@@ -260,8 +281,11 @@ def timescale_line(table: pd.DataFrame, max_cv: float, min_uncensored: int = MIN
         spread = (f" (their breakpoint: {c['gap_over_stroke_mean']:.2f} strokes, CV "
                   f"{c['gap_over_stroke_cv']:.2f})" if np.isfinite(c["gap_over_stroke_cv"]) else "")
         return head + f"inconclusive: {why}{spread}; {censored}."
+    others = "".join(f", in {unit} CV {c[key]:.2f}" for unit, key in (("seconds", "gap_s_cv"),
+                                                                    ("samples", "gap_samples_cv"))
+                     if np.isfinite(c.get(key, np.nan)))
     stats = (f"at the acceleration breakpoint ({fall}) the mean target gap is {c['gap_over_stroke_mean']:.2f} "
-             f"strokes (CV {c['gap_over_stroke_cv']:.2f}) against a rate of {c['rate_mean']:.2f} "
+             f"strokes (CV {c['gap_over_stroke_cv']:.2f}{others}) against a rate of {c['rate_mean']:.2f} "
              f"(CV {c['rate_cv']:.2f}) over the {c['uncensored']} uncensored reaches")
     if c["outcome"] == "collapses":
         verdict = f"in strokes the breakpoint collapses among them (CV <= {max_cv:g})"

@@ -167,14 +167,16 @@ def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, mea
     return pd.DataFrame(rows, columns=BREAKPOINT_COLUMNS + extra)
 
 
-def plateau_break(rates: npt.ArrayLike, r: npt.ArrayLike, *, delta: float, plateau_rates: int = 3
-                  ) -> dict[str, Any]:
+def plateau_break(rates: npt.ArrayLike, r: npt.ArrayLike, *, delta: float, plateau_rates: int = 3,
+                  sustained: bool = False) -> dict[str, Any]:
     """The first rate where ``r`` falls more than ``delta`` below its plateau.
 
     The plateau is the median ``r`` over the first ``plateau_rates`` rates (an absolute
     threshold would put a curve whose plateau already sits near it at its first
-    wobble). A curve that never falls is *censored*: its breakpoint lies beyond the
-    last rate measured, and only that is known.
+    wobble). With ``sustained``, the fall is the first rate from which ``r`` stays
+    below that level at every later rate (a dip that recovers is not a fall). A curve
+    that never falls is *censored*: its breakpoint lies beyond the last rate
+    measured, and only that is known.
 
     Parameters
     ----------
@@ -184,6 +186,9 @@ def plateau_break(rates: npt.ArrayLike, r: npt.ArrayLike, *, delta: float, plate
         How far below the plateau counts as fallen (> 0).
     plateau_rates : int
         How many of the first rates make the plateau (>= 1).
+    sustained : bool
+        Read the fall as the start of the last run of rates below the level that
+        reaches the last rate.
 
     Returns
     -------
@@ -211,7 +216,13 @@ def plateau_break(rates: npt.ArrayLike, r: npt.ArrayLike, *, delta: float, plate
     if not len(r):
         return out
     plateau = float(np.median(r[: int(plateau_rates)]))
-    below = np.flatnonzero(r < plateau - float(delta))
+    low = r < plateau - float(delta)
+    if sustained:
+        above = np.flatnonzero(~low)
+        start = int(above[-1]) + 1 if len(above) else 0
+        below = np.arange(start, len(r))
+    else:
+        below = np.flatnonzero(low)
     out["plateau"] = plateau
     if len(below):
         k = int(below[0])
