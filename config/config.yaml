@@ -137,13 +137,6 @@ timescale:
   # sustained: the fall is the first rate from which r stays below the level (the 2 s strokes
   # dip and recover near a 0.06 s gap before they fall); first: the first rate below it
   fall: sustained
-  # the law's own grid of rates (the study's stop at 0.95, where 14 of the 24 reaches had not
-  # yet fallen); the breakpoint is the first rate whose r is more than delta below its
-  # plateau (the median r of the first plateau_rates rates); a reach that never falls is
-  # censored and enters the collapse only as a bound
-  rates: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 0.97, 0.98, 0.99]
-  delta: 0.10
-  plateau_rates: 3
 segmentation:
   n_levels: 7
   min_duration_s: 0.2

@@ -399,9 +399,6 @@ properties:
       delta: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "The breakpoint is the first rate whose r is more than this below its plateau.", default: 0.10}
       plateau_rates: {type: integer, minimum: 1, description: "The plateau is the median r of this many of the first rates.", default: 3}
       fall: {type: string, enum: [sustained, first], description: "The breakpoint: the first rate from which r stays below the plateau less delta (sustained), or the first rate below it (first).", default: sustained}
-      rates: {type: array, items: {type: number, minimum: 0, exclusiveMaximum: 1}, minItems: 2, uniqueItems: true, description: "The law's own grid of compression rates (beyond the study's rates, so that fewer reaches are censored).", default: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 0.97, 0.98, 0.99]}
-      delta: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "The breakpoint is the first rate whose r is more than this below its plateau.", default: 0.10}
-      plateau_rates: {type: integer, minimum: 1, description: "The plateau is the median r of this many of the first rates.", default: 3}
   figures:
     type: object
     description: Figure options.
