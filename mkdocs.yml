@@ -4,7 +4,6 @@
 # docs/hooks.py; the API reference is read from the numpydoc docstrings (mkdocstrings).
 site_name: dppla-bench
 site_description: Optimal key postures (DPPLA targets) of motion trajectories, and the benchmark study around them
-repo_name: dppla-bench
 docs_dir: docs
 site_dir: site
 strict: true
