@@ -163,6 +163,10 @@ synthesis:
   tol: 1.0e-5
   unreachable_tol: 0.01
   length_scale: 0.1
+  # a configuration switch: a joint jump above switch_deg (deg) between solved samples while the
+  # end-effector moves less than switch_share of what the jump moves it at full reach
+  switch_deg: 30.0
+  switch_share: 0.1
 rate_distortion:
   gestures: [reach-0.5mm, draw_varied-0.5mm, tennis_serve, box_handling, shoulder_abduction, wave_bye, salsa_09, salsa_01]
   shares: [0.02, 0.05, 0.1, 0.2, 0.3]

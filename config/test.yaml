@@ -68,6 +68,8 @@ synthesis:
   tol: 1.0e-5
   unreachable_tol: 0.01
   length_scale: 0.1
+  switch_deg: 30.0
+  switch_share: 0.1
 rate_distortion:
   shares: [0.05, 0.2]
   blender_ratios: [0.95]

@@ -268,6 +268,8 @@ properties:
       tol: {type: number, exclusiveMinimum: 0, description: IK tolerance (m)., default: 1.0e-5}
       unreachable_tol: {type: number, exclusiveMinimum: 0, description: Final error above which a frame counts as unreachable (m)., default: 0.01}
       length_scale: {type: number, exclusiveMinimum: 0, description: m/rad of the orientation of a 6-D pose., default: 0.1}
+      switch_deg: {type: number, exclusiveMinimum: 0, description: "A configuration switch: a step between solved samples whose largest joint change exceeds this (deg)...", default: 30.0}
+      switch_share: {type: number, exclusiveMinimum: 0, maximum: 1, description: "... while the end-effector moves less than this share of what the joint change moves it at the arm's full reach.", default: 0.1}
   rate_distortion:
     type: object
     description: Reconstruction error against stored floats per gesture (the compression benchmark).

@@ -67,14 +67,19 @@ def _descend(q, tgt, lengths, lower, upper, lam2, limit, tol, length_scale):
 
 @njit(cache=True)
 def solve_sequence(targets, q0, lengths, lower, upper, damping, max_iter, tol, length_scale, restarts,
-                   restart_tol):
+                   restart_tol, keep_tol):
     """DLS IK for each row of ``targets``, warm-started from the previous solution.
 
     Where the warm start ends farther than ``restart_tol`` from a target within
     the arm's reach (or the previous frame was reached), the postures of
-    ``restarts`` are tried too and the
-    best result is kept (the iterations of every try are counted). Returns joint angles (n, n_joints),
-    iterations (n,) and final error norms (n,).
+    ``restarts`` are tried too (the iterations of every try are counted). The
+    warm start's configuration is kept unless it misses the target by more than
+    ``keep_tol``: only then does a restart replace it, if it comes closer by more
+    than ``restart_tol`` (of those reaching the target within ``restart_tol``, the
+    one nearest the previous posture, by its largest joint change; else the
+    closest). On the first frame, which has no configuration to keep, the least
+    error of all tries is kept. Returns joint angles (n, n_joints), iterations (n,)
+    and final error norms (n,).
     """
     n = targets.shape[0]
     nj = q0.shape[0]
@@ -86,24 +91,60 @@ def solve_sequence(targets, q0, lengths, lower, upper, damping, max_iter, tol, l
     prev_ok = True
     for i in range(n):
         limit = max_iter * (10 if i == 0 else 1)
+        prev = q.copy()
         q, it, err = _descend(q, targets[i], lengths, lower, upper, lam2, limit, tol, length_scale)
         total = it
         # restarts when the warm start misses a target within the arm's reach, or
         # one the previous frame reached (not on every frame of a stretch beyond reach)
         within = np.sqrt(np.sum(targets[i, :3] ** 2)) <= lengths[0] + lengths[1]
         if err > restart_tol and (prev_ok or within or i == 0):
+            best_q, best_err, best_jump = q, err, np.inf
             for r in range(restarts.shape[0]):
                 q2, it2, err2 = _descend(restarts[r].copy(), targets[i], lengths, lower, upper, lam2,
                                          2 * max_iter, tol, length_scale)
                 total += it2
-                if err2 < err:
-                    q, err = q2, err2
-                if err <= restart_tol:
-                    break
+                if i == 0:
+                    if err2 < best_err:
+                        best_q, best_err = q2, err2
+                    if best_err <= restart_tol:
+                        break
+                elif err > keep_tol and err2 < err - restart_tol:
+                    jump = np.max(np.abs(q2 - prev)) if err2 <= restart_tol else np.inf
+                    if jump < best_jump or (best_jump == np.inf and err2 < best_err):
+                        best_q, best_err, best_jump = q2, err2, jump
+            q, err = best_q, best_err
         Q[i] = q
         iters[i] = total
         errs[i] = err
         prev_ok = err <= restart_tol
+    return Q, iters, errs
+
+
+@njit(cache=True)
+def solve_anchored(targets, anchored, anchors, lengths, lower, upper, damping, max_iter, tol, length_scale):
+    """DLS IK for each row of ``targets``, set to ``anchors[i]`` where ``anchored[i]``
+    and warm-started from the previous posture elsewhere, without restarts (the
+    configuration of each anchor is kept until the next). Row 0 must be anchored.
+    Returns joint angles, iterations and final error norms as :func:`solve_sequence`.
+    """
+    n = targets.shape[0]
+    nj = anchors.shape[1]
+    Q = np.empty((n, nj))
+    iters = np.zeros(n, np.int64)
+    errs = np.zeros(n)
+    lam2 = damping * damping
+    q = anchors[0].copy()
+    for i in range(n):
+        if anchored[i]:
+            q = anchors[i].copy()
+            f = fk(q, lengths, targets.shape[1], length_scale)
+            e = _error(targets[i], f, targets.shape[1], length_scale)
+            errs[i] = np.sqrt(np.sum(e * e))
+        else:
+            q, it, err = _descend(q, targets[i], lengths, lower, upper, lam2, max_iter, tol, length_scale)
+            iters[i] = it
+            errs[i] = err
+        Q[i] = q
     return Q, iters, errs
 
 

@@ -37,11 +37,11 @@ RUN_RULES: tuple[tuple[str, str], ...] = (
     ("build_paper", "full"),
 )
 #: the per-gesture figure rules and which gestures they draw
-FIGURE_RULES: tuple[tuple[str, str], ...] = (("plot_gesture", "primary"), ("plot_synthesis", "synthesis"))
+FIGURE_RULES: tuple[tuple[str, str], ...] = (("plot_gesture", "primary"), ("plot_synthesis", "synthesis_shown"))
 
 
-def arm_follows(entry: Mapping[str, Any]) -> bool:
-    """Synthesised: a family's first seed or a recording, but no 9-D joint gesture
+def arm_can_follow(entry: Mapping[str, Any]) -> bool:
+    """Synthesised: every seed of a family and every recording, but no 9-D joint gesture
     (the arm chain follows 3-D end-points and 6-D poses).
 
     Parameters
@@ -53,7 +53,23 @@ def arm_follows(entry: Mapping[str, Any]) -> bool:
     -------
     bool
     """
-    return entry["primary"] and not (entry["type"] == "synthetic" and entry["spec"]["kind"] == "joints")
+    return not (entry["type"] == "synthetic" and entry["spec"]["kind"] == "joints")
+
+
+def arm_follows(entry: Mapping[str, Any]) -> bool:
+    """Synthesised and drawn (figures 5-6): a family's first seed or a recording that
+    :func:`arm_can_follow`.
+
+    Parameters
+    ----------
+    entry : mapping
+        A gesture entry.
+
+    Returns
+    -------
+    bool
+    """
+    return entry["primary"] and arm_can_follow(entry)
 
 
 def _compressed(entry: Mapping[str, Any], conf: Mapping[str, Any]) -> bool:
@@ -71,7 +87,8 @@ WHICH: dict[str, Callable[[Mapping[str, Any], Mapping[str, Any]], bool]] = {
     "primary": lambda e, c: e["primary"],
     "checked": lambda e, c: (e["type"] == "synthetic" and e["primary"]
                                and int(e["spec"]["n_samples"]) <= CHECK_MAX_SAMPLES),
-    "synthesis": lambda e, c: arm_follows(e),
+    "synthesis": lambda e, c: arm_can_follow(e),
+    "synthesis_shown": lambda e, c: arm_follows(e),
     "compression": _compressed,
 }
 

@@ -162,7 +162,8 @@ def _differentiation(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) 
 
 
 def _synthesis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> tuple[pd.DataFrame, dict]:
-    return synthesise_gesture(gid, inputs["gesture"], inputs["targets"], synthesis=p["synthesis"])
+    table, shown = synthesise_gesture(gid, inputs["gesture"], inputs["targets"], synthesis=p["synthesis"])
+    return tag(table, p["entry"]), shown
 
 
 def _compression(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> pd.DataFrame:
@@ -222,7 +223,7 @@ STAGES: dict[str, Stage] = {
     "synthesis": Stage(
         rule="synthesise_gesture",
         outputs={"table": f"{_GESTURE_TABLES}/synthesis.csv", "shown": "synthesis/{gesture}.npz"},
-        params={"synthesis": "synthesis"},
+        params={"entry": "entry", "synthesis": "synthesis"},
         inputs=("gesture", "targets"),
         run=_synthesis,
     ),

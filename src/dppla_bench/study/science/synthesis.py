@@ -1,5 +1,19 @@
 """The paper's synthesis application, per gesture: the arm's inverse kinematics driven by
-the whole trajectory and by the targets alone."""
+the whole trajectory and by the targets alone.
+
+The joint error is measured fairly (the design: :mod:`dppla_bench.data.synthesis.solver`):
+the IK's warm start keeps its configuration unless another one reaches a target it
+misses; configuration switches (a joint jump above ``synthesis.switch_deg`` while the
+end-effector moves less than ``synthesis.switch_share`` of what that jump moves it at
+full reach) are counted for the full trajectory's IK and the targets' IK
+(``switches_full``, ``switches_targets``); ``joint_rmse_deg_aligned`` compares the
+targets' joints with the full trajectory's IK re-anchored on the targets' posture at
+every target, the segments with a switch excluded (``aligned_share`` of the samples
+kept). The new columns follow the former ones. The stage tags the table with the
+gesture's family, seed, source and name (:func:`~dppla_bench.study.science.correlations.tag`)
+like the other per-gesture tables, so that its synthetic gestures are units of the
+comparisons.
+"""
 
 from __future__ import annotations
 
@@ -17,7 +31,8 @@ from .targets import TargetSweep
 SYNTHESIS_COLUMNS = [
     "gesture", "method", "rate", "n_targets", "scale", "align_deg", "n_samples", "endpoint_rmse_full",
     "endpoint_rmse_targets", "joint_rmse_deg", "iterations_full", "iterations_targets",
-    "unreachable_full", "unreachable_targets",
+    "unreachable_full", "unreachable_targets", "switches_full", "switches_targets", "joint_rmse_deg_aligned",
+    "aligned_share",
 ]
 
 
@@ -99,7 +114,9 @@ def synthesise_gesture(gid: str, gesture: Gesture, sweeps: Mapping[str, TargetSw
             if round(float(rate), 6) not in wanted:
                 continue
             tg = res.at(k)
-            r = synthesise(X, tg, solver, full=full, interpolation=cfg["interpolation"], space=cfg["space"])
+            r = synthesise(X, tg, solver, full=full, interpolation=cfg["interpolation"], space=cfg["space"],
+                           switch_deg=float(cfg.get("switch_deg", 30.0)),
+                           switch_share=float(cfg.get("switch_share", 0.1)))
             rows.append({"gesture": gid, "method": method, "rate": round(float(rate), 2),
                          "n_targets": int(res.n_targets[k]), "scale": scale, "align_deg": angle,
                          **{c: r[c] for c in SYNTHESIS_COLUMNS[7:]}, "n_samples": len(X)})
