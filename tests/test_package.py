@@ -7,6 +7,7 @@ so that an import inside a function counts as much as one at the top.
 
 import ast
 import re
+import subprocess
 
 import pytest
 
@@ -194,10 +195,10 @@ def test_the_readme_says_where_every_package_lives():
 def test_the_readme_says_what_every_top_level_folder_holds():
     section = _readme_section()
     lines = [ln for ln in section.splitlines() if ln.startswith("- ")]
-    folders = sorted(p.name for p in ROOT.iterdir() if p.is_dir() and not p.name.startswith(".")
-                     and p.name not in ("src",) and (ROOT / ".git").exists()
-                     and not p.name.endswith(".egg-info"))
-    tracked = [f for f in folders if any((ROOT / f).rglob("*"))]
+    # the repository's own folders: tracked by git (a build's or a run's output is not)
+    listed = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    tracked = sorted({ln.split("/", 1)[0] for ln in listed.splitlines() if "/" in ln} - {"src"})
+    tracked = [f for f in tracked if not f.startswith(".")]
     missing = [f for f in tracked if not any(ln.startswith(f"- `{f}/`") for ln in lines)]
     assert not missing, f"the README's 'Where things live' names no line for the folders {missing}"
 
