@@ -47,6 +47,11 @@ def fig_stroke_gaps(table: pd.DataFrame, scopes: Sequence[str] | None = ("domain
         ax.axhline(float(t["threshold"].iloc[0]), color="0.3", ls=":", lw=0.8,
                    label=f"threshold {float(t['threshold'].iloc[0]):g}")
         ax.set_xscale("log")
+        from matplotlib.ticker import LogLocator, NullFormatter, ScalarFormatter
+
+        ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        ax.xaxis.set_minor_formatter(NullFormatter())
     fit_ylim(ax, np.r_[t["pearson"].to_numpy(float), t["threshold"].to_numpy(float)[:1]])
     ax.set_xlabel("mean gap between targets / stroke duration")
     ax.set_ylabel(LABELS["velocity"])
