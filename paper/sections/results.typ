@@ -136,18 +136,21 @@ difference in #v("comparisons.no_difference") and #v("comparisons.na") cannot be
   If the fall of the acceleration correlation is set by the motion's time scale, the
   breakpoint should sit at one gap between targets measured in strokes, whatever the stroke
   duration and the sampling rate. On #v("timescale.n") reaches of #v("timescale.strokes")
-  s strokes at #v("timescale.rates_hz") Hz (@tab-timescale), the mean target gap at the
-  breakpoint (where $r$ first falls below 0.8) is #v("timescale.gap_mean") strokes, with a
-  coefficient of variation of #v("timescale.gap_cv") across the conditions, against a mean
-  rate of #v("timescale.rate_mean") (CV #v("timescale.rate_cv")): in strokes the breakpoint
-  #v("timescale.outcome") (the criterion: CV at most #v("timescale.max_cv")), and
-  #v("timescale.never") of the #v("timescale.n") reaches never fall below 0.8.
+  s strokes at #v("timescale.rates_hz") Hz (@tab-timescale), with rates up to
+  #v("timescale.last_rate"), the breakpoint is the first rate from which $r$ stays more than
+  #v("timescale.delta") below its plateau; #v("timescale.censored") of the #v("timescale.n")
+  reaches never fall by the last rate (censored) and are left out of the statistic. Over the
+  #v("timescale.uncensored") others the mean target gap at the breakpoint is
+  #v("timescale.gap_mean") strokes, with a coefficient of variation of #v("timescale.gap_cv")
+  (in seconds #v("timescale.gap_s_cv"), in samples #v("timescale.gap_samples_cv")), against a
+  mean rate of #v("timescale.rate_mean") (CV #v("timescale.rate_cv")): in strokes the
+  breakpoint #v("timescale.outcome") (the criterion: CV at most #v("timescale.max_cv")).
 
   #figure(
     csv-table(v("files.timescale"), size: 6.8pt),
     caption: [The acceleration breakpoint of synthetic reaches per stroke duration and
-      sampling rate: the first rate at which $r$ falls below 0.8 and the mean gap between
-      targets there over the stroke's duration (the range over seeds; "never": $r$ stays
-      above 0.8 at every rate).],
+      sampling rate: the first rate from which $r$ stays below its plateau by the margin, and
+      the mean gap between targets there over the stroke's duration (the range over seeds;
+      "censored": $r$ has not fallen by the last rate).],
   ) <tab-timescale>
 ]

@@ -518,29 +518,36 @@ def timescale_values(study: Study) -> tuple[dict[str, Any], list[list[str]] | No
     Returns
     -------
     values : dict
-        ``available``, ``line`` (the summary's), ``gap_mean``, ``gap_cv``, ``rate_mean``, ``rate_cv``,
-        ``never``, ``n``, ``max_cv``, ``collapses`` ("yes"/"no"), ``strokes``, ``rates_hz``.
+        ``available``, ``line`` (the summary's), ``gap_mean``, ``gap_cv`` (and in seconds and
+        samples ``gap_s_cv``, ``gap_samples_cv``), ``rate_mean``, ``rate_cv``, ``censored``
+        (``never``), ``uncensored``, ``n``, ``max_cv``, ``collapses`` ("yes"/"no"), ``outcome``,
+        ``last_rate``, ``delta``, ``strokes``, ``rates_hz``.
     table : list of list of str or None
         Per stroke duration and sampling rate (seeds averaged).
     """
     t = study.table("timescale")
     if t is None:
         return {"available": "no"}, None
-    max_cv = float((study.config.get("timescale") or {}).get("max_cv", 0.25))
-    c = timescale.collapse(t)
-    ok = w.finite(c["gap_over_stroke_cv"]) and c["gap_over_stroke_cv"] <= max_cv
+    block = study.config.get("timescale") or {}
+    max_cv = float(block.get("max_cv", 0.25))
+    c = timescale.collapse(t, max_cv)
+    outcome = {"collapses": "collapses to one value", "does not collapse": "does not collapse",
+               "inconclusive": "is not tested (too few uncensored reaches)"}.get(c["outcome"], "is not judged")
     values = {"available": "yes", "line": w.plain(timescale.timescale_line(t, max_cv)),
               "gap_mean": w.num(c["gap_over_stroke_mean"], "{:.2f}"), "gap_cv": w.num(c["gap_over_stroke_cv"], "{:.2f}"),
+              "gap_s_cv": w.num(c["gap_s_cv"], "{:.2f}"), "gap_samples_cv": w.num(c["gap_samples_cv"], "{:.2f}"),
               "rate_mean": w.num(c["rate_mean"], "{:.2f}"), "rate_cv": w.num(c["rate_cv"], "{:.2f}"),
-              "never": str(c["never"]), "n": str(c["n"]), "max_cv": f"{max_cv:g}", "collapses": "yes" if ok else "no",
-              "outcome": "collapses to one value" if ok else "does not collapse",
+              "never": str(c["censored"]), "censored": str(c["censored"]), "uncensored": str(c["uncensored"]),
+              "n": str(c["n"]), "max_cv": f"{max_cv:g}", "collapses": "yes" if c["outcome"] == "collapses" else "no",
+              "outcome": outcome, "last_rate": w.num(c["last_rate"], "{:.2f}"),
+              "delta": f"{float(block.get('delta', 0.1)):g}",
               "strokes": w.listing([f"{x:g}" for x in sorted(set(t["stroke_s"]))]),
               "rates_hz": w.listing([f"{x:g}" for x in sorted(set(t["fs"]))])}
-    rows = [["stroke (s)", "fs (Hz)", "gestures", "rate below 0.8", "gap / stroke"]]
+    rows = [["stroke (s)", "fs (Hz)", "gestures", f"breakpoint (plateau - {values['delta']})", "gap / stroke"]]
     for (stroke, fs), g in t.groupby(["stroke_s", "fs"], sort=True):
         below = g["rate_below"].dropna()
         rows.append([f"{stroke:g}", f"{fs:g}", str(len(g)),
-                     w.span(below, "{:.2f}") if len(below) else "never",
+                     w.span(below, "{:.2f}") if len(below) else "censored",
                      w.span(g["gap_over_stroke_below"], "{:.2f}") if len(below) else "\u2013"])
     return values, rows
 
@@ -878,9 +885,10 @@ def limitation_values(study: Study, ids: Sequence[str], cl: Mapping[str, Mapping
     if sens.get("available") == "yes" and int(sens["flipped"]):
         against.append(f"{sens['flipped']} of the {sens['n']} primary verdicts of the sensitivity sweeps differ "
                        f"from the study's: {'; '.join(sens['flips'])}.")
-    if ts.get("available") == "yes" and ts["collapses"] == "no":
-        against.append(f"The acceleration breakpoint does not collapse to one value in strokes: the mean target "
-                       f"gap there is {ts['gap_mean']} strokes with a coefficient of variation of {ts['gap_cv']} "
+    if ts.get("available") == "yes" and ts["outcome"] == "does not collapse":
+        against.append(f"The acceleration breakpoint does not collapse to one value in strokes: over the "
+                       f"{ts['uncensored']} reaches that fall ({ts['censored']} censored), the mean target gap "
+                       f"there is {ts['gap_mean']} strokes with a coefficient of variation of {ts['gap_cv']} "
                        f"(criterion {ts['max_cv']}).")
     return {"failing": not_rep or ["Every claim of the paper is reproduced or exceeded."],
             "against": against or ["No finding of the study goes against the method."]}
