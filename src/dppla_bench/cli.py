@@ -397,7 +397,8 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     progress(f"choosing keys ({args.method}, {args.kind}, {n} samples)")
     targets, info = choose_keys(X, n_targets=M, max_error=args.max_error, method=args.method,
                                 kind=args.kind, fs=args.fs, max_error_kind=args.max_error_kind)
-    progress("writing")
+    c3d = args.command == "reconstruct" and ext == ".c3d"
+    progress("reconstructing" if c3d else "writing")
     meta = {k: info[k] for k in ("kind", "method", "n_targets", "sse", "rms", "max_error", "optimal",
                                  "certified_gap")}
     meta.update({k: info[k] for k in ("max_error_kind", "certified", "infeasible_up_to") if k in info})
@@ -412,7 +413,7 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
 
         write_gltf(args.out, make_keys(X, targets, args.kind, fs=args.fs), points)
         return
-    if args.command == "reconstruct" and ext == ".c3d":
+    if c3d:
         from .keys.export import write_c3d
 
         Y = reconstruct(X, targets, args.kind, fs=args.fs)
@@ -434,7 +435,7 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     if args.command == "targets":
         keys = make_keys(X, targets, args.kind, fs=args.fs)
         cols, header = [targets, targets / args.fs, keys.values], ["sample", "time_s", *names]
-        if keys.handles is not None:  # a segment's handles on the row of its first key (last row: NaN)
+        if keys.handles is not None:  # a segment's handles on the row of its first key (last row: missing: nan in CSV, null in JSON)
             pad = np.full((1, 2, d), np.nan)
             H = np.concatenate([keys.handles, pad])
             cols += [H[:, 0], H[:, 1]]
