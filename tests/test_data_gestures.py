@@ -174,10 +174,12 @@ def test_constant_speed_control_keeps_the_path_and_flattens_the_speed(kind):
     # further along it (its strokes are drawn one by one, so a longer one starts alike)
     fine = make_gesture(kind, n_samples=48001 if kind == "reach" else 72001, seed=5, fs=2400.0)
     const = make_gesture(kind, n_samples=2401, seed=5, timing="constant_speed")
-    assert np.array_equal(natural.boundaries, const.boundaries) or kind == "draw_varied"
     # the same path: every sample lies on the natural one (the control's samples as
     # closely as the natural samples themselves), and far from a shuffled path
-    assert _distance_to_path(const.X, fine.X).max() < 2e-5
+    # (the reach control runs its reaches back to back, so by the end it is further
+    # along them than the natural timing: its samples before its last junction)
+    upto = const.boundaries[-1] if kind == "reach" else len(const.X)
+    assert _distance_to_path(const.X[:upto], fine.X).max() < 2e-5
     assert _distance_to_path(natural.X, fine.X).max() < 2e-5
     other = make_gesture(kind, n_samples=2401, seed=6, timing="constant_speed")
     assert _distance_to_path(other.X, fine.X).max() > 1e-2
@@ -187,30 +189,39 @@ def test_constant_speed_control_keeps_the_path_and_flattens_the_speed(kind):
         out = []
         for a, b in zip(edges[:-1], edges[1:]):
             s = speed[a + 12: b - 12] if kind == "draw_varied" else speed[a + 1: b - 1]
+            if g is const and kind == "reach":  # the ramps at the junctions left out
+                s = speed[a + 19: b - 19]
             s = s[s > 0]
             if len(s) > 10:
                 out.append(s.std() / s.mean())
         return np.array(out)
 
-    assert np.median(spreads(natural)) > 0.2
-    if kind == "reach":  # every stroke at one speed, exactly; pauses at rest as before
+    assert np.median(spreads(natural)) > (0.2 if kind == "reach" else 0.1)
+    if kind == "reach":  # every stroke at one speed, exactly, between the ramps; no pauses
         assert spreads(const).max() < 1e-9
-        rest = np.linalg.norm(natural.dX, axis=1) == 0
-        assert rest.any() and np.array_equal(const.X[rest], natural.X[rest]) and np.all(const.dX[rest] == 0)
+        speed = np.linalg.norm(const.dX, axis=1)
+        assert (np.linalg.norm(natural.dX, axis=1) == 0).mean() > 0.2 and np.mean(speed == 0) < 0.01
     else:  # constant away from the blends between strokes
         assert np.median(spreads(const)) < 0.02
 
 
 def test_constant_speed_reach_from_positions_alone():
-    """Chord lengths of a 10x finer sampling are equal within each reach (speed from
-    the samples themselves, not from the exact derivatives)."""
+    """Chord lengths of a 10x finer sampling are equal between the ramps of every
+    reach, and alike across reaches (speed from the samples themselves, not from
+    the exact derivatives)."""
     g = make_gesture("reach", n_samples=12001, seed=2, fs=1200.0, timing="constant_speed")
     chord = np.linalg.norm(np.diff(g.X, axis=0), axis=1)
-    b = g.boundaries
-    for on, off in zip(b[0::2], b[1::2]):  # boundaries alternate onsets and ends
-        c = chord[on + 2: off - 2]
+    b = np.concatenate([[0], g.boundaries, [len(chord)]])
+    ramp = int(0.15 * g.fs) + 2
+    medians = []
+    for on, off in zip(b[:-1], b[1:]):  # boundaries are the junctions
+        c = chord[on + ramp: off - ramp]
+        if len(c) < 10:
+            continue
         dev = np.abs(c / np.median(c) - 1)  # chords shorten where the path turns sharply
         assert np.quantile(dev, 0.99) < 1e-3 and dev.max() < 2e-2
+        medians.append(np.median(c))
+    assert len(medians) >= 3 and np.ptp(medians) < 1e-6 * np.mean(medians)  # one speed
 
 
 def _plan_of(seed, n, fs, **params):

@@ -7,6 +7,7 @@ figure-eight and free smooth curves of the varied drawing family (:mod:`._stroke
 import numpy as np
 
 _H = 3  # highest harmonic of a stroke's curve
+_CONVEX = 0.15  # a free curve's least curvature, as a share of its largest (convex, no flat spot)
 
 
 def unit_curve(name, rng, aspect):
@@ -17,8 +18,8 @@ def unit_curve(name, rng, aspect):
         Z[1, 0], Z[2, 1] = -1j, -0.5j * aspect
         return Z
     Z[1, 0], Z[1, 1] = 1.0, -1j * aspect
-    if name == "limacon":  # r = 1 + e cos(phi), squashed by the aspect
-        e = float(rng.uniform(0.2, 0.6))
+    if name == "limacon":  # r = 1 + e cos(phi), squashed by the aspect: convex for e < 1/2
+        e = float(rng.uniform(0.15, 0.35))
         Z[0, 0] = Z[2, 0] = 0.5 * e
         Z[2, 1] = -0.5j * aspect * e
     elif name == "free":
@@ -27,7 +28,8 @@ def unit_curve(name, rng, aspect):
             W[2:] += (rng.normal(size=(2, 2)) + 1j * rng.normal(size=(2, 2))) * np.array([[0.12], [0.05]])
             _, d1, d2 = fourier(W[None], np.linspace(0, 2 * np.pi, 257), 2)
             speed = np.hypot(d1[:, 0], d1[:, 1])
-            if speed.min() > 0.5 * speed.mean() and np.abs(signed_curvature(d1, d2)).max() < 2 / aspect**2:
+            k = signed_curvature(d1, d2)
+            if speed.min() > 0.5 * speed.mean() and k.max() < 2 / aspect**2 and k.min() > _CONVEX * k.max():
                 return W
     return Z
 

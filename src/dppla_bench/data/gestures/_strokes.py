@@ -29,6 +29,8 @@ from ._space import WORKSPACE_CENTRE, Generated, Range, check_timing
 #: shapes of the varied drawing family
 SHAPES = ("ellipse", "limacon", "figure8", "free")
 _CANDIDATES = 64  # start phases tried for each stroke
+_TURN_AT_END = 0.5  # least turning rate at a stroke's end, as a share of the stroke's median
+_FLOOR = 0.4  # default curvature floor of the power law, times 1 / mean size
 _MATCH = 3.0  # weight of the turning-rate match against the centre's distance and the size
 
 
@@ -125,10 +127,30 @@ def _place(rng, name, size, aspect, end, size_range):
     return W, phases[best]
 
 
+def _away_from_inflections(W, phi0, extent, width):
+    """The stroke's extent, moved by the least amount (at most ``width``) that puts
+    its end where it turns at least :data:`_TURN_AT_END` times its median turning
+    rate per radian of phase (``|kappa| |C'|``).
+
+    A junction between a stroke ending at an inflection (a figure-eight's crossing)
+    and a convex one would pass through zero curvature within the blend window,
+    where the power law's speed bump ``K floor^(-beta)`` would last a few samples.
+    Convex curves turn enough everywhere, so only inflecting ones are moved.
+    """
+    cycle = np.linspace(0.0, 2 * np.pi, 256, endpoint=False)
+    _, d1, d2 = fourier(W[None], phi0 + cycle, 2)
+    turn = np.abs(signed_curvature(d1, d2)) * np.hypot(d1[:, 0], d1[:, 1])
+    shifts = np.linspace(-width, width, 129)
+    shifts = shifts[np.argsort(np.abs(shifts), kind="stable")]
+    _, e1, e2 = fourier(W[None], phi0 + extent + shifts, 2)
+    ok = np.abs(signed_curvature(e1, e2)) * np.hypot(e1[:, 0], e1[:, 1]) >= _TURN_AT_END * np.median(turn)
+    return float(extent + (shifts[np.argmax(ok)] if ok.any() else 0.0))
+
+
 def plan_drawing(duration: float, rng: np.random.Generator, *, shapes: Sequence[str] = SHAPES,
                  beta: float = 1.0 / 3.0, period_s: Range = (0.8, 1.6), size: Range = (0.05, 0.12),
                  aspect: Range = (0.35, 0.9), cycles: Range = (0.75, 1.25),
-                 blend: float = 0.15, kappa_floor: float | None = None) -> tuple[_Plan, np.ndarray]:
+                 blend: float = 0.3, kappa_floor: float | None = None) -> tuple[_Plan, np.ndarray]:
     """Draw the strokes of a varied drawing lasting at least ``duration`` seconds.
 
     Parameters
@@ -146,9 +168,13 @@ def plan_drawing(duration: float, rng: np.random.Generator, *, shapes: Sequence[
         junction is used, clipped to this range), minor/major axis ratio, and number
         of cycles traversed.
     blend : float
-        Width of the junction window, in cycles (at most ``cycles[0] / 2``).
+        Width of the junction window, in cycles (at most ``cycles[0] / 2``). The
+        blended curve's curvature departs from the two strokes' by about their
+        mismatch whatever the width; a wider window spreads it over more time.
     kappa_floor : float or None
-        Floor of the curvature in the power law, 1/m (default ``0.2 / mean(size)``).
+        Floor of the curvature in the power law, 1/m (default ``0.4 / mean(size)``:
+        through a figure-eight's inflection the speed bump ``K floor^(-beta)`` then
+        lasts about ten samples at 120 Hz, not two).
 
     Returns
     -------
@@ -175,14 +201,16 @@ def plan_drawing(duration: float, rng: np.random.Generator, *, shapes: Sequence[
     if not 0 < blend <= 0.5 * float(cycles[0]) or not beta >= 0:
         raise InputError(f"need beta >= 0 and 0 < blend <= cycles[0] / 2; got beta={beta!r}, blend={blend!r}")
     tilt = Rotation.random(random_state=rng.integers(2**31)).as_matrix()
-    floor = float(kappa_floor) if kappa_floor else 0.2 / float(np.mean(size))
+    floor = float(kappa_floor) if kappa_floor else _FLOOR / float(np.mean(size))
     Zs, phi0, extent, periods, names = [], [], [], [], []
     end = [np.zeros(2), np.array([1.0, 0.0]), np.array([0.0, 1.0 / np.mean(size)])]  # C, C', C'' at a start
+
+    width = 2 * np.pi * float(blend)
 
     def add():
         name = shapes[int(rng.integers(len(shapes)))]
         W, p = _place(rng, name, float(rng.uniform(*size)), float(rng.uniform(*aspect)), end, size)
-        ext = 2 * np.pi * float(rng.uniform(*cycles))
+        ext = _away_from_inflections(W, p, 2 * np.pi * float(rng.uniform(*cycles)), width)
         Zs.append(W)
         names.append(name)
         phi0.append(p)
@@ -196,7 +224,6 @@ def plan_drawing(duration: float, rng: np.random.Generator, *, shapes: Sequence[
         total += add()
     add(), add()  # two strokes to spare: blending shifts the stroke durations a little
     starts = np.concatenate([[0.0], np.cumsum(extent)])
-    width = 2 * np.pi * float(blend)
     plan = _Plan(np.array(Zs), np.array(phi0), starts, np.ones(len(Zs)), float(beta), floor, width,
                  tuple(names))
     gain = []

@@ -2,9 +2,10 @@
 
 Each generator returns a :class:`Gesture` whose ``dX`` and ``ddX`` come from the
 noise-free generator itself (analytic, or from the generator evaluated off the
-sample grid), never from differentiating the output. Reaches and drawings can be
-traversed at constant speed within each stroke (``timing="constant_speed"``): the
-same paths, with speed carrying no geometry.
+sample grid), never from differentiating the output; the tests check them against
+finite differences of the positions (tests/test_data_gestures_derivatives.py).
+Reaches and drawings can be traversed at constant speed
+(``timing="constant_speed"``): the same paths, with speed carrying no geometry.
 """
 
 from typing import Any
@@ -14,7 +15,7 @@ import numpy as np
 from ...signals.validation import check_positive
 from ..synthesis.arm import Arm
 from ...errors import InputError
-from ._clock import invert_cumulative, panel_edges
+from ._clock import invert_cumulative, panel_edges, smooth_step
 from ._drawing import draw
 from ._minjerk import _boundaries, _reach_parts, _superpose, _timeline
 from ._space import WORKSPACE_CENTRE, WORKSPACE_HALF, Generated, Range, check_timing
@@ -24,49 +25,106 @@ from .base import Gesture
 __all__ = ["GENERATORS", "WORKSPACE_CENTRE", "WORKSPACE_HALF", "make_gesture"]
 
 
-def _constant_speed(t, subs, deltas, lat, start, onsets, ends):
-    """Reaches along their own paths at constant speed within each stroke.
+def _ramp_arc(u):
+    """Arc length of the unit ramp ``S`` of :func:`._clock.smooth_step`:
+    ``int_0^u S = 7 u^5 - 14 u^6 + 10 u^7 - 5 u^8 / 2`` (``1/2`` at ``u = 1``)."""
+    u = np.clip(u, 0.0, 1.0)
+    return u**5 * (7 - 14 * u + 10 * u**2 - 2.5 * u**3)
 
-    Stroke ``k`` (``onsets[k]`` to ``ends[k]``, length ``L``) is traversed at speed
-    ``c = L / (ends[k] - onsets[k])``: the sample at time ``u`` sits where the arc
-    length from the stroke's start is ``c (u - onset)``, found by inverting the
-    arc length of the natural path (time ``tau(u)``). By the chain rule
-    ``Y' = c X'/|X'|`` and ``Y'' = c^2 (X'' - X' (X'.X'')/|X'|^2) / |X'|^2`` at ``tau``.
-    Pauses stay at rest.
+
+def _speed_profile(t, a, b, ramp):
+    """Speed share ``rho``, its time derivative and its integral from ``a`` on the
+    window ``[a, b]``: 0 at both ends, smooth-step ramps of ``ramp`` s, 1 between."""
+    up, down = (t - a) / ramp, (b - t) / ramp
+    su, sd = smooth_step(up)[:2], smooth_step(down)[:2]
+    rho = np.where(up < 1, su[0], np.where(down < 1, sd[0], 1.0))
+    drho = np.where(up < 1, su[1] / ramp, np.where(down < 1, -sd[1] / ramp, 0.0))
+    total = (b - a) - ramp  # int_a^b rho
+    area = np.where(up < 1, ramp * _ramp_arc(up),
+                    np.where(down < 1, total - ramp * _ramp_arc(down), ramp / 2 + (t - a - ramp)))
+    return rho, drho, area, total
+
+
+def _constant_speed(t, subs, deltas, lat, start, onsets, ends, ramp):
+    """Reaches along their own paths at one constant speed, back to back, without rests.
+
+    Reach ``k`` (natural path of length ``L_k``) owns a window ``[a_k, b_k]``
+    of ``L_k / c + ramp`` seconds, the windows following one another from
+    ``a_0 = 0`` with no pause between them, and ``c`` (one speed for the whole
+    gesture) set so that they span the natural reaches' time, pauses included
+    (the same reaches, the same duration). Within its window the reach runs along
+    its path with speed ``c rho(t)``: ``rho`` rises from 0 to 1 by the smooth step
+    of :func:`._clock.smooth_step` over ``ramp`` seconds, stays 1 (the
+    constant-speed part) and falls back to 0 over the last ``ramp`` seconds. The
+    sample at time ``t`` sits where the path's arc length is ``c int_a^t rho``,
+    found by inverting the arc length of the natural path (time ``tau(t)``). By
+    the chain rule ``Y' = c rho T`` and ``Y'' = c rho' T + (c rho)^2 kappa N`` with
+    the natural path's tangent ``T = X'/|X'|`` and curvature vector
+    ``kappa N = (X'' - T (T.X''))/|X'|^2`` at ``tau``. The speed is 0 only at the
+    junctions ``a_k`` (each a single instant, where the path turns a corner), and
+    between the ramps it is ``c`` everywhere.
     """
-    X, dX, ddX = _superpose(t, subs, deltas, start, lat)
+    X = np.empty((len(t), 3))
+    dX = np.zeros_like(X)
+    ddX = np.zeros_like(X)
+    parts, p0 = [], start.astype(float)
     for k, (t0, t1) in enumerate(zip(onsets, ends)):
-        idx = np.flatnonzero((t > t0) & (t < t1))
         mine = [j for j, s in enumerate(subs) if s[2] == k]
-        if not len(idx):
-            continue
-        p0 = start + deltas[: mine[0]].sum(axis=0)
         ks, kd, kl = [subs[j] for j in mine], deltas[mine], lat[mine]
 
-        def speed(tt):
+        def speed(tt, ks=ks, kd=kd, p0=p0, kl=kl):
             return np.linalg.norm(_superpose(tt, ks, kd, p0, kl)[1], axis=1)
 
         edges = panel_edges([t0, t1] + [s[0] for s in ks] + [min(s[0] + s[1], t1) for s in ks], 0.02)
-        _, cum = invert_cumulative(speed, edges, np.zeros(0))
-        c = cum[-1] / (t1 - t0)
-        tau, _ = invert_cumulative(speed, edges, c * (t[idx] - t0))
+        length = invert_cumulative(speed, edges, np.zeros(0))[1][-1]
+        parts.append((ks, kd, kl, p0, speed, edges, length))
+        p0 = p0 + kd.sum(axis=0)
+    lengths = np.array([part[-1] for part in parts])
+    c = lengths.sum() / (max(ends[-1], t[-1]) - len(parts) * ramp)
+    if not c > 0 or np.any(lengths / c < ramp):
+        raise InputError(f"ramp_s={ramp!r} leaves a reach no constant-speed part; shorten it")
+    cuts = np.concatenate([[0.0], np.cumsum(lengths / c + ramp)])
+    for k, (ks, kd, kl, p0, speed, edges, length) in enumerate(parts):
+        a, b = cuts[k], cuts[k + 1]
+        idx = np.flatnonzero((t >= a) & (t < b)) if k < len(parts) - 1 else np.flatnonzero(t >= a)
+        rho, drho, area, _ = _speed_profile(t[idx], a, b, ramp)
+        tau, _ = invert_cumulative(speed, edges, np.clip(c * area, 0.0, length))
         P, d1, d2 = _superpose(tau, ks, kd, p0, kl)
-        sp2 = np.einsum("ij,ij->i", d1, d1)
-        normal = d2 - d1 * (np.einsum("ij,ij->i", d1, d2) / sp2)[:, None]
-        X[idx], dX[idx], ddX[idx] = P, c * d1 / np.sqrt(sp2)[:, None], c**2 * normal / sp2[:, None]
-    return X, dX, ddX
+        sp = np.linalg.norm(d1, axis=1)
+        T = np.zeros_like(d1)
+        T[sp > 0] = d1[sp > 0] / sp[sp > 0, None]
+        # within a nanometre of either end of the path tau is too ill-conditioned for
+        # kappa N (which grows as s^(-2/3) there); (c rho)^2 kappa N is below 1e-8 m/s^2
+        s_along = c * area
+        moving = (sp > 0) & (np.minimum(s_along, length - s_along) > 1e-9)
+        kN = np.zeros_like(d1)
+        kN[moving] = (d2[moving] - T[moving] * np.einsum("ij,ij->i", T[moving], d2[moving])[:, None]) \
+            / (sp[moving] ** 2)[:, None]
+        X[idx] = P
+        dX[idx] = (c * rho)[:, None] * T
+        ddX[idx] = (c * drho)[:, None] * T + ((c * rho) ** 2)[:, None] * kN
+    return X, dX, ddX, cuts[1:-1]
 
 
 def reach(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 1.1),
           pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7), bow: Range = (0.1, 0.3),
-          timing: str = "natural") -> Generated:
+          timing: str = "natural", ramp_s: float = 0.15) -> Generated:
     """Minimum-jerk reaches through a random via point, with pauses (3-D).
 
     Each reach is two overlapping minimum-jerk submovements (start -> via,
     via -> goal; Flash & Henis superposition), each bowed sideways by a smooth
     bump of ``bow`` times its length, so the path is curved everywhere. Stroke
-    boundaries are the onsets and ends of the reaches. ``timing="constant_speed"``
-    traverses the same paths at constant speed within each reach.
+    boundaries are the onsets and ends of the reaches.
+
+    ``timing="constant_speed"`` is the control in which speed carries no geometry:
+    the same reaches along the same paths, back to back without pauses, at one
+    speed ``c`` for the whole gesture, reached and left by smooth-step ramps of
+    ``ramp_s`` seconds at each junction (see :func:`_constant_speed`). Speed is
+    then a function of the time from the nearest junction alone: no sample rests
+    (the speed is 0 only at the junction instants), it never steps, and between
+    the ramps it is ``c`` whatever the curvature. Its boundaries are the junctions.
+    Acceleration carries the geometry instead, ``c^2 kappa``, sharp bends of the
+    natural paths included (where the natural timing slows down).
 
     Parameters
     ----------
@@ -80,18 +138,29 @@ def reach(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 
     bow : (float, float)
         Range of the sideways bump, as a share of the submovement's length.
     timing : {"natural", "constant_speed"}
+    ramp_s : float
+        Duration of the control's speed ramps at each junction (s); only with
+        ``timing="constant_speed"``.
 
     Returns
     -------
     X, dX, ddX : array (n, 3)
     boundaries : int array
-        Onsets and ends of the reaches.
+        Onsets and ends of the reaches (natural), or the junctions (control).
+
+    Raises
+    ------
+    InputError
+        If ``timing`` is unknown, or ``ramp_s`` is not positive or leaves a reach
+        no constant-speed part.
     """
     t, subs, deltas, lat, start, onsets, ends = _reach_parts(n, fs, rng, move_s, pause_s, overlap, bow)
     if check_timing(timing) == "constant_speed":
-        X, dX, ddX = _constant_speed(t, subs, deltas, lat, start, onsets, ends)
-    else:
-        X, dX, ddX = _superpose(t, subs, deltas, start, lat)
+        X, dX, ddX, cuts = _constant_speed(t, subs, deltas, lat, start, onsets, ends,
+                                           check_positive(ramp_s, "ramp_s"))
+        b = np.round(cuts * fs).astype(np.int64)
+        return X, dX, ddX, b[(b > 0) & (b < n - 1)]
+    X, dX, ddX = _superpose(t, subs, deltas, start, lat)
     return X, dX, ddX, _boundaries(onsets, ends, n, fs)
 
 
