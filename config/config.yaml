@@ -94,10 +94,18 @@ plan:
   min_pairs: 20
   min_reference_sd: 1.0e-9
   baselines: [uniform, douglas_peucker, curvature_extrema]
+  # the rates at which each correlation is compared with the baselines (a row per statistic,
+  # baseline and rate; Holm within each rate, and within the claims' rates averaged, per domain
+  # and, apart, on the controls): the differences live near the high rates
+  comparison_rates: [0.80, 0.90, 0.95]
   domain:
     families: [reach, draw_varied]
     lengths: {reach_10k: reach, draw_varied_10k: draw_varied}
-    recordings: [tennis_serve, basket_sprint, box_handling, shoulder_abduction, wave_bye, salsa_09, salsa_01]
+  # the recordings of the domain are the sheet's role column (domain, control, stress, other,
+  # excluded; config/recordings.tsv), never named here; these rules, stated before the data and
+  # read off the sheet's rate and frames, flag a recording (the summary and tables/regime.csv say
+  # so) without taking it out: only the role excluded does
+  flags: {min_duration_s: 10.0, min_source_hz: 60.0}
   controls: [reach_cs, draw_varied_cs]
   claims:
     velocity: {measure: velocity, statistic: pearson, paper: "r close to 1 at every rate 0.50-0.95", quote: close to 1, reading: at_least, level: 1.0, tolerance: 0.05, rates: [0.50, 0.95]}
@@ -110,6 +118,11 @@ plan:
     rate: 0.80
     segmentation: [kappa_w, f1_target]
     synthesis: [joint_rmse_deg, endpoint_rmse_targets]
+# the regime table (tables/regime.csv): per recording, pooled with and without the recordings
+# of at least long_s seconds, and each long recording on consecutive windows of windows_s
+regime:
+  long_s: 30.0
+  windows_s: [10.0, 20.0, 40.0]
 # the sensitivity of the primary verdicts: every value of these sweeps of config/sweeps/,
 # each recomputed on the domain's gestures (no bootstrap: the primary endpoints pool units;
 # the first `seeds` seeds of each family: the per-seed work coarsened, not the intervals)
@@ -168,7 +181,8 @@ synthesis:
   switch_deg: 30.0
   switch_share: 0.1
 rate_distortion:
-  gestures: [reach-0.5mm, draw_varied-0.5mm, tennis_serve, box_handling, shoulder_abduction, wave_bye, salsa_09, salsa_01]
+  # the synthetic families compressed; the recordings: the sheet's compress column
+  gestures: [reach-0.5mm, draw_varied-0.5mm]
   shares: [0.02, 0.05, 0.1, 0.2, 0.3]
   # the keyed schemes of the paper's kind, the DPPLA knot-density splines, and their peers
   # (benchmarks/compression.py runs every scheme of dppla_bench.compression.rate_distortion.SCHEMES)
@@ -177,8 +191,8 @@ rate_distortion:
   blender_ratios: [0.9, 0.95, 0.98, 0.99]
   blender_errors_m: [3.0e-4, 1.0e-3]
   max_share: 0.31
-  # whole postures (every joint, d = 129), against Blender keyed per channel
-  skeletons: [salsa_09, salsa_01]
+  # whole postures (every joint, d = 129), against Blender keyed per channel: the recordings
+  # whose sheet row says skeleton yes
   skeleton_schemes: [dppla_linear, uniform_spline, uniform_lsq3, dppla_density3, dppla_density5, dppla_density3_pp]
   skeleton_blender_ratios: [0.95, 0.99]
 figures:

@@ -74,7 +74,6 @@ rate_distortion:
   shares: [0.05, 0.2]
   blender_ratios: [0.95]
   blender_errors_m: [1.0e-3]
-  skeletons: [shoulder_abduction]  # 24 markers: d = 72
   skeleton_schemes: [uniform_lsq3, dppla_density3]
   skeleton_blender_ratios: [0.95]
 figures:

@@ -52,7 +52,15 @@ def study_config(name="config.yaml"):
 
 
 #: the study's analysis plan (the claims' readings, endpoints and domain), as shipped
-PLAN = study_config()["plan"]
+def _shipped_plan():
+    from dppla_bench.study.pipeline.config import complete
+
+    conf = study_config()
+    conf["recordings_sheet"] = str(ROOT / conf["recordings_sheet"])
+    return complete(conf)["plan"]  # the recordings' roles: the shipped sheet's
+
+
+PLAN = _shipped_plan()
 
 
 @pytest.hookimpl(tryfirst=True)  # before pytest-xdist reads the marks into the test ids

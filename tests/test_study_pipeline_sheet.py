@@ -13,7 +13,8 @@ from dppla_bench.study.pipeline import sheet, stages
 from test_cli import cli
 
 SCHEMA = cfgs.load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml")
-HEADER = "\t".join(sheet.COLUMNS)
+#: the study and reader columns (role, compress, skeleton and reason left out: their defaults)
+HEADER = "\t".join(c for c in sheet.COLUMNS if c not in sheet.DEFAULTS and c != "reason")
 GOOD = "shoulder_abduction\tABD_NL001_FP03.trc\tcentusrs\tac\t\t\t\t\t100\t1589\tNL001\tGPL-3.0"
 
 
@@ -34,8 +35,9 @@ def test_the_shipped_sheet_gives_the_entries_of_the_config_list_before_it():
     conf = validated()
     before = yaml.safe_load((ROOT / "tests" / "data" / "recordings_before.yaml").read_text())["recordings"]
     listed = validated(recordings_sheet=None, recordings=before)
-    assert cfgs.recordings(conf) == listed["recordings"]
-    assert stages.entries(conf) == stages.entries(listed)
+    assert cfgs.recordings(conf)[:len(before)] == listed["recordings"]  # then the four long ones
+    shipped = stages.entries(listed)
+    assert {g: e for g, e in stages.entries(conf).items() if g in shipped} == shipped
     assert [e["name"] for e in cfgs.recordings(validated("test.yaml"))] == ["shoulder_abduction"]
 
 

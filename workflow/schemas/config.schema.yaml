@@ -278,7 +278,7 @@ properties:
     properties:
       gestures:
         type: [array, "null"]
-        description: "Families (synthetic, name-<noise>mm) and recordings compressed, their first seed; null: every one."
+        description: "Synthetic families compressed (name-<noise>mm), their first seed; null: every one. The recordings compressed are the sheet's compress column."
         default: null
         items: {type: string}
       shares:
@@ -300,9 +300,9 @@ properties:
         exclusiveMinimum: 0
         maximum: 1
       skeletons:
-        type: array
-        description: "Recordings compressed as whole postures (every marker or joint relative to the recording's origin, rows labelled <name>:all)."
-        default: []
+        type: [array, "null"]
+        description: "Recordings compressed as whole postures (every marker or joint relative to the recording's origin, rows labelled <name>:all); null: the sheet's skeleton column (the default; set only to override it)."
+        default: null
         items: {type: string}
       skeleton_schemes:
         type: array
@@ -329,6 +329,14 @@ properties:
         description: Blender Decimate error mode, error margins in metres.
         default: [1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3]
         items: {type: number, exclusiveMinimum: 0}
+  regime:
+    type: object
+    description: "The regime table (tables/regime.csv): per recording its length, rate, role, stroke duration and each claim's statistic and verdict; the pooled verdicts with and without the long recordings; each long recording's statistics on windows."
+    default: {}
+    additionalProperties: false
+    properties:
+      long_s: {type: number, exclusiveMinimum: 0, default: 30.0, description: "A recording at least this long (s, at fs) is long: the pooled verdicts are also given without the long recordings, and its statistics on windows."}
+      windows_s: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [10.0, 20.0, 40.0], description: "Window lengths (s): each long recording's statistics on its consecutive windows of each length (the targets of the whole recording inside the window)."}
   plan:
     type: object
     description: "The analysis plan, stated before the data (see config/config.yaml): each claim's reading, primary endpoint and domain; the correction; the baselines."
@@ -341,16 +349,28 @@ properties:
       min_pairs: {type: integer, minimum: 3, description: A correlation of fewer pairs is n/a.}
       min_reference_sd: {type: number, minimum: 0, description: "A reference whose spread at the targets is below this is degenerate (n/a)."}
       baselines: {type: array, items: {type: string}, description: The methods the exact method is compared with (paired).}
+      comparison_rates: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, default: [0.80, 0.90, 0.95], description: "The rates at which each correlation is compared with the baselines: a row per statistic, baseline and rate. The correction runs within each family: per domain (the domain; the controls apart), one per rate (with the applications at their rate) and one over the claims' rates."}
       domain:
         type: object
         additionalProperties: false
-        required: [families, recordings]
-        description: "The units the paper's claims are judged on (by default 3-D arm or hand end-points)."
+        required: [families]
+        description: "The units the paper's claims are judged on (by default 3-D arm or hand end-points): the synthetic families listed and the recordings whose sheet row has role domain (no config key names a recording)."
         properties:
           families: {type: array, items: {type: string}, description: Names of the synthetic families.}
-          recordings: {type: array, items: {type: string}, description: Names of the recordings.}
           lengths: {type: object, additionalProperties: {type: string}, description: "Length checks: {family: sibling}, a family that is the same generator as a family of the domain at another length; reported beside its sibling, never a unit of the domain (a generator counts once)."}
       controls: {type: array, items: {type: string}, description: "Control families: their own table, never in the paper's tallies."}
+      flags:
+        type: object
+        additionalProperties: false
+        description: "The rules that flag a recording, stated before the data and read off the sheet's rate and frames: the summary and the regime table say so; the recording keeps its role (only the role excluded leaves it out)."
+        default: {}
+        properties:
+          min_duration_s: {type: number, minimum: 0, default: 10.0, description: "A recording shorter than this (its stretch, else its frames, over its rate) is flagged."}
+          min_source_hz: {type: number, minimum: 0, default: 60.0, description: "A recording whose source rate is below this (upsampled to fs) is flagged."}
+      roles:
+        type: object
+        description: "Filled in by the workflow from the recordings sheet (dppla_bench.study.pipeline.config.complete): each recording's role, reason and flags. Not set in a config."
+        additionalProperties: {type: object}
       claims:
         type: object
         description: The claims, by id.

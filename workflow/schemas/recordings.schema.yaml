@@ -3,7 +3,9 @@ description: >-
   One row of the recordings sheet (config key recordings_sheet, a TSV file with one header
   line; lines starting with # are comments; an empty cell is an unset value). Each row is
   one recording, read from data_dir. The study reads name, file, endpoint, origin, units,
-  axes, stretch and max_gap_s (they make the recording's gesture); rate and frames are the
+  axes, stretch and max_gap_s (they make the recording's gesture) and role, compress and
+  skeleton (its place in the analysis plan and the compression study; an empty cell takes
+  the default, which a drafted sheet writes); reason says why; rate and frames are the
   file's own, as recorded, and serve the checks made before any job runs (the length of the
   shortest gesture); subject and licence are for the reader. A list value (a midpoint, the
   three markers of a body frame) is written with semicolons: Derrick:RWRA;Derrick:RWRB.
@@ -51,6 +53,24 @@ properties:
     type: [number, "null"]
     minimum: 0
     description: Longest gap (s) filled for this recording; empty uses the config's max_gap_s.
+  role:
+    type: string
+    enum: [domain, control, stress, other, excluded]
+    default: domain
+    description: "The recording's role in the analysis plan: domain (a unit of the paper's tallies), control (own table), stress (a stress case judged outside the tallies), other (a check outside the tallies, e.g. simulated gaps), excluded (not run; listed with its reason)."
+  compress:
+    type: string
+    enum: ["yes", "no"]
+    default: "yes"
+    description: "yes: its end-point enters the rate-distortion study (rate_distortion.gestures chooses the synthetic families)."
+  skeleton:
+    type: string
+    enum: ["yes", "no"]
+    default: "no"
+    description: "yes: its whole posture (every marker or joint relative to the origin) enters the compression study."
+  reason:
+    type: [string, "null"]
+    description: Why the recording has its role (the summary and the regime table quote it).
   rate:
     type: [number, "null"]
     exclusiveMinimum: 0

@@ -23,6 +23,15 @@ grid of rates.
 The domain counts a generator once: a family listed under ``domain.lengths`` (the
 same generator at another length, e.g. ``reach_10k`` of ``reach``) is a *length
 check* reported beside its sibling (scope ``length``), never a unit of the domain.
+
+The recordings' roles are the recordings sheet's ``role`` column, never a config key
+naming a recording: the workflow fills in the block's ``roles``
+(:func:`dppla_bench.study.pipeline.config.complete`), ``{name: {"role", "reason",
+"flags", ...}}``. A recording of role ``domain`` is a unit of the domain, ``control`` a
+control, ``stress`` and ``other`` are judged outside the tallies (scope ``other``), and
+``excluded`` is not run. The plan's ``flags`` (e.g. shorter than ``min_duration_s``, a
+source rate below ``min_source_hz`` upsampled) flag a recording, stated before the data:
+the summary says so, the recording keeps its role.
 """
 
 from __future__ import annotations
@@ -41,6 +50,8 @@ READINGS = ("at_least", "band")
 STATISTICS = ("pearson", "drop", "kappa_w")
 #: the verdicts, best first
 VERDICTS = ("reproduced", "exceeded", "inconclusive", "contradicted", "n/a")
+#: a recording's roles (the recordings sheet's ``role`` column)
+ROLES = ("domain", "control", "stress", "other", "excluded")
 #: the verdicts where the claim holds (its interval clears the threshold)
 HOLDS = ("reproduced", "exceeded")
 
@@ -172,7 +183,8 @@ class Plan:
     alpha : float
         Two-sided family-wise level: each one-sided test is at ``alpha / 2``.
     correction : {"holm", "bh", "none"}
-        Across the primary endpoints, and separately across the comparisons.
+        Across the primary endpoints, and separately within each family of comparisons
+        (see ``comparison_rates``).
     reference : str
         The primary reference (``estimated``); ``exact`` is reported beside.
     min_pairs : int
@@ -182,14 +194,24 @@ class Plan:
     baselines : tuple of str
         The methods the exact method is compared with (paired).
     families, recordings : tuple of str
-        The domain: the synthetic families (their names) and recordings that count.
+        The domain: the synthetic families (their names) and the recordings of role ``domain``.
     lengths : dict
         ``{family: sibling}``: a family that is a length check of a family of the
         domain (the same generator at another length), reported beside it.
     controls : tuple of str
         Control families (own table).
+    roles : dict
+        ``{recording: {"role", "reason", "flags", ...}}``, from the sheet (the block's ``roles``).
+    flags : dict
+        The rules that flag a recording (``min_duration_s``, ``min_source_hz``).
     applications_rate : float
         The one rate of the application comparisons.
+    comparison_rates : tuple of float
+        The rates at which each correlation is compared with the baselines, one row
+        per (statistic, baseline, rate). The comparisons' families, each corrected on
+        its own: per domain (the domain's units; the controls', apart), one family per
+        rate (its correlations and, at ``applications_rate``, the applications) and
+        one over the claims' rates (each correlation averaged over its claim's rates).
     segmentation, synthesis : tuple of str
         The application statistics compared with the baselines.
     """
@@ -207,7 +229,15 @@ class Plan:
     applications_rate: float
     segmentation: tuple[str, ...]
     synthesis: tuple[str, ...]
+    comparison_rates: tuple[float, ...] = ()
     lengths: Mapping[str, str] = field(default_factory=dict)
+    roles: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    flags: Mapping[str, float] = field(default_factory=dict)
+
+    def role(self, name: str) -> str | None:
+        """A recording's role (:data:`ROLES`), or None if the plan does not know it."""
+        r = self.roles.get(name)
+        return None if r is None else r["role"]
 
     def scope(self, name: str, source: str) -> str:
         """Where a unit's verdicts go: ``domain`` (the paper's tallies), ``length`` (a length
@@ -223,12 +253,14 @@ class Plan:
         -------
         str
         """
+        if source != "synthetic":
+            role = self.role(name)
+            return {"domain": "domain", "control": "control"}.get(role or "", "other")
         if name in self.controls:
             return "control"
-        if source == "synthetic" and name in self.lengths:
+        if name in self.lengths:
             return "length"
-        inside = self.families if source == "synthetic" else self.recordings
-        return "domain" if name in inside else "other"
+        return "domain" if name in self.families else "other"
 
     def levels(self) -> dict[str, tuple[float, float, float, float]]:
         """The paper's level of each correlation measure, its rates and the threshold tested.
@@ -274,7 +306,14 @@ def load_plan(block: Mapping[str, Any]) -> Plan:
                             quote=c["quote"], reading=c["reading"], level=float(c["level"]),
                             tolerance=float(c["tolerance"]), rates=(lo, hi))
     dom, app = block["domain"], block["applications"]
+    comparison_rates = tuple(round(float(r), 4) for r in block.get("comparison_rates") or ())
+    if any(not 0 < r < 1 for r in comparison_rates):
+        raise InputError(f"plan.comparison_rates: every rate must be in (0, 1); got {list(comparison_rates)}")
     lengths = dict(dom.get("lengths") or {})
+    roles = {n: dict(r) for n, r in (block.get("roles") or {}).items()}
+    for n, r in roles.items():
+        if r.get("role") not in ROLES:
+            raise InputError(f"plan.roles.{n}: role {r.get('role')!r} is not one of {ROLES}")
     for fam, sibling in lengths.items():
         if sibling not in dom["families"] or fam in dom["families"]:
             raise InputError(f"plan.domain.lengths.{fam}: {sibling!r} must be a family of the domain and "
@@ -282,6 +321,9 @@ def load_plan(block: Mapping[str, Any]) -> Plan:
     return Plan(claims=claims, alpha=float(block["alpha"]), correction=block["correction"],
                 reference=block["reference"], min_pairs=int(block["min_pairs"]),
                 min_reference_sd=float(block["min_reference_sd"]), baselines=tuple(block["baselines"]),
-                families=tuple(dom["families"]), recordings=tuple(dom["recordings"]),
+                families=tuple(dom["families"]),
+                recordings=tuple(n for n, r in roles.items() if r["role"] == "domain"),
                 controls=tuple(block["controls"]), applications_rate=float(app["rate"]),
-                segmentation=tuple(app["segmentation"]), synthesis=tuple(app["synthesis"]), lengths=lengths)
+                comparison_rates=comparison_rates,
+                segmentation=tuple(app["segmentation"]), synthesis=tuple(app["synthesis"]), lengths=lengths,
+                roles=roles, flags=dict(block.get("flags") or {}))

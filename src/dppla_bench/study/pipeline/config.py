@@ -231,9 +231,47 @@ def with_value(config: Mapping[str, Any], key: str, value: Any) -> dict[str, Any
     return out
 
 
+def recording_rows(config: Mapping[str, Any]) -> list[dict[str, Any]]:
+    """Every recording of a run, excluded ones too: the rows of ``recordings_sheet``, then
+    the config's ``recordings`` list (role domain, compressed, no whole posture).
+
+    Parameters
+    ----------
+    config : mapping
+        A validated config.
+
+    Returns
+    -------
+    list of dict
+        ``{"name", "entry", "where", "role", "compress", "skeleton", "reason", "rate", "n_frames"}``:
+        the entry (:func:`dppla_bench.study.pipeline.sheet.entry`), where it is stated, the sheet's
+        role columns, and the source rate and frames used when known (None otherwise).
+
+    Raises
+    ------
+    InputError
+        If the sheet is missing or invalid (naming its line, recording and column),
+        or a name is both in the sheet and in the list.
+    """
+    path = config.get("recordings_sheet")
+    out = []
+    for r in sheet.read_sheet(path) if path else []:
+        n = r["stretch"][1] - r["stretch"][0] if r["stretch"] else r["frames"]
+        out.append({"name": r["name"], "entry": sheet.entry(r), "where": f"{path}, line {r['line']}",
+                    **{c: r[c] for c in ("role", "compress", "skeleton", "reason", "rate")}, "n_frames": n})
+    where = {r["name"]: r["where"] for r in out}
+    for k, e in enumerate(config.get("recordings", [])):
+        if e["name"] in where:
+            raise InputError(f"recordings[{k}] ({e['name']}): the name is also on {where[e['name']]} "
+                             "(recordings_sheet); names must be unique")
+        where[e["name"]] = f"recordings[{k}]"
+        out.append({"name": e["name"], "entry": dict(e), "where": f"recordings[{k}]", **sheet.DEFAULTS,
+                    "reason": None, "rate": None, "n_frames": None})
+    return out
+
+
 def recordings(config: Mapping[str, Any]) -> list[dict[str, Any]]:
-    """A run's recording entries: the rows of ``recordings_sheet``
-    (:func:`dppla_bench.study.pipeline.sheet.entry`), then the config's ``recordings`` list.
+    """A run's recording entries: those of :func:`recording_rows` whose role is not ``excluded``.
 
     Parameters
     ----------
@@ -248,20 +286,110 @@ def recordings(config: Mapping[str, Any]) -> list[dict[str, Any]]:
     Raises
     ------
     InputError
-        If the sheet is missing or invalid (naming its line, recording and column),
-        or a name is both in the sheet and in the list.
+        As :func:`recording_rows`.
     """
-    path = config.get("recordings_sheet")
-    rows = sheet.read_sheet(path) if path else []
-    out = [sheet.entry(r) for r in rows]
-    where = {r["name"]: f"{path}, line {r['line']}" for r in rows}
-    for k, e in enumerate(config.get("recordings", [])):
-        if e["name"] in where:
-            raise InputError(f"recordings[{k}] ({e['name']}): the name is also on {where[e['name']]} "
-                             "(recordings_sheet); names must be unique")
-        where[e["name"]] = f"recordings[{k}]"
-        out.append(dict(e))
+    return [r["entry"] for r in recording_rows(config) if r["role"] != "excluded"]
+
+
+#: the plan's rules that flag a recording, stated before the data (``plan.flags``)
+FLAG_RULES = {"min_duration_s": 10.0, "min_source_hz": 60.0}
+
+
+def recording_flags(rate: float | None, n_frames: int | None, fs: float,
+                    rules: Mapping[str, float] | None = None) -> list[str]:
+    """The plan's flags of one recording, from its sheet's rate and frames (before the data).
+
+    Parameters
+    ----------
+    rate : float or None
+        The source rate (Hz), as recorded.
+    n_frames : int or None
+        The frames used (its stretch's, else the file's).
+    fs : float
+        The study's rate (a source below it is upsampled).
+    rules : mapping, optional
+        ``min_duration_s``, ``min_source_hz`` (default :data:`FLAG_RULES`).
+
+    Returns
+    -------
+    list of str
+        Empty when none applies.
+
+    Examples
+    --------
+    >>> recording_flags(30.0, 240, 120.0)
+    ['shorter than 10 s (8 s)', 'source rate 30 Hz below 60 Hz, upsampled to 120 Hz']
+    """
+    rules = {**FLAG_RULES, **(rules or {})}
+    if not rate or not n_frames:
+        return ["rate or frames not in the sheet: length and rate not checked"]
+    out = []
+    duration = n_frames / rate
+    if duration < rules["min_duration_s"]:
+        out.append(f"shorter than {rules['min_duration_s']:g} s ({duration:.3g} s)")
+    if rate < rules["min_source_hz"]:
+        out.append(f"source rate {rate:g} Hz below {rules['min_source_hz']:g} Hz, upsampled to {fs:g} Hz")
     return out
+
+
+def roles(config: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
+    """Each recording's role in the plan, from the sheet (the plan's ``roles``, filled in by :func:`complete`).
+
+    Parameters
+    ----------
+    config : mapping
+        A validated config.
+
+    Returns
+    -------
+    dict
+        ``{name: {"role", "reason", "compress", "skeleton", "rate", "duration_s", "flags"}}`` in
+        the sheet's order; ``compress`` and ``skeleton`` as booleans; ``flags`` the plan's rules
+        that apply (:func:`recording_flags` with ``plan.flags``).
+    """
+    rules = (config.get("plan") or {}).get("flags") or {}
+    fs = float(config["fs"])
+    out = {}
+    for r in recording_rows(config):
+        duration = r["n_frames"] / r["rate"] if r["rate"] and r["n_frames"] else None
+        out[r["name"]] = {"role": r["role"], "reason": r["reason"] or "", "compress": r["compress"] == "yes",
+                          "skeleton": r["skeleton"] == "yes", "rate": r["rate"], "duration_s": duration,
+                          "flags": recording_flags(r["rate"], r["n_frames"], fs, rules)}
+    return out
+
+
+def complete(config: dict[str, Any]) -> dict[str, Any]:
+    """Fill in the plan's ``roles`` from the recordings sheet (:func:`roles`), in place.
+
+    The plan's domain of recordings is the sheet's ``role`` column: no config key names a
+    recording. A run's config, once completed, carries them to every job that reads the plan.
+
+    Parameters
+    ----------
+    config : dict
+        A validated config (its ``plan`` block is replaced by a copy).
+
+    Returns
+    -------
+    dict
+        ``config``.
+    """
+    config["plan"] = {**config["plan"], "roles": roles(config)}
+    return config
+
+
+def compressed_recordings(config: Mapping[str, Any]) -> list[str]:
+    """The recordings whose end-point enters the rate-distortion study (the sheet's ``compress``)."""
+    return [r["name"] for r in recording_rows(config) if r["role"] != "excluded" and r["compress"] == "yes"]
+
+
+def skeleton_recordings(config: Mapping[str, Any]) -> list[str]:
+    """The recordings compressed as whole postures: ``rate_distortion.skeletons`` if set, else the
+    sheet's ``skeleton`` column."""
+    chosen = (config.get("rate_distortion") or {}).get("skeletons")
+    if chosen is not None:
+        return list(chosen)
+    return [r["name"] for r in recording_rows(config) if r["role"] != "excluded" and r["skeleton"] == "yes"]
 
 
 def resampled_length(n_frames: int, rate: float, fs: float) -> int:
@@ -307,6 +435,8 @@ def gesture_lengths(config: Mapping[str, Any]) -> list[tuple[str, int, str]]:
            for k, s in enumerate(config["synthetic"])]
     path = config.get("recordings_sheet")
     for r in sheet.read_sheet(path) if path else []:
+        if r["role"] == "excluded":
+            continue
         where = f"{path}, line {r['line']} ({r['name']})"
         if r["stretch"] and r["frames"] and r["stretch"][1] > r["frames"]:
             raise InputError(f"{where}, column stretch: {r['stretch'][0]}:{r['stretch'][1]} ends after the "
@@ -321,7 +451,8 @@ def gesture_lengths(config: Mapping[str, Any]) -> list[tuple[str, int, str]]:
 def _check_files(config: Mapping[str, Any]) -> None:
     path, data = config.get("recordings_sheet"), config["data_dir"]
     rows = sheet.read_sheet(path) if path else []
-    named = [(f"{path}, line {r['line']} ({r['name']}), column file", r["file"]) for r in rows]
+    named = [(f"{path}, line {r['line']} ({r['name']}), column file", r["file"]) for r in rows
+             if r["role"] != "excluded"]
     named += [(f"recordings[{k}].file ({e['name']})", e["file"]) for k, e in enumerate(config["recordings"])]
     for where, file in named:
         if not os.path.isfile(os.path.join(data, file)):
@@ -389,6 +520,17 @@ def check_study(config: Mapping[str, Any]) -> None:
         raise InputError(f"figures.rate={rate} is not one of rates={config['rates']}")
     if rate not in syn["rates"]:
         raise InputError(f"figures.rate={rate} must be one of synthesis.rates")
-    recordings(config)
+    recs = recording_rows(config)
+    known = {r["name"] for r in recs if r["role"] != "excluded"}
+    rd = config.get("rate_distortion") or {}
+    named = sorted(set(rd.get("gestures") or []) & {r["name"] for r in recs})
+    if named:
+        raise InputError(f"rate_distortion.gestures: {', '.join(named)} are recordings; the sheet's compress "
+                         "column chooses the recordings compressed (the key lists synthetic families)")
+    missing = [n for n in skeleton_recordings(config) if n not in known]
+    if missing:
+        raise InputError(f"rate_distortion.skeletons: {', '.join(map(repr, missing))} is not a recording of the "
+                         f"config; known: {', '.join(sorted(known)) or 'none'} (or leave the key unset: the "
+                         "sheet's skeleton column)")
     _check_files(config)
     _check_signal(config)

@@ -32,6 +32,8 @@ RUN_RULES: tuple[tuple[str, str], ...] = (
     ("plot_summary", "always"),
     ("aggregate_sensitivity", "full"),
     ("timescale", "full"),
+    ("stroke_gaps", "always"),
+    ("plot_stroke_gaps", "always"),
     ("aggregate_differentiation", "differentiation"),
     ("rate_distortion", "full"),
     ("build_paper", "full"),
@@ -73,8 +75,14 @@ def arm_follows(entry: Mapping[str, Any]) -> bool:
 
 
 def _compressed(entry: Mapping[str, Any], conf: Mapping[str, Any]) -> bool:
+    """A family's first seed listed in ``rate_distortion.gestures`` (None: every family), or a
+    recording whose sheet row says ``compress`` yes."""
+    if not entry["primary"]:
+        return False
+    if entry["type"] == "recording":
+        return entry["spec"]["name"] in cfgs.compressed_recordings(conf)
     chosen = conf["rate_distortion"]["gestures"]
-    return entry["primary"] and (chosen is None or entry["family"] in chosen)
+    return chosen is None or entry["family"] in chosen
 
 
 #: the longest synthetic gestures the differentiation check runs on (its smoothing-spline
@@ -149,8 +157,9 @@ class Runs:
         else:
             self.sweep = None
             self.configs = {"results": dict(config)}
-        for conf in self.configs.values():
+        for study, conf in self.configs.items():
             cfgs.check_study(conf)
+            self.configs[study] = cfgs.complete(dict(conf))  # the plan's roles: the sheet's
         self.base = config
         self.rules = rules
         self.stages = dict(STAGES if stages is None else stages)
@@ -160,7 +169,8 @@ class Runs:
         if not sweep:
             for name in config["sensitivity"]["sweeps"]:
                 n = config["sensitivity"]["n_resamples"]
-                self.sensitivity[name] = [{"labels": dict(r["labels"]), "config": verdict_config(r["config"], n)}
+                self.sensitivity[name] = [{"labels": dict(r["labels"]),
+                                           "config": verdict_config(cfgs.complete(dict(r["config"])), n)}
                                           for r in load_sweep(f"config/sweeps/{name}.yaml", schema, config)]
         # sweeps cannot change the methods (their names fix each job's outputs)
         self.methods = list(config["methods"])

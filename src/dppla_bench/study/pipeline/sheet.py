@@ -37,8 +37,14 @@ import yaml
 from ...errors import DpplaError, InputError
 
 #: the sheet's columns, in the order a written sheet has them
-COLUMNS = ("name", "file", "endpoint", "origin", "units", "axes", "stretch", "max_gap_s", "rate", "frames",
-           "subject", "licence")
+COLUMNS = ("name", "file", "endpoint", "origin", "units", "axes", "stretch", "max_gap_s", "role", "compress",
+           "skeleton", "reason", "rate", "frames", "subject", "licence")
+#: the roles of a recording in the analysis plan (:func:`dppla_bench.study.claims.plan.load_plan`): a unit
+#: of the domain (the paper's tallies), a control, a stress case (judged on its own, outside the
+#: tallies), another unit (a check, e.g. simulated gaps, outside the tallies), or excluded (not run)
+ROLES = ("domain", "control", "stress", "other", "excluded")
+#: the values of an empty cell (the schema's defaults; a drafted sheet writes them)
+DEFAULTS = {"role": "domain", "compress": "yes", "skeleton": "no"}
 #: columns a sheet must have (a name may be left empty: the file's name is taken)
 REQUIRED = ("file", "endpoint", "origin")
 #: columns whose cells may hold a list (``a;b``)
@@ -145,6 +151,8 @@ def parse_cell(column: str, text: str, where: str) -> Any:
         if start >= stop:
             raise InputError(f"{where}: {text!r} is empty (start must be below stop)")
         return [start, stop]
+    if column in DEFAULTS:
+        return text.lower()
     if column in ("max_gap_s", "rate"):
         return _number(text, float, where)
     if column == "frames":
@@ -252,6 +260,7 @@ def parse_sheet(text: str, source: str = "sheet",
         row = {c: parse_cell(c, raw.get(c, ""), _where(source, line, name, c)) for c in COLUMNS}
         if row["name"] is None and row["file"] is not None:
             row["name"] = default_name(row["file"])
+        row.update({c: v for c, v in DEFAULTS.items() if row[c] is None})
         typed = {k: v for k, v in row.items() if v is not None or k not in REQUIRED + ("name",)}
         errors = sorted(validator.iter_errors(typed), key=lambda e: [str(p) for p in e.absolute_path])
         if errors:
@@ -562,7 +571,7 @@ def draft_row(path: str | os.PathLike, file: str,
     suffix = os.path.splitext(file)[1].lower()
     markers = read_markers(path, units="m" if suffix == ".bvh" else None)
     names = list(markers.positions)
-    row: dict[str, Any] = dict.fromkeys(COLUMNS)
+    row: dict[str, Any] = dict.fromkeys(COLUMNS) | DEFAULTS
     row.update(name=default_name(file), file=file, rate=round(float(markers.fs), 3), frames=markers.n_frames)
     row["endpoint"], row["origin"] = guess_marker(names, "endpoint"), guess_marker(names, "origin")
     missing = [role for role in ("endpoint", "origin") if row[role] is None]

@@ -264,7 +264,8 @@ def whole_posture(entry: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def skeleton_entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
-    """The whole-posture entries of a run's config: ``rate_distortion.skeletons``.
+    """The whole-posture entries of a run's config: the sheet's ``skeleton`` column (or
+    ``rate_distortion.skeletons`` where set; :func:`dppla_bench.study.pipeline.config.skeleton_recordings`).
 
     Parameters
     ----------
@@ -283,7 +284,7 @@ def skeleton_entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
     """
     recordings = {r["name"]: r for r in cfgs.recordings(conf)}
     out = {}
-    for name in conf["rate_distortion"].get("skeletons", []):
+    for name in cfgs.skeleton_recordings(conf):
         if name not in recordings:
             raise InputError(f"rate_distortion.skeletons: {name!r} is not a recording of the config; "
                              f"known: {', '.join(recordings) or 'none'}")
