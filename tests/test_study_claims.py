@@ -97,19 +97,107 @@ def test_primary_endpoints_pool_the_domain_and_are_corrected():
     assert "not_in_domain" not in prim.loc["velocity", "units"]
 
 
-def test_comparisons_are_paired_and_signed_for_the_exact_method():
+def _paired(names, diffs, *, jitter=0.001, rates=RATES, measure="curvature"):
+    """A paired table: one synthetic unit per name (its own family), ``{baseline: diff}`` each."""
     rows = []
-    for k, n in enumerate(P.recordings[:5]):
-        for base, d in (("uniform", 0.05), ("douglas_peucker", -0.04), ("curvature_extrema", 0.0)):
-            rows.append(pd.DataFrame({"gesture": f"rec{k}", "family": f"rec{k}", "seed": 0, "source": "recorded",
-                                      "name": n, "method": "dppla", "baseline": base, "rate": RATES,
-                                      "measure": "curvature", "reference": "estimated",
-                                      "diff": d + 0.001 * k * (-1) ** k, "diff_low": np.nan, "diff_high": np.nan}))
-    comp = comparisons(pd.concat(rows), None, None, P, method="dppla").set_index("baseline")
-    comp = comp[comp["statistic"] == "curvature"]
-    assert comp.loc["uniform", "outcome"] == "better" and comp.loc["douglas_peucker", "outcome"] == "worse"
-    assert comp.loc["curvature_extrema", "outcome"] == "no difference"
-    assert comp.loc["douglas_peucker", "advantage"] == pytest.approx(-0.04, abs=0.01)
+    for k, n in enumerate(names):
+        for base, d in diffs.items():
+            rows.append(pd.DataFrame({"gesture": f"{n}_s1", "family": f"{n}-u{k}", "seed": 1, "source": "synthetic",
+                                      "name": n, "method": "dppla", "baseline": base, "rate": rates,
+                                      "measure": measure, "reference": "estimated",
+                                      "diff": d + jitter * (k + 1) * (-1) ** k, "diff_low": np.nan,
+                                      "diff_high": np.nan}))
+    return pd.concat(rows, ignore_index=True)
+
+
+#: a plan whose domain has five families and whose controls two
+P5 = dataclasses.replace(P, families=tuple(f"fam{k}" for k in range(5)), controls=("ctl0", "ctl1", "ctl2"),
+                         recordings=())
+DIFFS = {"uniform": 0.05, "douglas_peucker": -0.04, "curvature_extrema": 0.0}
+
+
+def _holm(p):
+    """Holm's adjusted p values, by brute force: max over the ranks before of (m - i) p_(i), capped at 1."""
+    p = np.asarray(p, float)
+    order = np.argsort(p)
+    m, out, run = len(p), np.empty(len(p)), 0.0
+    for i, j in enumerate(order):
+        run = max(run, (m - i) * p[j])
+        out[j] = min(run, 1.0)
+    return out
+
+
+def test_comparisons_are_paired_and_signed_for_the_exact_method():
+    comp = comparisons(_paired(P5.families, DIFFS), None, None, P5, method="dppla")
+    comp = comp[(comp["statistic"] == "curvature") & (comp["domain"] == "domain")]
+    per = comp[comp["family"] == "claims' rates"].set_index("baseline")
+    assert per.loc["uniform", "outcome"] == "better" and per.loc["douglas_peucker", "outcome"] == "worse"
+    assert per.loc["curvature_extrema", "outcome"] == "no difference"
+    assert per.loc["douglas_peucker", "advantage"] == pytest.approx(-0.04, abs=0.01)
+    assert per.loc["uniform", "rates"] == "0.50-0.80" and set(comp["paired_on"]) == {"windows"}
+
+
+def test_comparisons_have_a_row_per_statistic_baseline_and_configured_rate():
+    assert P5.comparison_rates == (0.80, 0.90, 0.95)
+    comp = comparisons(_paired(P5.families, DIFFS), None, None, P5, method="dppla")
+    dom = comp[comp["domain"] == "domain"]
+    measures = {"velocity", "acceleration", "curvature", "curvature_given_speed"}
+    for rate in P5.comparison_rates:
+        at = dom[dom["family"] == f"rate {rate:.2f}"]
+        assert set(at["rates"]) == {f"{rate:.2f}"}
+        assert {(s, b) for s, b in zip(at["statistic"], at["baseline"])} == {
+            (s, b) for s in measures for b in P5.baselines}  # every row, tested or not
+        cur = at[at["statistic"] == "curvature"].set_index("baseline")
+        assert cur.loc["uniform", "n_units"] == 5 and cur.loc["uniform", "outcome"] == "better"
+        assert at.loc[at["statistic"] == "velocity", "outcome"].eq("n/a").all()  # no units: kept, untested
+    # Holm within each rate: the family of rate 0.90 is corrected on its own p values
+    at = dom[(dom["family"] == "rate 0.90") & dom["p"].notna()]
+    assert at["p_adjusted"].to_numpy() == pytest.approx(_holm(at["p"]))
+    # a rate the data lack keeps its rows (n/a)
+    P7 = dataclasses.replace(P5, comparison_rates=(0.80, 0.97))
+    comp = comparisons(_paired(P5.families, DIFFS), None, None, P7, method="dppla")
+    assert (comp.loc[comp["family"] == "rate 0.97", "outcome"] == "n/a").all()
+    assert len(comp[comp["family"] == "rate 0.97"]) == 4 * len(P5.baselines)
+
+
+def test_the_controls_are_a_family_of_their_own():
+    dom = _paired(P5.families, DIFFS)
+    ctl = _paired(P5.controls, {"uniform": 0.2, "douglas_peucker": 0.001, "curvature_extrema": -0.002},
+                  jitter=0.004)
+    comp = comparisons(pd.concat([dom, ctl], ignore_index=True), None, None, P5, method="dppla")
+    assert set(comp["domain"]) == {"domain", "controls"}
+    c = comp[comp["domain"] == "controls"]
+    assert set(c["family"]) == {"rate 0.80", "rate 0.90", "rate 0.95", "claims' rates"}
+    assert (c.loc[c["statistic"] == "curvature", "n_units"] == 3).all()
+    for (domain, family), g in comp.groupby(["domain", "family"]):
+        t = g[g["p"].notna()]
+        # the brute-force Holm over this family's own p values only (never the domain's)
+        assert t["p_adjusted"].to_numpy() == pytest.approx(_holm(t["p"])), (domain, family)
+    # against Holm over the domain's and the controls' p together, the controls' would differ
+    both = comp[(comp["family"] == "rate 0.90") & comp["p"].notna()]
+    joint = pd.Series(_holm(both["p"]), index=both.index)
+    mine = both[both["domain"] == "controls"]
+    assert not np.allclose(mine["p_adjusted"], joint[mine.index])
+    # the controls' rows do not change the domain's
+    alone = comparisons(dom, None, None, P5, method="dppla")
+    assert comp[comp["domain"] == "domain"]["p_adjusted"].to_numpy() == pytest.approx(
+        alone["p_adjusted"].to_numpy(), nan_ok=True)
+
+
+def test_the_applications_are_paired_by_gesture_at_their_rate():
+    rows = []
+    for k, n in enumerate(P5.families):
+        for m, kappa in (("dppla", 0.8), ("uniform", 0.5), ("douglas_peucker", 0.79), ("curvature_extrema", 0.9)):
+            rows.append({"gesture": f"{n}_s1", "family": f"{n}-u{k}", "seed": 1, "source": "synthetic", "name": n,
+                         "method": m, "rate": 0.80, "kappa_w": kappa + 0.01 * k * (-1) ** k})
+    seg = pd.DataFrame(rows)
+    P1 = dataclasses.replace(P5, segmentation=("kappa_w",))
+    comp = comparisons(_paired(P5.families, DIFFS), seg, None, P1, method="dppla")
+    k = comp[comp["statistic"] == "kappa_w"].set_index("baseline")
+    assert set(k["paired_on"]) == {"gestures"} and set(k["family"]) == {"rate 0.80"}
+    assert k.loc["uniform", "outcome"] == "better" and k.loc["curvature_extrema", "outcome"] == "worse"
+    fam = comp[(comp["domain"] == "domain") & (comp["family"] == "rate 0.80") & comp["p"].notna()]
+    assert fam["p_adjusted"].to_numpy() == pytest.approx(_holm(fam["p"]))  # with the correlations at 0.80
 
 
 def test_markdown_and_curves():

@@ -19,9 +19,13 @@ and the exact method against each baseline (the paired comparisons).
 - The **secondary endpoints** repeat the primary ones on subsets of the units
   (recordings only, synthetic only, leave one unit out, the length checks).
 - A **comparison** is the paired difference exact - baseline (or baseline - exact
-  for an error, so that positive always favours the exact method), averaged over
-  the claim's rates per unit and pooled over the domain; corrected among all
-  comparisons, its outcome is ``better``, ``worse`` or ``no difference``.
+  for an error, so that positive always favours the exact method), per unit and
+  pooled over the units: the correlations on the same bootstrap windows, at each
+  rate of ``plan.comparison_rates`` and averaged over each claim's rates; the
+  applications by gesture (no windows) at ``plan.applications_rate``; on the
+  domain's units and, apart, on the controls'. Corrected within its family (one
+  per domain and rate, one per domain over the claims' rates), its outcome is
+  ``better``, ``worse`` or ``no difference``.
 """
 
 from __future__ import annotations
@@ -49,8 +53,8 @@ PRIMARY_COLUMNS = [
 #: the secondary tables: the primary endpoints on a subset of the units (its name first)
 SECONDARY_COLUMNS = ["subset", *PRIMARY_COLUMNS]
 COMPARISON_COLUMNS = [
-    "statistic", "baseline", "reference", "rates", "n_units", "advantage", "low", "high", "corrected_low",
-    "corrected_high", "p", "p_adjusted", "outcome",
+    "domain", "family", "statistic", "baseline", "reference", "rates", "paired_on", "n_units", "advantage", "low",
+    "high", "corrected_low", "corrected_high", "p", "p_adjusted", "outcome",
 ]
 #: which way each application statistic is better (an error is better when lower)
 HIGHER_IS_BETTER = {"kappa_w": True, "f1_target": True, "share_same": True, "joint_rmse_deg": False,
@@ -378,43 +382,79 @@ def secondary_endpoints(corr: pd.DataFrame, seg: pd.DataFrame | None, plan: Plan
     return pd.concat(parts, ignore_index=True).reindex(columns=SECONDARY_COLUMNS)
 
 
-def _advantage(paired: pd.DataFrame, statistic: str, rates: tuple[float, float], plan: Plan) -> pd.DataFrame:
+#: the comparisons' domains: the label in the table and the units' scope
+COMPARISON_DOMAINS = {"domain": "domain", "controls": "control"}
+#: the family of the rows averaged over each claim's own rates
+CLAIMS_RATES = "claims' rates"
+
+
+def _in_scope(t: pd.DataFrame, plan: Plan, scope: str) -> pd.DataFrame:
+    return t[np.array([plan.scope(n, s) == scope for n, s in zip(t["name"], t["source"])], dtype=bool)]
+
+
+def _advantage(paired: pd.DataFrame, statistic: str, rates: tuple[float, float], plan: Plan,
+               scope: str = "domain") -> pd.DataFrame:
     """Per unit and baseline: the mean over the rates of the paired difference (exact - baseline)."""
     d = units(paired)
     d = d[(d["measure"] == statistic) & (d["reference"] == plan.reference)
           & (d["rate"] >= rates[0] - 1e-9) & (d["rate"] <= rates[1] + 1e-9)]
-    d = d.assign(scope=[plan.scope(n, s) for n, s in zip(d["name"], d["source"])])
-    d = d[d["scope"] == "domain"]
+    d = _in_scope(d, plan, scope)
     per_gesture = d.groupby(["baseline", "unit", "gesture"], sort=False)["diff"].mean().reset_index()
     return per_gesture.groupby(["baseline", "unit"], sort=False)["diff"].mean().reset_index()
 
 
-def _application_advantage(table: pd.DataFrame, statistic: str, plan: Plan, method: str) -> pd.DataFrame:
-    """Per unit and baseline, at the applications' rate: the exact method's advantage."""
+def _application_advantage(table: pd.DataFrame, statistic: str, plan: Plan, method: str,
+                           scope: str = "domain") -> pd.DataFrame:
+    """Per unit and baseline, at the applications' rate: the advantage, by gesture (no windows)."""
     t = units(table)
     t = t[np.isclose(t["rate"], plan.applications_rate)]
-    t = t.assign(scope=[plan.scope(n, s) for n, s in zip(t["name"], t["source"])])
-    t = t[t["scope"] == "domain"]
+    t = _in_scope(t, plan, scope)
     mine = t[t["method"] == method].set_index("gesture")[statistic]
     sign = 1.0 if HIGHER_IS_BETTER[statistic] else -1.0
     rows = []
+    units_of = t.drop_duplicates("gesture").set_index("gesture")["unit"]
     for base in plan.baselines:
         theirs = t[t["method"] == base].set_index("gesture")[statistic]
         both = (mine - theirs).dropna() * sign
-        units_of = t.drop_duplicates("gesture").set_index("gesture")["unit"]
         for g, v in both.items():
             rows.append({"baseline": base, "unit": units_of[g], "gesture": g, "diff": v})
     if statistic == "f1_target" and "f1_velocity" in t:  # the classical velocity segmentation
         m = t[t["method"] == method].set_index("gesture")
         for g, v in (m["f1_target"] - m["f1_velocity"]).dropna().items():
-            rows.append({"baseline": "velocity_segmentation", "unit": m.loc[g, "unit"], "gesture": g, "diff": v})
+            rows.append({"baseline": "velocity_segmentation", "unit": m.loc[g, "unit"], "gesture": g,
+                         "diff": v})
     d = pd.DataFrame(rows, columns=["baseline", "unit", "gesture", "diff"])
     return d.groupby(["baseline", "unit"], sort=False)["diff"].mean().reset_index()
 
 
+def _tested(d: pd.DataFrame, baselines: Sequence[str]) -> list[tuple[str, np.ndarray]]:
+    """Each baseline's per-unit differences: every baseline of the plan (none: no units), then any other."""
+    names = list(dict.fromkeys([*baselines, *d["baseline"]]))
+    return [(b, d.loc[d["baseline"] == b, "diff"].to_numpy(float)) for b in names]
+
+
 def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFrame | None, plan: Plan, *,
                 method: str) -> pd.DataFrame:
-    """The exact method against each baseline, pooled over the domain and corrected.
+    """The exact method against each baseline, per rate, on the domain and on the controls, corrected.
+
+    Each row is one test: a statistic, a baseline, a rate (or a claim's rates) and a
+    domain. Per unit the paired difference (exact - baseline; an error's sign turned,
+    so that positive favours the exact method) is pooled over the units with a t
+    interval and a two-sided t test (fewer than two units: n/a).
+
+    - Correlations (each pearson claim's measure and the partial curvature) are
+      paired on the same bootstrap windows of a gesture (``paired.csv``), at every
+      rate of ``plan.comparison_rates`` (family ``rate 0.90``) and, averaged over
+      each claim's own rates per unit, in the family ``claims' rates``.
+    - The applications (segmentation, synthesis) are paired by gesture at
+      ``plan.applications_rate``, with no windows (one value per gesture and method),
+      in the family of that rate.
+    - ``domain``: ``domain`` (the units of the domain) or ``controls`` (the units of
+      ``plan.controls``, reported apart).
+
+    The correction (``plan.correction``) runs within each family, ``(domain,
+    family)``: one per rate and one over the claims' rates, the controls' families
+    apart from the domain's; each interval is widened to its family's corrected level.
 
     Parameters
     ----------
@@ -429,40 +469,59 @@ def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFr
     Returns
     -------
     pandas.DataFrame
-        :data:`COMPARISON_COLUMNS`: the correlations of the claims (over each claim's
-        rates; the partial curvature over the curvature claim's) and the
-        applications' statistics at the plan's rate.
+        :data:`COMPARISON_COLUMNS`; ``paired_on`` is ``windows`` (the correlations)
+        or ``gestures`` (the applications).
     """
     level = 1 - plan.alpha
-    parts = []
     pearson = [c for c in plan.claims.values() if c.statistic == "pearson"]
     curv = next((c for c in pearson if c.measure == "curvature"), None)
     stats_ = [(c.measure, c.rates) for c in pearson]
     if curv is not None:
         stats_.append(("curvature_given_speed", curv.rates))
-    for statistic, rates in stats_:
-        parts.append((statistic, f"{rates[0]:.2f}-{rates[1]:.2f}", _advantage(paired, statistic, rates, plan)))
-    rate = f"{plan.applications_rate:.2f}"
-    for table, names in ((seg, plan.segmentation), (synth, plan.synthesis)):
-        for statistic in names if table is not None and len(table) else ():
-            parts.append((statistic, rate, _application_advantage(table, statistic, plan, method)))
+    measures = list(dict.fromkeys(s for s, _ in stats_))
+    app_rate = f"{plan.applications_rate:.2f}"
     rows = []
-    for statistic, rates, d in parts:
-        for base, g in d.groupby("baseline", sort=False):
-            p = pool(g["diff"], threshold=0.0, level=level, correlation=False)
-            two_sided = 2 * min(p.p, 1 - p.p) if np.isfinite(p.p) else np.nan
-            rows.append({"statistic": statistic, "baseline": base, "reference": plan.reference, "rates": rates,
-                         "n_units": p.n_units, "advantage": p.value, "low": p.low, "high": p.high, "p": two_sided,
-                         "_values": g["diff"].to_numpy()})
+    for label, scope in COMPARISON_DOMAINS.items():
+        parts = []
+        for rate in plan.comparison_rates:
+            for statistic in measures:
+                parts.append((f"rate {rate:.2f}", statistic, f"{rate:.2f}", "windows",
+                              _advantage(paired, statistic, (rate, rate), plan, scope)))
+        for statistic, rates in stats_:
+            parts.append((CLAIMS_RATES, statistic, f"{rates[0]:.2f}-{rates[1]:.2f}", "windows",
+                          _advantage(paired, statistic, rates, plan, scope)))
+        for table, names in ((seg, plan.segmentation), (synth, plan.synthesis)):
+            for statistic in names if table is not None and len(table) else ():
+                parts.append((f"rate {app_rate}", statistic, app_rate, "gestures",
+                              _application_advantage(table, statistic, plan, method, scope)))
+        for family, statistic, rates, on, d in parts:
+            # an empty part is dropped, but the domain's correlations keep a row at every comparison rate
+            if d.empty and not (label == "domain" and on == "windows" and family != CLAIMS_RATES):
+                continue
+            for base, values in _tested(d, plan.baselines):
+                p = pool(values, threshold=0.0, level=level, correlation=False)
+                two_sided = 2 * min(p.p, 1 - p.p) if np.isfinite(p.p) else np.nan
+                rows.append({"domain": label, "family": family, "statistic": statistic, "baseline": base,
+                             "reference": plan.reference, "rates": rates, "paired_on": on,
+                             "n_units": p.n_units,
+                             "advantage": p.value, "low": p.low, "high": p.high, "p": two_sided,
+                             "_values": values})
     out = pd.DataFrame(rows)
     if out.empty:
         return pd.DataFrame(columns=COMPARISON_COLUMNS)
-    levels = corrected_levels(out["p"], plan.alpha, plan.correction)
-    bounds = [pool(v, threshold=0.0, level=float(w), correlation=False) for v, w in zip(out.pop("_values"), levels)]
-    out["corrected_low"] = [b.low for b in bounds]
-    out["corrected_high"] = [b.high for b in bounds]
-    out["p_adjusted"] = adjust(out["p"], plan.correction)
-    out["outcome"] = np.where(~np.isfinite(out["p_adjusted"]), "n/a",
+    out["corrected_low"] = np.nan
+    out["corrected_high"] = np.nan
+    out["p_adjusted"] = np.nan
+    for _, idx in out.groupby(["domain", "family"], sort=False).groups.items():
+        f = out.loc[idx]
+        levels = corrected_levels(f["p"], plan.alpha, plan.correction)
+        bounds = [pool(v, threshold=0.0, level=float(w), correlation=False)
+                  for v, w in zip(f["_values"], levels)]
+        out.loc[idx, "corrected_low"] = [b.low for b in bounds]
+        out.loc[idx, "corrected_high"] = [b.high for b in bounds]
+        out.loc[idx, "p_adjusted"] = adjust(f["p"], plan.correction)
+    out = out.drop(columns="_values")
+    out["outcome"] = np.where(~np.isfinite(out["p_adjusted"].astype(float)), "n/a",
                               np.where(out["p_adjusted"] >= plan.alpha, "no difference",
                                        np.where(out["advantage"] > 0, "better", "worse")))
     return out.reindex(columns=COMPARISON_COLUMNS)
