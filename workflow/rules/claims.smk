@@ -42,8 +42,35 @@ rule judge_claims:
         "../scripts/judge_claims.py"
 
 
+rule regime:
+    input:
+        verdicts=rules.judge_claims.output.verdicts,
+        correlations=rules.aggregate_tables.output.correlations,
+        segmentation=rules.aggregate_tables.output.segmentation,
+        gestures=rules.aggregate_tables.output.gestures,
+        recordings=RUNS.gesture_tables("gesture", "gesture", "recording"),
+        kinematics=RUNS.gesture_tables("kinematics", "kinematics", "recording"),
+        targets=RUNS.regime_targets,
+    output:
+        table=report(
+            "{study}/tables/regime.csv",
+            caption="../report/regime.rst",
+            category="Paper comparison",
+        ),
+    log:
+        "{study}/logs/regime.log",
+    params:
+        plan=RUNS.param("plan"),
+        regime=RUNS.param("regime"),
+        segmentation=RUNS.param("segmentation"),
+        target_curvature=RUNS.param("target_curvature"),
+    script:
+        "../scripts/regime.py"
+
+
 rule write_summary:
     input:
+        regime=rules.regime.output.table,
         primary=rules.judge_claims.output.primary,
         secondary=rules.judge_claims.output.secondary,
         verdicts=rules.judge_claims.output.verdicts,

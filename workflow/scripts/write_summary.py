@@ -16,5 +16,6 @@ extra = {k: pd.read_csv(sm.input[k][0]) if len(sm.input[k]) else None
 text = write_summary(t["primary"], t["verdicts"], t["comparisons"], t["breakpoints"], plan=sm.params.plan,
                      secondary=t["secondary"], sensitivity=extra["sensitivity"], timescale=extra["timescale"],
                      max_cv=sm.params.max_cv,
-                     differentiation=extra["differentiation"], configured=sm.params.differentiation)
+                     differentiation=extra["differentiation"], configured=sm.params.differentiation,
+                     regime=pd.read_csv(sm.input.regime))
 write_text(sm.output.summary, text)

@@ -28,6 +28,7 @@ RUN_RULES: tuple[tuple[str, str], ...] = (
     ("aggregate_tables", "always"),
     ("aggregate_synthesis", "always"),
     ("judge_claims", "always"),
+    ("regime", "always"),
     ("write_summary", "always"),
     ("plot_summary", "always"),
     ("aggregate_sensitivity", "full"),
@@ -98,6 +99,7 @@ WHICH: dict[str, Callable[[Mapping[str, Any], Mapping[str, Any]], bool]] = {
     "synthesis": lambda e, c: arm_can_follow(e),
     "synthesis_shown": lambda e, c: arm_follows(e),
     "compression": _compressed,
+    "recording": lambda e, c: e["type"] == "recording",
 }
 
 
@@ -366,6 +368,16 @@ class Runs:
         """The recordings that one sensitivity sweep reads (an input function)."""
         return sorted({DERIVED["recording"](v["config"], g) for v in self.sensitivity[wildcards.sweep]
                        for g, e in entries(v["config"]).items() if e["type"] == "recording"})
+
+    # -- the regime table ------------------------------------------------------------
+    def regime_targets(self, wildcards) -> list[str]:
+        """The exact method's targets of every recording of a run (an input function)."""
+        from ...methods import exact_method
+
+        conf, exact = self.configs[wildcards.study], exact_method()
+        pattern = self.stages["targets"].outputs["targets"]
+        return [f"{self.producer(wildcards.study, g, 'targets')}/{pattern}".format(gesture=g, method=exact)
+                for g, e in self.gestures[wildcards.study].items() if WHICH["recording"](e, conf)]
 
     # -- the whole postures of the rate-distortion study ------------------------------
     def skeleton_file(self, wildcards) -> str:

@@ -83,7 +83,7 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
                   sensitivity: pd.DataFrame | None = None,
                   timescale: pd.DataFrame | None = None, max_cv: float = 0.25,
                   differentiation: pd.DataFrame | None = None,
-                  configured: Mapping[str, Any] | None = None) -> str:
+                  configured: Mapping[str, Any] | None = None, regime: pd.DataFrame | None = None) -> str:
     """``results/summary.md`` from the judged tables.
 
     Parameters
@@ -102,6 +102,8 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
         The differentiation check (:func:`dppla_bench.study.science.kinematics.choose_differentiation`).
     configured : mapping, optional
         The config's differentiation block, compared with the criterion's choice.
+    regime : pandas.DataFrame, optional
+        ``tables/regime.csv``: the recordings' roles, the verdicts with and without the long ones.
 
     Returns
     -------
@@ -121,4 +123,5 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
         extra.append(timescale_line(timescale, max_cv))
     if differentiation is not None and len(differentiation) and configured is not None:
         extra.append(differentiation_line(differentiation, configured))
-    return summary.summary_markdown(primary, verdicts, comp, p, quoted, extra=extra, secondary=secondary)
+    return summary.summary_markdown(primary, verdicts, comp, p, quoted, extra=extra, secondary=secondary,
+                                    regime=regime)

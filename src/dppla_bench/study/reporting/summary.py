@@ -87,8 +87,23 @@ def claim_sentence(primary: pd.Series, verdicts: pd.DataFrame) -> str:
             f"{_num(primary['p_adjusted'], '{:.3g}')}); {_domain(primary, verdicts)}{_beside(primary)}.")
 
 
+#: how each kind of comparison is paired
+_PAIRED_ON = {"windows": "paired on the same bootstrap windows", "gestures": "paired by gesture, no windows"}
+
+
+def _family_groups(comp: pd.DataFrame) -> list[tuple[str, str, pd.DataFrame]]:
+    """``(domain, family, rows)`` in the table's order (a table without the columns: one group)."""
+    if "domain" not in comp or "family" not in comp:
+        return [("domain", "all", comp)]
+    return [(d, f, g) for (d, f), g in comp.groupby(["domain", "family"], sort=False)]
+
+
 def comparison_lines(comp: pd.DataFrame) -> list[str]:
-    """The comparisons with the baselines, the ones a baseline wins first.
+    """The comparisons with the baselines, per domain and family of tests, the ones a baseline wins first.
+
+    Each family (``domain``: the domain or the controls; ``family``: a rate, or the
+    claims' rates) is corrected on its own; its heading says how many tests it holds.
+    The rows that cannot be tested (fewer than two units) are counted, not listed.
 
     Parameters
     ----------
@@ -98,17 +113,25 @@ def comparison_lines(comp: pd.DataFrame) -> list[str]:
     Returns
     -------
     list of str
-        Markdown bullets.
+        Markdown: a heading line per family and its bullets.
     """
     out = []
     order = {"worse": 0, "no difference": 1, "better": 2, "n/a": 3}
-    for _, r in comp.sort_values("outcome", key=lambda c: c.map(order), kind="stable").iterrows():
-        who = {"worse": f"{r['baseline']} wins", "better": "exact DPPLA wins",
-               "no difference": "no difference", "n/a": "n/a"}[r["outcome"]]
-        out.append(f"- {_STATS.get(r['statistic'], r['statistic'])} against {r['baseline']} (rates {r['rates']}, "
-                   f"{r['n_units']} units): **{who}**, advantage of exact DPPLA {_num(r['advantage'], '{:+.3f}')} "
-                   f"[{_num(r['corrected_low'], '{:+.3f}')}, {_num(r['corrected_high'], '{:+.3f}')}] "
-                   f"(corrected p {_num(r['p_adjusted'], '{:.3g}')}).")
+    for domain, family, g in _family_groups(comp):
+        na = g[g["outcome"] == "n/a"]
+        tested = g[g["outcome"] != "n/a"]
+        where = "the controls (apart from the domain)" if domain == "controls" else "the domain"
+        out.append(f"- **{where}, {family}**: {len(tested)} tests corrected together"
+                   + (f"; {len(na)} not tested (fewer than two units)" if len(na) else "") + ".")
+        for _, r in tested.sort_values("outcome", key=lambda c: c.map(order), kind="stable").iterrows():
+            who = {"worse": f"{r['baseline']} wins", "better": "exact DPPLA wins",
+                   "no difference": "no difference"}[r["outcome"]]
+            on = _PAIRED_ON.get(r.get("paired_on"), "paired")
+            lo, hi = _num(r["corrected_low"], "{:+.3f}"), _num(r["corrected_high"], "{:+.3f}")
+            out.append(f"  - {_STATS.get(r['statistic'], r['statistic'])} against {r['baseline']} (rates "
+                       f"{r['rates']}, {on}, {r['n_units']} units): **{who}**, advantage of exact DPPLA "
+                       f"{_num(r['advantage'], '{:+.3f}')} [{lo}, {hi}] (corrected p "
+                       f"{_num(r['p_adjusted'], '{:.3g}')}).")
     return out
 
 
@@ -192,17 +215,28 @@ def plan_lines(plan: Plan) -> list[str]:
     list of str
     """
     lengths = "; ".join(f"{f} a length check of {s}" for f, s in plan.lengths.items())
-    out = [f"- Domain: synthetic families {', '.join(plan.families)}; recordings {', '.join(plan.recordings)}; "
+    per_rate = ", ".join(f"{r:.2f}" for r in plan.comparison_rates) or "none"
+    outside = "; ".join(f"{n} {r['role']}" for n, r in plan.roles.items() if r["role"] != "domain")
+    rules = plan.flags
+    out = [f"- Domain: synthetic families {', '.join(plan.families)}; recordings {', '.join(plan.recordings)} "
+           f"(the sheet's role domain{'; the others: ' + outside if outside else ''}); "
            f"controls (own table) {', '.join(plan.controls)}."
            + (f" Each generator counts once: {lengths} (reported beside it, not a unit of the domain)."
               if lengths else ""),
+           (f"- Flags (stated before the data, read off the sheet's rate and frames): a recording shorter than "
+            f"{rules.get('min_duration_s', 10):g} s, or recorded below {rules.get('min_source_hz', 60):g} Hz "
+            "(upsampled), is flagged and keeps its role; only the role excluded leaves a recording out.\n"
+            if plan.roles else "") +
            f"- Reference: the {plan.reference} instantaneous measures; a correlation of fewer than "
            f"{plan.min_pairs} pairs, or against a reference whose spread is below {plan.min_reference_sd:g}, "
            "is n/a.",
            f"- Correction: {plan.correction} over the primary endpoints (family-wise alpha {plan.alpha:g}, "
            f"one-sided tests at {plan.alpha / 2:g} and its Holm steps, each claim's two-sided interval at the "
-           f"matching level), and separately over the comparisons with {', '.join(plan.baselines)}; the "
-           f"applications at rate {plan.applications_rate:.2f}.",
+           f"matching level), and separately within each family of comparisons with "
+           f"{', '.join(plan.baselines)}: per domain (the domain's units; the controls' apart, their own "
+           f"families), one family per rate ({per_rate}; the correlations paired on the same bootstrap "
+           f"windows, and at {plan.applications_rate:.2f} the applications, paired by gesture with no "
+           "windows) and one over the claims' rates (each correlation averaged over its claim's rates).",
            "- Verdicts, read off the corrected interval at every rate of the claim: reproduced (at or above the "
            "threshold, the paper's level less its tolerance), exceeded (besides, at or above the level plus the "
            "tolerance), inconclusive (the interval contains the threshold), contradicted (wholly below it at "
@@ -241,20 +275,54 @@ def headline(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame,
     counts = "; ".join(f"{c} " + "/".join(str(v[k]) for k in VERDICTS) for c, v in t.items())
     ref = f", against the {primary['reference'].iloc[0]} measures" if len(primary) else ""
     lines.append(f"- Per unit of the domain{ref} ({'/'.join(VERDICTS)}): {counts}.")
-    if len(comp):
-        oc = comp["outcome"].value_counts()
-        worse = comp[comp["outcome"] == "worse"]
-        lost = "; ".join(f"{_STATS.get(r['statistic'], r['statistic'])} vs {r['baseline']} "
+    dom = comp[comp["domain"] == "domain"] if "domain" in comp else comp
+    if len(dom):
+        oc = dom["outcome"].value_counts()
+        worse = dom[dom["outcome"] == "worse"]
+        lost = "; ".join(f"{_STATS.get(r['statistic'], r['statistic'])} vs {r['baseline']} at {r['rates']} "
                          f"({r['advantage']:+.3f})" for _, r in worse.iterrows()) or "none"
-        lines.append(f"- Against the baselines ({len(comp)} comparisons): exact DPPLA better in "
-                     f"{oc.get('better', 0)}, a baseline better in {oc.get('worse', 0)} ({lost}), no difference "
-                     f"in {oc.get('no difference', 0)}.")
+        n_fam = len(_family_groups(dom))
+        apart = "; the controls apart (below)" if len(dom) < len(comp) else ""
+        lines.append(f"- Against the baselines on the domain ({len(dom)} comparisons in {n_fam} families, "
+                     f"each corrected on its own): exact DPPLA better in {oc.get('better', 0)}, a baseline "
+                     f"better in {oc.get('worse', 0)} ({lost}), no difference in "
+                     f"{oc.get('no difference', 0)}, not tested in {oc.get('n/a', 0)}{apart}.")
     return "\n".join(lines + list(extra or []))
+
+
+def role_rows(plan: Plan, regime: pd.DataFrame | None = None) -> list[str]:
+    """Each recording's role and why, its flags, length and source rate (a Markdown table).
+
+    Parameters
+    ----------
+    plan : Plan
+        Its roles (the recordings sheet's).
+    regime : pandas.DataFrame, optional
+        ``tables/regime.csv`` (the measured length and median stroke).
+
+    Returns
+    -------
+    list of str
+        Empty without recordings.
+    """
+    if not plan.roles:
+        return []
+    rec = regime[regime["kind"] == "recording"].drop_duplicates("unit").set_index("unit") if regime is not None \
+        else None
+    out = ["| recording | role | why | flags (plan.flags) | length (s) | source (Hz) | median stroke (s) |",
+           "|---|---|---|---|---|---|---|"]
+    for n, r in plan.roles.items():
+        length = rec.loc[n, "length_s"] if rec is not None and n in rec.index else r.get("duration_s")
+        stroke = rec.loc[n, "stroke_s"] if rec is not None and n in rec.index else None
+        flags = "; ".join(r.get("flags") or []) or "none"
+        out.append(f"| {n} | {r['role']} | {r.get('reason') or 'the sheet default'} | {flags} | "
+                   f"{_num(length, '{:.1f}')} | {_num(r.get('rate'), '{:g}')} | {_num(stroke, '{:.2f}')} |")
+    return out
 
 
 def summary_markdown(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame, plan: Plan,
                      breaks: pd.DataFrame | None = None, extra: list[str] | None = None,
-                     secondary: pd.DataFrame | None = None) -> str:
+                     secondary: pd.DataFrame | None = None, regime: pd.DataFrame | None = None) -> str:
     """The content of ``results/summary.md``.
 
     Parameters
@@ -269,11 +337,16 @@ def summary_markdown(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.Dat
         More headline bullets (as in :func:`headline`).
     secondary : pandas.DataFrame, optional
         The secondary endpoints (:func:`secondary_rows`).
+    regime : pandas.DataFrame, optional
+        ``tables/regime.csv`` (:func:`dppla_bench.study.analyses.regime.regime_table`).
 
     Returns
     -------
     str
     """
+    from ..analyses.regime import regime_lines
+
+    extra = list(extra or []) + regime_lines(regime)
     out = ["# Summary of the study", "", "Generated from `results/tables/` (every number below comes from",
            "the tables): `primary.csv`, `comparisons.csv`, `verdicts.csv` (per unit: `results/verdicts.md`).", "",
            HEADLINE[0], headline(primary, verdicts, comp, extra), HEADLINE[1], "",
@@ -296,5 +369,8 @@ def summary_markdown(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.Dat
                 f"{_num(b['rate_below'].max(), '{:.2f}')} ({never} of {len(b)} gestures never); mean target gap "
                 f"over stroke duration there {_num(b['gap_over_stroke_below'].min(), '{:.2f}')} to "
                 f"{_num(b['gap_over_stroke_below'].max(), '{:.2f}')}.", ""]
+    roles = role_rows(plan, regime)
+    if roles:
+        out += ["## The recordings: their roles (the sheet's) and why", "", *roles, ""]
     out += ["## The analysis plan (stated before the data)", "", *plan_lines(plan), ""]
     return "\n".join(out)
