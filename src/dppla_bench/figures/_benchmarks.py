@@ -10,54 +10,35 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
-from ._style import EXACT, FigAxes, plt_sns
+from ._style import EXACT, LABELS, MEASURE_ORDER, PAGE_IN, TITLES, FigAxes, plt_sns
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 
-def fig_rate_distortion(df: pd.DataFrame) -> tuple[Figure, npt.NDArray[np.object_]]:
-    """RMSE against stored floats (share of raw), one panel per gesture.
-
-    Points above 100% of the raw numbers (no compression) are drawn grey; peers are
-    dashed, DPPLA schemes solid.
+def fig_rate_distortion(df: pd.DataFrame, ncols: int = 4) -> tuple[Figure, npt.NDArray[np.object_]]:
+    """The study's rate-distortion figure: the paper's small multiples
+    (:func:`dppla_bench.figures.fig_rate_distortion_grid`), one panel per gesture,
+    ``ncols`` a row, a page wide (about 2100 px at the saved 300 dpi, whatever the
+    number of gestures), the schemes' styles from the scheme registry and one legend
+    below every panel.
 
     Parameters
     ----------
     df : pandas.DataFrame
         A rate-distortion table (:func:`dppla_bench.compression.rate_distortion.rate_distortion`).
+    ncols : int
+        Panels per row.
 
     Returns
     -------
     fig : matplotlib.figure.Figure
-    axes : array (1, n_gestures) of matplotlib Axes
+    axes : array (rows, ncols) of matplotlib Axes
+        Unused panels hidden.
     """
-    plt, sns = plt_sns()
-    ok = df[np.isfinite(df["rmse"]) & (df["share"] > 0) & (df["rmse"] > 0)]  # log axes
-    gestures = list(dict.fromkeys(df["gesture"]))
-    fig, axes = plt.subplots(1, max(1, len(gestures)), figsize=(4.2 * max(1, len(gestures)), 3.6),
-                             squeeze=False, sharey=False)
-    schemes = sorted(set(ok["scheme"]))
-    palette = dict(zip(schemes, sns.color_palette("tab10" if len(schemes) <= 10 else "husl", max(10, len(schemes)))))
-    for ax, g in zip(axes[0], gestures):
-        sub = ok[ok["gesture"] == g]
-        for scheme, part in sub.groupby("scheme", sort=True):
-            part = part.sort_values("share")
-            inside = part[part["share"] <= 1.0]
-            style = "o--" if "family" in part and part["family"].iloc[0] == "peer" else "o-"  # peers dashed
-            ax.plot(inside["share"] * 100, inside["rmse"] * 1e3, style, ms=3, label=scheme, color=palette[scheme])
-            over = part[part["share"] > 1.0]
-            ax.plot(over["share"] * 100, over["rmse"] * 1e3, "o", ms=3, color="0.75")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlim(0.8, 400)
-        ax.axvline(100, color="0.6", lw=0.8, ls="--")
-        ax.set_title(g)
-        ax.set_xlabel("stored floats (% of raw n d)")
-    axes[0][0].set_ylabel("RMSE per sample (mm if X in m)")
-    axes[0][-1].legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    return fig, axes
+    from ._paper import fig_rate_distortion_grid
+
+    return fig_rate_distortion_grid(df, ncols=ncols)
 
 
 def fig_engine_time(df: pd.DataFrame) -> FigAxes:
@@ -82,9 +63,33 @@ def fig_engine_time(df: pd.DataFrame) -> FigAxes:
     return g.figure, g.axes
 
 
+def _sources(table: pd.DataFrame) -> dict[str, str]:
+    """``{gesture: "synthetic" or "recorded"}``: the table's ``source`` column, else
+    synthetic for the gestures with rows against the exact ground truth (as
+    :func:`dppla_bench.study.claims.units` infers it)."""
+    if "source" in table:
+        return dict(zip(table["gesture"], table["source"].fillna("recorded")))
+    exact = set(table.loc[table["reference"] == "exact", "gesture"]) if "reference" in table else set()
+    return {g: "synthetic" if g in exact else "recorded" for g in table["gesture"]}
+
+
+def _key_label(key: str) -> str:
+    """A swept key as an axis label: ``synthetic_noise_mm`` -> "synthetic noise (mm)"."""
+    for tail, unit in (("_mm", "mm"), ("_hz", "Hz"), ("_s", "s")):
+        if key.endswith(tail):
+            return f"{key[: -len(tail)].replace('_', ' ')} ({unit})"
+    return key.replace("_", " ")
+
+
 def fig_sweep(table: pd.DataFrame, key: str, *, rates: Sequence[float], method: str = EXACT,
-                 reference: str = "estimated") -> tuple[Figure, npt.NDArray[np.object_]]:
-    """Each measure's correlation against the swept value, with its bootstrap band.
+              reference: str = "estimated") -> tuple[Figure, npt.NDArray[np.object_]]:
+    """Each measure's correlation against the swept value, with its bootstrap band (page wide).
+
+    One panel per measure, each with its y label; one colour per family or recording,
+    one line style per rate. Synthetic families are drawn with markers, recordings
+    thinner and without: a sweep of a ``synthetic_*`` key (the noise added to the
+    synthetic gestures) leaves the recordings unchanged, so their lines are flat, and
+    the legend's title says so.
 
     Parameters
     ----------
@@ -103,28 +108,46 @@ def fig_sweep(table: pd.DataFrame, key: str, *, rates: Sequence[float], method: 
     axes : array (3,) of matplotlib Axes
     """
     plt, sns = plt_sns()
+    source = _sources(table)
     d = table[(table["method"] == method) & (table["reference"] == reference)]
     d = d[np.isin(d["rate"].round(2), np.round(rates, 2))]
-    measures = ["velocity", "acceleration", "curvature"]
-    fig, axes = plt.subplots(1, 3, figsize=(10, 3.4), sharey=False)
+    d = d.assign(family=d["family"].fillna(d["gesture"]) if "family" in d else d["gesture"])
+    d = d.assign(source=d["gesture"].map(source))
+    measures = [m for m in MEASURE_ORDER[:3] if m in set(d["measure"])] or list(MEASURE_ORDER[:3])
+    fig, axes = plt.subplots(1, len(measures), figsize=(PAGE_IN, 2.5), sharey=False, squeeze=False)
+    axes = axes[0]
     numeric = pd.api.types.is_numeric_dtype(d[key])
     values = sorted(d[key].unique()) if numeric else list(dict.fromkeys(d[key]))
     x_of = (lambda v: v) if numeric else (lambda v: values.index(v))
-    colours = dict(zip(dict.fromkeys(d["family"]), sns.color_palette("tab10", d["family"].nunique())))
-    styles = dict(zip(sorted(set(np.round(rates, 2))), ["-", "--", ":", "-."]))
+    families = sorted(dict.fromkeys(d["family"]), key=lambda f: (d.loc[d["family"] == f, "source"].iloc[0] != "synthetic", str(f)))
+    colours = dict(zip(families, sns.color_palette("colorblind", max(1, len(families)))))
+    styles = dict(zip(sorted(set(np.round(rates, 2))), ["-", "--", ":", "-."] * 4))
+    recorded = set(d.loc[d["source"] == "recorded", "family"])
     for ax, measure in zip(axes, measures):
         m = d[d["measure"] == measure]
-        for (fam, rate), g in m.groupby(["family", m["rate"].round(2)], sort=False):
-            g = g.groupby(key, sort=False)[["pearson", "ci_low", "ci_high"]].mean().reset_index()
-            g = g.assign(x=g[key].map(x_of)).sort_values("x")
-            ax.plot(g["x"], g["pearson"], styles[rate], color=colours[fam], marker="o", ms=3,
-                    label=f"{fam}, rate {rate:.2f}")
-            ax.fill_between(g["x"], g["ci_low"], g["ci_high"], color=colours[fam], alpha=0.15, lw=0)
-        ax.set_title(measure)
-        ax.set_xlabel(key)
+        for fam in families:
+            mf = m[m["family"] == fam]
+            for rate, g in mf.groupby(mf["rate"].round(2).to_numpy(), sort=True):
+                g = g.groupby(key, sort=False)[["pearson", "ci_low", "ci_high"]].mean().reset_index()
+                g = g.assign(x=g[key].map(x_of)).sort_values("x")
+                rec = fam in recorded
+                look = {"lw": 0.8, "marker": None} if rec else {"lw": 1.1, "marker": "o", "ms": 2.6}
+                ax.plot(g["x"], g["pearson"], styles[rate], color=colours[fam], zorder=3 if rec else 4,
+                        label=f"{fam}{' (recording)' if rec else ''}, rate {rate:.2f}", **look)
+                ax.fill_between(g["x"], g["ci_low"], g["ci_high"], color=colours[fam], alpha=0.12, lw=0)
+        ax.set_title(TITLES[measure])
+        ax.set_xlabel(_key_label(key))
+        ax.set_ylabel(LABELS[measure])
         if not numeric:
             ax.set_xticks(range(len(values)), values, rotation=30, ha="right")
-    axes[0].set_ylabel(f"r, {method} targets vs instantaneous")
-    axes[-1].legend(fontsize=6, loc="center left", bbox_to_anchor=(1.02, 0.5))
-    fig.tight_layout()
+    fig.tight_layout(w_pad=0.8)
+    handles = {}
+    for ax in axes:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    title = f"{method} targets vs instantaneous ({reference}); band: bootstrap 95%"
+    if recorded and key.startswith("synthetic"):
+        title += "\nrecordings (no markers): unchanged by the sweep (no noise added), so flat"
+    fig.legend(list(handles.values()), list(handles), loc="upper center", bbox_to_anchor=(0.5, 0.0),
+               ncol=min(3, max(1, len(handles))), frameon=False, title=title)
     return fig, axes

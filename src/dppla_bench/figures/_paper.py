@@ -1,6 +1,6 @@
-"""Figures drawn for the reproduction paper where the study's own does not fit a printed
-page: the rate-distortion figure is one row of every gesture (4.2 in each), redrawn here
-as small multiples a page wide."""
+"""The rate-distortion figure as small multiples a page wide (rows of ``ncols`` gestures):
+the paper's and the study's (``figures/rate_distortion.png``, through
+:func:`dppla_bench.figures.fig_rate_distortion`) alike."""
 
 from __future__ import annotations
 
@@ -73,7 +73,7 @@ def fig_rate_distortion_grid(table: pd.DataFrame, ncols: int = 4) -> tuple[Figur
     ncols = max(1, min(ncols, len(gestures)))
     nrows = max(1, int(np.ceil(len(gestures) / ncols)))
     width = PAGE_IN if ncols > 2 else PAGE_IN * 0.62
-    fig, axes = plt.subplots(nrows, ncols, figsize=(width, 1.6 * nrows + 0.7), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width, 1.65 * nrows + 0.3), sharex=True, squeeze=False)
     present = list(dict.fromkeys(d["scheme"]))
     styled = scheme_styles()
     schemes = [s for s in styled if s in present] + [s for s in present if s not in styled]
@@ -112,7 +112,9 @@ def fig_rate_distortion_grid(table: pd.DataFrame, ncols: int = 4) -> tuple[Figur
     for ax in axes.flat:
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
-    fig.tight_layout(h_pad=0.6, w_pad=0.4, rect=(0, 0.1 if nrows == 1 else 0.06, 1, 1))
-    fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=4, frameon=False,
-               bbox_to_anchor=(0.5, 0.0))
+    fig.tight_layout(h_pad=0.6, w_pad=0.4)
+    # below the panels (the saved figure grows to hold it: figures.save crops tight), so that
+    # however many schemes it lists it never covers the bottom row's axis labels
+    fig.legend(list(handles.values()), list(handles.keys()), loc="upper center", ncol=min(4, max(1, len(handles))),
+               frameon=False, bbox_to_anchor=(0.5, 0.0))
     return fig, axes
