@@ -72,7 +72,7 @@ def _parser():
                            formatter_class=argparse.RawDescriptionHelpFormatter)
         s.add_argument("file", metavar="FILE", help="C3D, TRC or BVH recording, or a .npy/.csv array (n, d)")
         s.add_argument("--endpoint", metavar="E", help="marker or joint followed (recordings; "
-                       "comma-separated names: their midpoint; 'all': every marker or joint, the whole posture)")
+                       "names separated by ';' as in the sheet, e.g. 'RWRA;RWRB': their midpoint; 'all': every marker or joint, the whole posture)")
         s.add_argument("--origin", metavar="O", help="marker or joint subtracted (recordings), e.g. the shoulder")
         mode = s.add_mutually_exclusive_group(required=True)
         mode.add_argument("--rate", metavar="R", type=float,
@@ -278,7 +278,7 @@ def _load_points(args):
             raise InputError(f"{path}: a recording needs --endpoint and --origin")
         from .data.gestures import load_recording
 
-        split = [n.strip() for n in args.endpoint.split(",")], [n.strip() for n in args.origin.split(",")]
+        split = [n.strip() for n in args.endpoint.split(";")], [n.strip() for n in args.origin.split(";")]  # as the sheet
         endpoint = "all" if split[0] == ["all"] else split[0]
         g = load_recording(path, endpoint=endpoint, origin=split[1], rate=args.fs, max_gap_s=args.max_gap,
                            units=args.units, frames=args.frames, min_samples=3)
