@@ -40,8 +40,8 @@ def own(tmp_path_factory):
 
 #: the README's command (its own-folder recipe), on the tiny study's settings
 def readme_command(data, *extra):
-    return [SNAKEMAKE, "--cores", "all", "--configfile", "config/test.yaml", "--config", f"data_dir={data}",
-            "recordings_sheet=config/mine.tsv", "synthetic=[]", *extra]
+    return [SNAKEMAKE, "--cores", "all", *extra, "--configfile", "config/test.yaml", "--config",
+            f"data_dir={data}", "recordings_sheet=config/mine.tsv", "synthetic=[]"]
 
 
 def test_the_drafted_sheet_passes_the_schema_unedited_and_writes_its_defaults(own):
