@@ -10,7 +10,7 @@ $(STAMP): pyproject.toml Makefile
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "needs $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade "pip>=24"
-	$(BIN)/python -m pip install --quiet -e ".[workflow,test,docs]"
+	$(BIN)/python -m pip install --quiet -e ".[workflow,test,docs,interop]"
 	@# the comparison peers the study reports (Blender's bpy), where PyPI has a wheel for
 	@# this platform; elsewhere the study says on each Blender row that it was not run
 	@if $(BIN)/python -m dppla_bench.compression.peers.wheels; then \

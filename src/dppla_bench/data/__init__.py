@@ -6,3 +6,6 @@ inverse kinematics (:mod:`.synthesis`). The layer stands below :mod:`dppla_bench
 the keys' exports live in :mod:`dppla_bench.keys.export` and the compression peers in
 :mod:`dppla_bench.compression.peers`.
 """
+
+from .interop import (as_array, as_gesture, from_kineticstoolkit, from_pyomeca,  # noqa: F401
+                      to_kineticstoolkit, to_pyomeca)
