@@ -237,6 +237,8 @@ def test_bad_outputs_are_refused(trc_markers):
         _refused(fn, db.load_recording(TRC, endpoint="centusrs", origin="ac"), match="no meta\\['names'\\]")
     _refused(as_gesture, X, match="not ndarray")
     _refused(as_array, X, ["a"], match="points= and units= are for named points")
+    _refused(as_array, {"x": 1}, match="a dict is not an array of numbers")
+    _refused(as_array, [[1.0, 2.0], [3.0]], match="a list is not an array of numbers")
 
 
 @pytest.mark.parametrize("module, fn", [("kineticstoolkit", to_kineticstoolkit), ("pyomeca", to_pyomeca)])

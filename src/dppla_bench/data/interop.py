@@ -454,7 +454,8 @@ def as_array(obj: Any, points: str | list[str] | None = None, *, units: str | No
     Raises
     ------
     InputError
-        As the ``from_*`` functions; ``points`` or ``units`` with an array or gesture.
+        As the ``from_*`` functions; ``points`` or ``units`` with an array or gesture;
+        anything else that is not an array of numbers.
 
     Examples
     --------
@@ -469,7 +470,11 @@ def as_array(obj: Any, points: str | list[str] | None = None, *, units: str | No
         raise InputError(f"as_array: points= and units= are for named points, not a {type(obj).__name__}")
     if isinstance(obj, Gesture):
         return obj.X
-    return np.asarray(obj, dtype=float)
+    try:
+        return np.asarray(obj, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"as_array: a {type(obj).__name__} is not an array of numbers, a gesture "
+                         "or named points") from None
 
 
 def as_gesture(obj: Any, points: str | list[str] | None = None, *, units: str | None = None) -> Gesture:
