@@ -5,7 +5,10 @@ stay within 0.6 m of the origin: glTF accessors and Blender's F-curves are float
 so positions keep ~6e-8 m there and key times ``t / fs`` ~1e-7 s (see the module's
 docstring), well inside the issue's 1e-6 m. The files are checked by pygltflib (read
 back, its validator) and by the specification's rules written out here; the Khronos
-glTF-Validator is not run.
+glTF-Validator is not run. The ``.blend`` files (:mod:`dppla_bench.keys.blend`) and the
+glTF files imported by ``python -m dppla_bench.keys.blender_import`` are reopened in a
+fresh Blender and every F-curve evaluated at every sample's frame
+(tests/blender_blend_worker.py).
 """
 
 import base64
@@ -310,6 +313,181 @@ def test_blender_import_is_the_reconstruction(blender, X, kind, ext):
     else:
         assert int(got["n_fixed"]) == 3 * len(NAMES)
         assert raw > 10 * TOL_M  # the importer alone drops the tangents (what the fix-up is for)
+
+
+# ---- .blend: Blender's own F-curves (write_blend) and the glTF route (blender_import) --------
+
+RATE_29 = 29.97  # a non-integer rate: fps 30, fps_base 30 / 29.97
+
+
+def bezier_2d(curve, frames):
+    """An independent evaluation of Blender's F-curve model: the segment's 2-D cubic Bezier
+    (frame, value) solved for the Bezier parameter at each frame (bisection)."""
+    f, y = curve.co[:, 0], curve.co[:, 1]
+    k = np.clip(np.searchsorted(f, frames, side="right") - 1, 0, len(f) - 2)
+    P = [np.c_[f[k], y[k]], curve.handle_right[k], curve.handle_left[k + 1], np.c_[f[k + 1], y[k + 1]]]
+    lo, hi = np.zeros(len(frames)), np.ones(len(frames))
+    for _ in range(60):
+        u = (lo + hi) / 2
+        x = sum(w * p[:, 0] for w, p in zip(((1 - u) ** 3, 3 * (1 - u) ** 2 * u, 3 * (1 - u) * u**2, u**3), P))
+        lo, hi = np.where(x < frames, u, lo), np.where(x < frames, hi, u)
+    u = (lo + hi) / 2
+    if curve.interpolation == "LINEAR":
+        s = (frames - f[k]) / (f[k + 1] - f[k])
+        return (1 - s) * y[k] + s * y[k + 1]
+    return sum(w * p[:, 1] for w, p in zip(((1 - u) ** 3, 3 * (1 - u) ** 2 * u, 3 * (1 - u) * u**2, u**3), P))
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_blend_curves_are_the_reconstruction_and_carry_dpplas_handles(X, kind):
+    """Without Blender: the F-curves' keys and handles, evaluated as Blender's 2-D Beziers."""
+    from dppla_bench.keys.blend import blend_curves
+
+    keys = make_keys(X, TARGETS, kind, fs=FS)
+    curves = blend_curves(keys, NAMES)
+    assert [(c.name, c.index) for c in curves] == [(nm, i) for nm in NAMES for i in range(3)]
+    Y, frames = expected(X, kind), np.arange(len(X), dtype=float)
+    L = np.diff(TARGETS)
+    for c in curves:
+        j = NAMES.index(c.name)
+        assert c.interpolation == ("LINEAR" if kind == "linear" else "BEZIER")
+        assert np.array_equal(c.co[:, 0], TARGETS) and np.array_equal(c.co[:, 1], keys.values[:, 3 * j + c.index])
+        assert np.allclose(c.handle_right[:-1, 0] - TARGETS[:-1], L / 3) and np.allclose(
+            TARGETS[1:] - c.handle_left[1:, 0], L / 3)  # time linear in the Bezier parameter
+        if kind == "bezier":  # the handles DPPLA chose, as they are
+            assert np.array_equal(c.handle_right[:-1, 1], keys.handles[:, 0, 3 * j + c.index])
+            assert np.array_equal(c.handle_left[1:, 1], keys.handles[:, 1, 3 * j + c.index])
+        if kind == "hermite":  # the one-third rule
+            v = keys.tangents[:, 3 * j + c.index]
+            assert np.allclose(c.handle_right[:-1, 1], c.co[:-1, 1] + L * v[:-1] / (3 * FS), rtol=0, atol=1e-15)
+            assert np.allclose(c.handle_left[1:, 1], c.co[1:, 1] - L * v[1:] / (3 * FS), rtol=0, atol=1e-15)
+        assert np.abs(bezier_2d(c, frames) - Y[j, :, c.index]).max() < 1e-12
+
+
+@pytest.fixture(scope="module")
+def blends(X, files, tmp_path_factory):
+    """.blend files of every kind (write_blend at 120 Hz, Hermite and Bezier at 29.97 Hz too) and
+    the glTF files through ``python -m dppla_bench.keys.blender_import``, reopened in a fresh
+    Blender (one process) and evaluated at every sample's frame."""
+    from dppla_bench.keys.blend import bpy_available, write_blend
+
+    if not bpy_available():
+        pytest.skip("bpy (Blender as a Python module, the 'peers' extra: pip install \"dppla-bench[peers]\" "
+                    "or make) cannot be imported")
+    d = tmp_path_factory.mktemp("blend")
+    made = {}
+    for kind in KINDS:
+        made[kind, FS] = write_blend(d / f"{kind}.blend", make_keys(X, TARGETS, kind, fs=FS), NAMES)
+    for kind in ("bezier", "hermite"):
+        made[kind, RATE_29] = write_blend(d / f"{kind}_29.blend", make_keys(X, TARGETS, kind, fs=RATE_29), NAMES)
+    imports = {}
+    for kind, ext in [(k, ".glb") for k in KINDS] + [("bezier", ".gltf")]:
+        out = d / f"{kind}_from{ext}.blend"
+        proc = subprocess.run([sys.executable, "-m", "dppla_bench.keys.blender_import", str(files[kind][ext]),
+                               str(out)], capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        imports[kind, ext] = (out, proc.stdout.strip().splitlines()[-1])
+    order = list(made) + list(imports)
+    paths = [str(made[o]) for o in made] + [str(imports[o][0]) for o in imports]
+    frames = d / "frames.npy"
+    np.save(frames, np.arange(len(X), dtype=float))
+    out = d / "sampled.npz"
+    proc = subprocess.run([sys.executable, str(HERE / "blender_blend_worker.py"), str(out), str(frames), *paths],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    with np.load(out) as z:
+        res = {o: {k[:-len(f"_{i}")]: z[k] for k in z.files if k.endswith(f"_{i}")} for i, o in enumerate(order)}
+        version = str(z["version"])
+    for o in imports:
+        res[o]["said"] = imports[o][1]
+    return res | {"version": version}
+
+
+def by_name(got):
+    """The sampled curves in NAMES order: (p, n, 3)."""
+    names = list(got["names"])
+    return got["curves"][[names.index(nm) for nm in NAMES]], got["world"][[names.index(nm) for nm in NAMES]]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_blend_reopened_in_blender_is_the_reconstruction(blends, X, kind):
+    got = blends[kind, FS]
+    curves, world = by_name(got)
+    Y = expected(X, kind)
+    err, err_world = float(np.abs(curves - Y).max()), float(np.abs(world - Y).max())
+    print(f"Blender {blends['version']} .blend {kind}: F-curves {err:.3g} m, scene {err_world:.3g} m")
+    assert err < TOL_M and err_world < TOL_M
+    assert sorted(got["names"]) == sorted(NAMES)
+    assert list(got["types"]) == [f"{'LINEAR' if kind == 'linear' else 'BEZIER'} FREE FREE"]
+    assert int(got["fps"]) == 120 and float(got["fps_base"]) == 1.0 and float(got["scale_length"]) == 1.0
+    assert list(got["frame_range"]) == [TARGETS[0], TARGETS[-1]]
+    meta = json.loads(str(got["meta"]))
+    assert meta["kind"] == kind and meta["key_samples"] == TARGETS.tolist() and meta["units"] == "m"
+    # the stored keyframes and handles are blend_curves' to float32
+    from dppla_bench.keys.blend import blend_curves
+
+    want = {(c.name, c.index): np.c_[c.co, c.handle_left, c.handle_right]
+            for c in blend_curves(make_keys(X, TARGETS, kind, fs=FS), NAMES)}
+    stored = got["keyframes"].reshape(len(NAMES), 3, len(TARGETS), 6)
+    for j, nm in enumerate(sorted(NAMES)):
+        for i in range(3):
+            assert np.array_equal(stored[j, i], want[nm, i].astype(np.float32).astype(np.float64))
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+def test_blend_at_a_non_integer_rate(blends, X, kind):
+    """29.97 Hz: fps 30 and fps_base 30 / 29.97 (Blender's rate fps / fps_base); frame = sample."""
+    got = blends[kind, RATE_29]
+    Y = reconstruct(X, TARGETS, kind, fs=RATE_29)
+    Y = Y.reshape(len(Y), -1, 3).transpose(1, 0, 2)
+    curves, _ = by_name(got)
+    err = float(np.abs(curves - Y).max())
+    print(f"Blender {blends['version']} .blend {kind} at {RATE_29} Hz: {err:.3g} m")
+    assert err < TOL_M
+    assert int(got["fps"]) == 30 and abs(30 / float(got["fps_base"]) - RATE_29) < 1e-5
+
+
+@pytest.mark.parametrize("kind, ext", [(k, ".glb") for k in KINDS] + [("bezier", ".gltf")])
+def test_gltf_through_blender_import_is_the_reconstruction(blends, X, kind, ext):
+    """``python -m dppla_bench.keys.blender_import keys.gltf keys.blend``: the tangents applied."""
+    got = blends[kind, ext]
+    curves, _ = by_name(got)
+    err = float(np.abs(curves @ export.GLTF_TO_BLENDER - expected(X, kind)).max())  # Z-up back to Y-up
+    print(f"Blender {blends['version']} glTF {kind} {ext} via blender_import: {err:.3g} m ({got['said']})")
+    assert err < TOL_M
+    n = 0 if kind == "linear" else 3 * len(NAMES)
+    assert got["said"].endswith(f"{len(NAMES)} objects, {n} F-curves given the file's CUBICSPLINE tangents")
+
+
+def test_blend_and_blender_import_without_bpy_say_how_to_get_it(X, tmp_path, monkeypatch, capsys):
+    from dppla_bench.keys import blend, blender_import
+
+    monkeypatch.setattr(blend, "bpy_available", lambda python=None: False)
+    with pytest.raises(blend.BlenderUnavailable, match=r'needs bpy.*pip install "dppla-bench\[peers\]".*or make'):
+        blend.write_blend(tmp_path / "k.blend", make_keys(X, TARGETS, "bezier", fs=FS), NAMES)
+    assert not (tmp_path / "k.blend").exists()
+    gl = export.write_gltf(tmp_path / "k.glb", make_keys(X, TARGETS, "bezier", fs=FS), NAMES)
+    monkeypatch.setitem(sys.modules, "bpy", None)  # import bpy fails
+    assert blender_import.main([gl, str(tmp_path / "k.blend")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'pip install "dppla-bench[peers]"' in err[0], err
+
+
+def test_write_blend_bad_input_names_the_argument(X, tmp_path):
+    from dppla_bench.keys.blend import write_blend
+
+    keys = make_keys(X, TARGETS, "hermite", fs=FS)
+    for call, message in [
+        (lambda: write_blend(tmp_path / "k.gltf", keys, NAMES), r"path must end in .blend"),
+        (lambda: write_blend(tmp_path / "k.blend", keys, ["a", "b"]), r"names .*3 points .*got 2"),
+        (lambda: write_blend(tmp_path / "k.blend", keys, ["a" * 64, "b", "c"]), r"at most 63 bytes"),
+        (lambda: write_blend(tmp_path / "k.blend", keys, NAMES, fs=100.0), r"fs must equal keys.fs"),
+        (lambda: write_blend(tmp_path / "k.blend", Keys("hermite", keys.times, keys.values, None, None, FS)),
+         r"keys.tangents must have shape"),
+    ]:
+        with pytest.raises(db.InputError, match=message):
+            call()
+    assert not (tmp_path / "k.blend").exists()
 
 
 # ---- C3D -----------------------------------------------------------------------------------

@@ -31,7 +31,9 @@ ordinary speeds (subtract a reference point first if needed).
 Blender (4.2's glTF importer) keeps the keys of a CUBICSPLINE sampler but drops its
 tangents and gives the keys automatic Bezier handles; :func:`apply_gltf_tangents_in_blender`
 sets the handles from the file's tangents after the import, which makes Blender's
-F-curves the reconstruction's cubics.
+F-curves the reconstruction's cubics. One line does both and saves a ``.blend`` (with
+``bpy``, the ``peers`` extra): ``python -m dppla_bench.keys.blender_import keys.gltf keys.blend``.
+:func:`dppla_bench.keys.blend.write_blend` writes the keys as a ``.blend`` directly.
 
 :func:`write_c3d` writes any ``(n, 3 p)`` trajectory (a reconstruction, say) as C3D markers
 with ezc3d, readable by :func:`dppla_bench.read_markers`.
