@@ -10,7 +10,9 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
-from ._style import EXACT, LABELS, MEASURE_ORDER, PAGE_IN, TITLES, FigAxes, plt_sns
+from ._style import (
+    COLUMN_IN, EXACT, LABELS, MEASURE_ORDER, PAGE_IN, TITLES, FigAxes, method_palette, method_style, plt_sns,
+)
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -41,26 +43,59 @@ def fig_rate_distortion(df: pd.DataFrame, ncols: int = 4) -> tuple[Figure, npt.N
     return fig_rate_distortion_grid(df, ncols=ncols)
 
 
-def fig_engine_time(df: pd.DataFrame) -> FigAxes:
-    """Time against n (log-log), one line per method, one panel per rate.
+def fig_engine_time(df: pd.DataFrame, ncols: int = 2) -> FigAxes:
+    """Time against n (log-log), one line per method, one panel per rate, ``ncols``
+    panels a row, a page wide; one legend below the panels.
 
     Parameters
     ----------
     df : pandas.DataFrame
         The engine benchmark's table (:func:`dppla_bench.study.reporting.bench.benchmark`).
+    ncols : int
+        Panels per row.
 
     Returns
     -------
     fig : matplotlib.figure.Figure
-    axes : array of matplotlib Axes
+    axes : array (rows, ncols) of matplotlib Axes
+        Unused panels hidden.
     """
     plt, sns = plt_sns()
     d = df[(df["d"] == df["d"].min()) & ~df["method"].isin(["ruptures.Dynp", "lower_bound"])]
-    g = sns.relplot(data=d, x="n", y="seconds", hue="method", col="rate", kind="line", marker="o",
-                    height=3.4, aspect=1.0)
-    g.set(xscale="log", yscale="log")
-    g.figure.suptitle("engine time vs n (median of repeats, JIT excluded)", y=1.03)
-    return g.figure, g.axes
+    d = d[np.isfinite(d["rate"].astype(float)) & (d["seconds"].astype(float) > 0)]
+    rates = sorted(d["rate"].unique()) or [np.nan]
+    ncols = max(1, min(ncols, len(rates)))
+    nrows = int(np.ceil(len(rates) / ncols))
+    fig, axes = plt.subplots(nrows, ncols, figsize=(PAGE_IN if ncols > 1 else COLUMN_IN, 2.3 * nrows + 0.3),
+                             sharex=True, sharey=True, squeeze=False)
+    methods = list(dict.fromkeys(d["method"]))
+    palette = method_palette(methods, sns)
+    for k, rate in enumerate(rates):
+        ax = axes[k // ncols, k % ncols]
+        part = d[d["rate"] == rate]
+        for m in sorted(methods, key=lambda x: x == EXACT):
+            q = part[part["method"] == m].groupby("n")["seconds"].median()
+            if len(q):
+                ax.plot(q.index, q.to_numpy(), **method_style(m, palette))
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(f"rate {rate:.2f}")
+        if k % ncols == 0:
+            ax.set_ylabel("time (s, median of repeats)")
+        if k + ncols >= len(rates):
+            ax.set_xlabel("samples $n$")
+            ax.xaxis.set_tick_params(labelbottom=True)
+    for k in range(len(rates), nrows * ncols):
+        axes[k // ncols, k % ncols].set_visible(False)
+    handles = {}
+    for ax in axes.flat:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.tight_layout()
+    fig.legend(list(handles.values()), list(handles), loc="upper center", bbox_to_anchor=(0.5, 0.0),
+               ncol=min(4, max(1, len(handles))), frameon=False,
+               title=f"engine time vs n, d = {d['d'].min() if len(d) else ''} (JIT excluded)")
+    return fig, axes
 
 
 def _sources(table: pd.DataFrame) -> dict[str, str]:

@@ -199,7 +199,7 @@ def fig_methods(errors: pd.DataFrame, corr: pd.DataFrame, levels: Levels | None 
         ax.set_xlabel(RATE_LABEL)
         rate_axis(ax, corr["rate"])
     h, lab = axes[0, -1].get_legend_handles_labels()
-    fig.legend(h, lab, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=len(lab), frameon=False)
+    fig.legend(h, lab, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=min(5, max(1, len(lab))), frameon=False)
     fig.tight_layout()
     return fig, axes
 
@@ -275,6 +275,6 @@ def fig_differentiation(df: pd.DataFrame) -> FigAxes:
         ax.set_xscale("log")
         ax.set_xlabel(label)
         ax.legend(title="noise (mm)")
-    axes[0].set_ylabel("")
+    axes[0].set_ylabel("candidate (method, parameters)")
     fig.tight_layout()
     return fig, axes
