@@ -183,3 +183,14 @@ def test_the_figures_draw_the_threshold_tested_beside_the_paper_level_and_colour
         assert texts[v] == VERDICT_COLOURS[v]
     assert "threshold tested" in [t.get_text() for t in axes[0].get_legend().get_texts()]
     _saved(fig, tmp_path, "forest")
+    # per rate: one row per statistic and baseline, an interval per rate; the controls and
+    # the claims' rates averaged are not drawn
+    per = pd.DataFrame([{"domain": d, "family": f, "rates": r, "statistic": "velocity", "baseline": "uniform",
+                         "advantage": 0.01, "corrected_low": 0.0, "corrected_high": 0.02, "outcome": "better"}
+                        for d, f, r in (("domain", "rate 0.80", "0.80"), ("domain", "rate 0.90", "0.90"),
+                                        ("domain", "rate 0.95", "0.95"), ("domain", "claims' rates", "0.50-0.95"),
+                                        ("controls", "rate 0.90", "0.90"))])
+    fig, axes = figures.fig_forest(primary, per)
+    assert [t.get_text() for t in axes[1].get_yticklabels()] == ["velocity vs uniform"]
+    assert len([ln for ln in axes[1].get_lines() if ln.get_marker() == "o"]) == 3
+    assert [t.get_text() for t in axes[1].get_legend().get_texts()] == ["rate 0.80", "rate 0.90", "rate 0.95"]

@@ -134,7 +134,11 @@ def test_a_unit_table_groups_the_scopes_and_puts_both_references_side_by_side():
     assert rows[2] == ["reach-0.5mm\n2 seeds", "reproduced at 0.80\n0.990 [0.970, 1.000]",
                        "inconclusive at 0.50\n0.900 [0.100, 0.990]"]
     assert rows[3] == ["salsa_09\nrecording", "exceeded at 0.95\n0.999 [0.998, 1.000]", "\u2013"]
-    assert rows[5][1] == "n/a\nn/a [n/a, n/a]"
+    assert rows[5][1] == "n/a\nn/a"
+    # a zero-width interval (a kappa never bootstrapped: the point for both bounds) is no interval
+    kappa = v.iloc[[0]].assign(claim="segmentation", low=0.7, high=0.7, value=0.7)
+    assert pv.unit_table(kappa, "segmentation", "estimated")[2][1] == "reproduced at 0.80\n0.700 no interval"
+    assert pv.interval(0.6, 0.8) == "[0.600, 0.800]" and pv.interval(0.7, 0.7) == "no interval"
 
 
 def test_the_config_digest_is_canonical():
@@ -360,3 +364,48 @@ def test_the_tally_the_abstract_and_the_limitations_name_the_five_levels():
     assert pv._fall_phrase(drop) == ("the fall comes at rate 0.95: r 0.840 against a plateau of 0.990 over the "
                                      "rates before, a drop of 0.151 [0.080, 0.222]")
     assert pv._fall_phrase(ROW) == "" and "never falls" in pv._fall_phrase({**ROW, "plateau": 0.9, "fall_at": None})
+
+
+def _comparisons_study():
+    import dataclasses
+
+    import numpy as np
+
+    from conftest import PLAN
+    from dppla_bench.study import claims
+
+    plan = dataclasses.replace(claims.load_plan(PLAN), families=tuple(f"fam{k}" for k in range(4)),
+                               controls=("ctl0", "ctl1", "ctl2"), recordings=(), segmentation=("kappa_w",))
+    rates = [0.5, 0.6, 0.7, 0.8, 0.9, 0.95]
+    paired, seg = [], []
+    for names, d in ((plan.families, 0.05), (plan.controls, -0.1)):
+        for k, n in enumerate(names):
+            for base in plan.baselines:
+                paired.append(pd.DataFrame({"gesture": f"{n}_s1", "family": f"{n}-u", "seed": 1,
+                                            "source": "synthetic", "name": n, "method": "dppla", "baseline": base,
+                                            "rate": rates, "measure": "velocity", "reference": "estimated",
+                                            "diff": d + 0.002 * k, "diff_low": np.nan, "diff_high": np.nan}))
+            for m in ("dppla", *plan.baselines):
+                seg.append({"gesture": f"{n}_s1", "family": f"{n}-u", "seed": 1, "source": "synthetic", "name": n,
+                            "method": m, "rate": 0.80, "kappa_w": (0.8 if m == "dppla" else 0.6) + 0.01 * k})
+    comp = claims.comparisons(pd.concat(paired, ignore_index=True), pd.DataFrame(seg), None, plan,
+                              method="dppla")
+    return pv.Study(results=Path("."), config={}, plan=plan, tables={"comparisons": comp}, summary="",
+                    method="dppla")
+
+
+def test_the_comparisons_say_how_they_are_paired_and_report_the_controls_apart():
+    study = _comparisons_study()
+    vel, kappa = pv._compared(study, "velocity"), pv._compared(study, "kappa_w")
+    assert vel.startswith("Paired on the same bootstrap windows") and "at rate 0.90:" in vel
+    assert "at rate 0.95:" in vel and "at the rates 0.50-0.95:" in vel
+    assert "On the controls, corrected apart" in vel
+    assert "same windows" not in kappa and kappa.startswith("Paired by gesture") and "no windows" in kappa
+    values, rows = pv.comparison_values(study)
+    comp = study.tables["comparisons"]
+    assert values["n"] == str(int((comp["domain"] == "domain").sum()))
+    assert values["controls_n"] == str(int((comp["domain"] == "controls").sum()))
+    assert values["rates"] == "0.80, 0.90 and 0.95" and int(values["controls_worse"]) > 0
+    groups = [r[0] for r in rows if r[0].startswith(pv.GROUP)]
+    assert groups.index(pv.GROUP + "velocity r (controls, corrected apart)") > groups.index(pv.GROUP + "velocity r")
+    assert {r[1] for r in rows[1:] if r[1]} >= {"0.80", "0.90", "0.95", "0.50-0.95"}

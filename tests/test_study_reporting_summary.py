@@ -106,3 +106,31 @@ def test_readme_block_is_regenerated_and_checked():
         update_readme("# no markers\n", md)
     with pytest.raises(ValueError, match="headline markers"):
         measured_section("# not a summary\n")
+
+
+def test_the_comparisons_are_listed_per_family_the_controls_apart():
+    from dppla_bench.study.claims import load_plan
+    from dppla_bench.study.reporting.summary import comparison_lines, headline, plan_lines
+
+    row = {"statistic": "velocity", "baseline": "uniform", "reference": "estimated", "paired_on": "windows",
+           "n_units": 4, "advantage": 0.02, "low": 0.01, "high": 0.03, "corrected_low": 0.005,
+           "corrected_high": 0.035, "p": 0.01, "p_adjusted": 0.02, "outcome": "better"}
+    comp = pd.DataFrame([
+        {**row, "domain": "domain", "family": "rate 0.90", "rates": "0.90"},
+        {**row, "domain": "domain", "family": "rate 0.80", "rates": "0.80", "statistic": "kappa_w",
+         "paired_on": "gestures", "outcome": "worse", "advantage": -0.1},
+        {**row, "domain": "domain", "family": "rate 0.95", "rates": "0.95", "n_units": 1, "p": float("nan"),
+         "p_adjusted": float("nan"), "outcome": "n/a"},
+        {**row, "domain": "controls", "family": "rate 0.90", "rates": "0.90", "outcome": "worse"},
+    ])
+    lines = comparison_lines(comp)
+    assert "- **the domain, rate 0.90**: 1 tests corrected together." in lines
+    assert "- **the domain, rate 0.95**: 0 tests corrected together; 1 not tested (fewer than two units)." in lines
+    assert any(l.startswith("- **the controls (apart from the domain), rate 0.90**") for l in lines)
+    assert any("paired by gesture, no windows" in l and "weighted kappa" in l for l in lines)
+    assert not any("same windows" in l and "kappa" in l for l in lines)
+    head = headline(pd.DataFrame(columns=["reference"]), pd.DataFrame(columns=["scope", "reference", "claim",
+                                                                               "verdict"]), comp)
+    assert "on the domain (3 comparisons in 3 families" in head and "controls apart" in head
+    plan = "\n".join(plan_lines(load_plan(PLAN)))
+    assert "one family per rate (0.80, 0.90, 0.95" in plan and "the controls' apart" in plan

@@ -11,7 +11,8 @@ read as a test fixed before the data and judged on its value pooled over
 #v("study.domain_phrase") at its worst compression rate, with #v("plan.correction")
 correction across the claims. #v("abstract.tally")
 #for s in v("abstract.sentences") [#s ]
-Against uniform sampling, Douglas-Peucker and curvature extrema, exact DPPLA is better in
+Against uniform sampling, Douglas-Peucker and curvature extrema, on the domain at the
+rates #v("comparisons.rates") and the applications' rate, exact DPPLA is better in
 #v("comparisons.better") of #v("comparisons.n") paired comparisons and a baseline in
 #v("comparisons.worse").
 #if available("sensitivity") [

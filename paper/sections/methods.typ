@@ -134,8 +134,11 @@ over its seeds): these tallies describe, they do not decide.
 
 Exact DPPLA is compared with each baseline (#v("plan.baselines")) on each claim's
 statistic, the partial curvature correlation and the applications (at rate
-#v("plan.applications_rate")): the paired difference, averaged over the claim's rates per
-unit and pooled over the domain, corrected across all comparisons. The sensitivity of the
+#v("plan.applications_rate")): the paired difference per unit (a correlation on the same
+bootstrap windows of each gesture, at each of the rates #v("comparisons.rates") and averaged
+over the claim's rates; an application by gesture, with no windows), pooled over the units
+with a $t$ interval and corrected within its family: one family per rate and one over the
+claims' rates, on the domain and, apart, on the controls. The sensitivity of the
 primary verdicts is measured over every value of the #v("plan.sensitivity_sweeps")
 sweeps, and the acceleration breakpoint is tested as a time-scale law on reaches of
 #v("plan.timescale_strokes") s strokes sampled at #v("plan.timescale_rates") Hz.

@@ -38,8 +38,9 @@ and the comparisons; @fig-domain draws the correlations pooled over the domain a
   pooled over the domain's units at the claim's worst rate (dot), with its 95% $t$ interval
   over units (thick) and the interval corrected across the claims (thin), and the verdict.
   Right: exact DPPLA's advantage over each baseline (positive favours DPPLA), the paired
-  difference pooled over the domain, with its interval corrected across the
-  #v("comparisons.n") comparisons.]) <fig-verdicts>
+  difference pooled over the domain, one interval per rate (light to dark:
+  #v("comparisons.rates"); an application at its one rate), each corrected within its
+  rate's family of comparisons.]) <fig-verdicts>
 
 #study-figure("domain", [Figure 3 of the paper over the domain (#v("study.n_domain") units
   of 3-D end-points). Left: for each measure, the correlation of exact DPPLA (black) and of
@@ -97,22 +98,32 @@ and the comparisons; @fig-domain draws the correlations pooled over the domain a
 
 == Against the baselines
 
-Over the #v("comparisons.n") comparisons (@tab-comparisons), exact DPPLA is better in
-#v("comparisons.better"), a baseline is better in #v("comparisons.worse"), there is no
-difference in #v("comparisons.no_difference") and #v("comparisons.na") cannot be tested
-(fewer than two units).
+Each correlation is compared at the rates #v("comparisons.rates") and averaged over its
+claim's rates, the applications at #v("plan.applications_rate"); the #v("plan.correction")
+correction runs within each of the #v("comparisons.families") families (one per rate, one
+over the claims' rates). Over the domain's #v("comparisons.n") comparisons
+(@tab-comparisons), exact DPPLA is better in #v("comparisons.better"), a baseline is better
+in #v("comparisons.worse"), there is no difference in #v("comparisons.no_difference") and
+#v("comparisons.na") cannot be tested (fewer than two units).
 #if v("comparisons.baseline_wins").len() > 0 [ A baseline wins on
   #v("comparisons.baseline_wins").join("; ").]
 #if v("comparisons.dppla_wins").len() > 0 [ Exact DPPLA wins on
   #v("comparisons.dppla_wins").join("; ").]
+On the controls' units, corrected as families of their own, #v("comparisons.controls_tested")
+of #v("comparisons.controls_n") comparisons can be tested: exact DPPLA is better in
+#v("comparisons.controls_better") and a baseline in #v("comparisons.controls_worse").
+#if v("comparisons.controls_losses").len() > 0 [ A baseline wins on
+  #v("comparisons.controls_losses").join("; ").]
 
 #figure(
   csv-table(v("files.comparisons"), columns: (1.32fr, 0.66fr, 0.34fr, 1.45fr, 0.6fr, 0.88fr), size: 6.3pt),
-  caption: [Exact DPPLA against each baseline, per statistic: the paired difference
-    (positive favours DPPLA; for an error, the baseline's less DPPLA's), averaged over the
-    rates given per unit and pooled over the domain's units, with its interval and $p$
-    value #v("plan.correction")-corrected across the #v("comparisons.n") comparisons. n/a:
-    fewer than two units.],
+  caption: [Exact DPPLA against each baseline, per statistic and rate: the paired
+    difference (positive favours DPPLA; for an error, the baseline's less DPPLA's) per unit
+    (a correlation: on the same bootstrap windows of each gesture, at one rate or averaged
+    over the claim's rates; an application: by gesture, no windows), pooled over the
+    units with its $t$ interval and $p$ value #v("plan.correction")-corrected within its
+    family (one per rate, one over the claims' rates). The domain first, then the
+    controls' tested rows, corrected apart. n/a: fewer than two units.],
 ) <tab-comparisons>
 
 #if available("sensitivity") [

@@ -82,15 +82,31 @@ def fig3_domain(curves: pd.DataFrame, differences: pd.DataFrame, verdicts: Mappi
 UNIT_STATISTICS: dict[str, str] = {"joint_rmse_deg": "joint RMSE (deg)", "endpoint_rmse_targets": "end-point RMSE (m)"}
 
 
+def _shown(comparisons: pd.DataFrame) -> pd.DataFrame:
+    """The comparisons the forest draws: the domain's, per rate (a table without the columns: all)."""
+    c = comparisons
+    if "domain" in c:
+        c = c[c["domain"] == "domain"]
+    if "family" in c:
+        c = c[c["family"] != "claims' rates"]
+    if "rates" not in c:
+        c = c.assign(rates="")
+    return c
+
+
 def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     """The forest plot: each primary endpoint with its intervals, and each comparison.
 
     Left: a claim's pooled statistic at its worst rate, the 95% interval (thick)
     and the corrected one (thin), the threshold tested (a red tick) and its verdict
     (coloured by :data:`VERDICT_COLOURS`; a legend names the colours). Right: the advantage of the exact
-    method over each baseline with its corrected interval, zero dashed; the
-    correlations, kappas and F1 scores share one axis, and each statistic measured in
-    units (:data:`UNIT_STATISTICS`) has a panel of its own.
+    method over each baseline with its corrected interval, zero dashed, on the
+    domain's units (the controls' rows, reported apart in the tables, and the rows
+    averaged over the claims' rates are left out when the table has them): a row per
+    statistic and baseline, one interval per rate (offset, shaded from light, the
+    lowest rate, to dark; a legend names the rates); the correlations, kappas and F1
+    scores share one axis, and each statistic measured in units
+    (:data:`UNIT_STATISTICS`) has a panel of its own.
 
     Parameters
     ----------
@@ -103,14 +119,16 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
         The primary endpoints' axes first, then one per group of comparisons.
     """
     plt, sns = plt_sns()
+    comparisons = _shown(comparisons)
     unitless = comparisons[~comparisons["statistic"].isin(list(UNIT_STATISTICS))]
     groups = [("r, kappa, F1", unitless)] + [(label, comparisons[comparisons["statistic"] == s])
                                              for s, label in UNIT_STATISTICS.items()]
     groups = [(label, g) for label, g in groups if len(g)] or [("", comparisons)]
-    n = max(len(primary), 1) + max(len(comparisons), 1)
+    n = max(len(primary), 1) + max(len(comparisons.drop_duplicates(["statistic", "baseline"])), 1)
     fig = plt.figure(figsize=(PAGE_IN, 1.4 + 0.21 * n))
     outer = fig.add_gridspec(1, 2, width_ratios=[1, 1.3])
-    right = outer[1].subgridspec(len(groups), 1, height_ratios=[max(len(g), 1) + 1.5 for _, g in groups])
+    right = outer[1].subgridspec(len(groups), 1, height_ratios=[
+        max(len(g.drop_duplicates(["statistic", "baseline"])), 1) + 1.5 for _, g in groups])
     axes = [fig.add_subplot(outer[0])] + [fig.add_subplot(right[k]) for k in range(len(groups))]
     colour = VERDICT_COLOURS
     ax = axes[0]
@@ -129,12 +147,21 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     ax.set_xlabel("pooled statistic at the worst rate (thick: 95%, thin: corrected)")
     ax.set_title("primary endpoints (domain)", loc="left")
     outcome = {"better": "tab:green", "worse": "tab:red", "no difference": "0.4", "n/a": "0.7"}
+    rates = sorted(set(comparisons["rates"].astype(str)))
+    shade = {r: 0.35 + 0.65 * k / max(len(rates) - 1, 1) for k, r in enumerate(rates)}
     for k, ((label, g), ax) in enumerate(zip(groups, axes[1:])):
-        labels = [f"{r['statistic']} vs {r['baseline']}" for _, r in g.iterrows()]
-        for i, (_, r) in enumerate(g.iloc[::-1].iterrows()):
-            col = outcome.get(r["outcome"], "0.4")
-            ax.plot([r["corrected_low"], r["corrected_high"]], [i, i], color=col, lw=1.6)
-            ax.plot([r["advantage"]], [i], "o", color="black", ms=2.6)
+        rows = list(g.groupby(["statistic", "baseline"], sort=False))
+        labels = [f"{st} vs {base}" for (st, base), _ in rows]
+        for i, (_, h) in enumerate(rows[::-1]):
+            h = h.sort_values("rates", key=lambda c: c.astype(str))
+            offsets = np.linspace(-0.25, 0.25, len(h)) if len(h) > 1 else [0.0]
+            for dy, (_, r) in zip(offsets, h.iterrows()):
+                col, a = outcome.get(r["outcome"], "0.4"), shade.get(str(r["rates"]), 1.0)
+                ax.plot([r["corrected_low"], r["corrected_high"]], [i + dy] * 2, color=col, lw=1.4, alpha=a)
+                ax.plot([r["advantage"]], [i + dy], "o", color="black", ms=2.2, alpha=a)
+        if k == 0 and len(rates) > 1:
+            ax.legend([plt.Line2D([], [], color="0.2", lw=1.4, alpha=shade[r]) for r in rates],
+                      [f"rate {r}" for r in rates], fontsize=5, loc="lower right", frameon=False)
         ax.axvline(0.0, color="0.4", lw=0.8, ls="--")
         ax.set_yticks(range(len(labels)), labels[::-1], fontsize=6)
         ax.set_ylim(-0.7, max(len(labels), 1) - 0.3)

@@ -202,7 +202,27 @@ def _unit_cell(r: Mapping[str, Any] | None) -> str:
     if r is None:
         return "\u2013"
     at = f" at {w.rate(r['at'])}" if w.finite(r["at"]) else ""
-    return f"{r['verdict']}{at}\n{w.num(r['value'])} {w.bracket(r['low'], r['high'])}"
+    if not w.finite(r["value"]):
+        return f"{r['verdict']}{at}\nn/a"
+    return f"{r['verdict']}{at}\n{w.num(r['value'])} {interval(r['low'], r['high'])}"
+
+
+def interval(low: Any, high: Any, fmt: str = "{:.3f}") -> str:
+    """``[low, high]``, or "no interval" where there is none: a bound missing, or a zero width
+    (e.g. a kappa never bootstrapped, the point standing in for both bounds).
+
+    Parameters
+    ----------
+    low, high : float
+    fmt : str
+
+    Returns
+    -------
+    str
+    """
+    if not (w.finite(low) and w.finite(high)) or float(high) - float(low) <= 0:
+        return "no interval"
+    return w.bracket(low, high, fmt)
 
 
 def unit_table(verdicts: pd.DataFrame, claim_id: str, reference: str) -> list[list[str]]:
@@ -271,19 +291,55 @@ def tally_phrase(counts: Mapping[str, int]) -> str:
     return w.listing([f"{counts.get(v, 0)} {v}" for v in VERDICTS])
 
 
+def _in_domain(comp: pd.DataFrame, domain: str = "domain") -> pd.DataFrame:
+    """The comparisons of one domain (``domain`` or ``controls``; a table without the column: all)."""
+    return comp[comp["domain"] == domain] if "domain" in comp else comp
+
+
+def _compared_row(r: Mapping[str, Any]) -> str:
+    if not w.finite(r["p_adjusted"]):
+        return (f"{r['baseline']} {w.signed(r['advantage'])} "
+                f"(not tested: {w.plural(int(r['n_units']), 'unit')})")
+    return (f"{r['baseline']} {w.signed(r['advantage'])} "
+            f"{w.bracket(r['corrected_low'], r['corrected_high'], '{:+.3f}')} "
+            f"({OUTCOME.get(r['outcome'], r['outcome'])}, corrected p {w.p_value(r['p_adjusted'])})")
+
+
+def _compared_rows(c: pd.DataFrame) -> str:
+    return "; ".join(_compared_row(r) for _, r in c.iterrows())
+
+
 def _compared(study: Study, statistic: str) -> str:
+    """The comparisons of one statistic on the domain, as the table pairs them, and the controls' apart.
+
+    The correlations are paired on the same bootstrap windows of each gesture, per rate
+    and averaged over the claim's rates; the applications are paired by gesture (one
+    value per gesture and method: no windows, no bootstrap) at the applications' rate.
+    """
     comp = study.tables["comparisons"]
-    c = comp[comp["statistic"] == statistic]
+    comp = comp[comp["statistic"] == statistic]
+    c = _in_domain(comp)
     if c.empty:
         return ""
-    parts = [f"{r['baseline']} {w.signed(r['advantage'])} "
-             + (f"{w.bracket(r['corrected_low'], r['corrected_high'], '{:+.3f}')} "
-                f"({OUTCOME.get(r['outcome'], r['outcome'])}, corrected p {w.p_value(r['p_adjusted'])})"
-                if w.finite(r["p_adjusted"]) else f"(not tested: {w.plural(int(r['n_units']), 'unit')})")
-             for _, r in c.iterrows()]
-    return (f"Paired over the same windows of time and averaged over the rates {c['rates'].iloc[0]}, exact "
-            f"DPPLA's advantage in {COMPARED.get(statistic, statistic)} over each baseline, with its corrected "
-            f"interval, is: {'; '.join(parts)}.")
+    name = COMPARED.get(statistic, statistic)
+    windows = "paired_on" not in c or (c["paired_on"] == "windows").all()
+    groups = [(str(k), g) for k, g in c.groupby("rates", sort=False)]
+    said = "; ".join(f"at {'the rates ' if '-' in k else 'rate '}{k}: {_compared_rows(g)}" for k, g in groups)
+    if windows:
+        out = (f"Paired on the same bootstrap windows of each gesture, exact DPPLA's advantage in {name} "
+               f"over each baseline, pooled over the domain's units with its interval corrected within its "
+               f"family (one per rate; the claim's rates averaged, one more), is {said}.")
+    else:
+        out = (f"Paired by gesture (one value per gesture and method: no windows, no bootstrap), exact "
+               f"DPPLA's advantage in {name} over each baseline, pooled over the domain's units with its t "
+               f"interval over units corrected within the family of its rate, is {said}.")
+    ctrl = _in_domain(comp, "controls")
+    ctrl = ctrl[ctrl["outcome"] != "n/a"] if len(ctrl) else ctrl
+    if len(ctrl):
+        by_rate = ctrl.groupby("rates", sort=False)
+        out += " On the controls, corrected apart: " + "; ".join(f"at {k}: {_compared_rows(g)}"
+                                                                 for k, g in by_rate) + "."
+    return out
 
 
 def _sensitivity_of(study: Study, claim_id: str) -> str:
@@ -421,21 +477,30 @@ def comparison_values(study: Study) -> tuple[dict[str, Any], list[list[str]]]:
     -------
     values : dict
     table : list of list of str
-        One group per statistic, a row per baseline.
+        One group per statistic on the domain, then per statistic on the controls (the
+        rows tested: corrected apart), a row per baseline and rate.
     """
-    comp = study.tables["comparisons"]
-    oc = comp["outcome"].value_counts()
+    every = study.tables["comparisons"]
+    comp, ctrl = _in_domain(every), _in_domain(every, "controls")
+    if "domain" not in every:
+        ctrl = every.iloc[0:0]
+    oc, oc_ctrl = comp["outcome"].value_counts(), ctrl["outcome"].value_counts()
     worse = comp[comp["outcome"] == "worse"]
     better = comp[comp["outcome"] == "better"]
 
     def named(t: pd.DataFrame) -> list[str]:
-        return [f"{COMPARED.get(r['statistic'], r['statistic'])} against {r['baseline']} "
-                f"({w.signed(r['advantage'])}, corrected interval "
-                f"{w.bracket(r['corrected_low'], r['corrected_high'], '{:+.3f}')})" for _, r in t.iterrows()]
+        return [f"{COMPARED.get(r['statistic'], r['statistic'])} against {r['baseline']} at "
+                f"{'rates' if '-' in str(r['rates']) else 'rate'} {r['rates']} ({w.signed(r['advantage'])}, "
+                f"corrected interval {w.bracket(r['corrected_low'], r['corrected_high'], '{:+.3f}')})"
+                for _, r in t.iterrows()]
 
     rows = [["baseline", "rates", "units", "advantage [corrected]", "p", "outcome"]]
-    for stat, g in comp.groupby("statistic", sort=False):
-        rows.append([GROUP + COMPARED.get(stat, stat), "", "", "", "", ""])
+    shown = pd.concat([comp, ctrl[ctrl["outcome"] != "n/a"]]) if len(ctrl) else comp
+    if "domain" not in shown:
+        shown = shown.assign(domain="domain")
+    for (dom, stat), g in shown.groupby(["domain", "statistic"], sort=False):
+        where = " (controls, corrected apart)" if dom == "controls" else ""
+        rows.append([GROUP + COMPARED.get(stat, stat) + where, "", "", "", "", ""])
         for _, r in g.iterrows():
             tested = w.finite(r["p_adjusted"])
             interval = w.bracket(r["corrected_low"], r["corrected_high"], "{:+.3f}") if tested else ""
@@ -446,7 +511,14 @@ def comparison_values(study: Study) -> tuple[dict[str, Any], list[list[str]]]:
               "no_difference": str(int(oc.get("no difference", 0))), "na": str(int(oc.get("n/a", 0))),
               "baseline_wins": named(worse), "dppla_wins": named(better),
               "baselines": w.listing(list(study.plan.baselines)),
-              "statistics": str(comp["statistic"].nunique())}
+              "statistics": str(comp["statistic"].nunique()),
+              "rates": w.listing([w.rate(r) for r in study.plan.comparison_rates]),
+              "families": str(len(comp.drop_duplicates(["family"]))) if "family" in comp else "1",
+              "controls_n": str(len(ctrl)), "controls_tested": str(int((ctrl["outcome"] != "n/a").sum())),
+              "controls_better": str(int(oc_ctrl.get("better", 0))),
+              "controls_worse": str(int(oc_ctrl.get("worse", 0))),
+              "controls_wins": named(ctrl[ctrl["outcome"] == "better"]),
+              "controls_losses": named(ctrl[ctrl["outcome"] == "worse"])}
     return values, rows
 
 
