@@ -497,3 +497,51 @@ assert "jsonschema" in sys.modules and not BLOCKED & {{m.split(".")[0] for m in 
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-3000:]
     assert (tmp_path / "s.tsv").is_file() and (tmp_path / "r.c3d").is_file() and (tmp_path / "k.gltf").is_file()
+
+
+def test_qualisys_tsv_recording_targets(data_dir, tmp_path, capsys):
+    """A Qualisys (QTM) TSV export is a recording like C3D, TRC and BVH."""
+    tsv = data_dir / "DFKI_hand_embodiment_recording.tsv"
+    code, _, err = run_main(capsys, "targets", tsv, "--endpoint", "hand_right", "--origin", "right_shoulder",
+                            "--rate", "0.9", "--out", tmp_path / "k.csv")
+    assert code == 0, err
+    meta, header, rows = read_csv(tmp_path / "k.csv")
+    X = db.load_recording(str(tsv), endpoint="hand_right", origin="right_shoulder").X
+    assert header == ["sample", "time_s", "hand_right_x", "hand_right_y", "hand_right_z"]
+    assert meta["n_targets"] == len(rows) == db.budget(len(X), 0.9) and meta["n_samples"] == len(X)
+    assert np.allclose(rows[:, 2:], X[rows[:, 0].astype(int)], rtol=0, atol=1e-9)
+
+
+def test_blend_without_bpy_is_one_line_saying_how_to_get_it(recording, tmp_path, capsys, monkeypatch):
+    monkeypatch.setitem(sys.modules, "bpy", None)  # bpy cannot be imported
+    code, out, err = run_main(capsys, "targets", recording, *ARGS, "--rate", "0.9", "--out", tmp_path / "k.blend")
+    assert code == 2 and out == "" and len(err) == 1, err
+    assert 'needs bpy' in err[0] and 'pip install "dppla-bench[peers]"' in err[0] and "make" in err[0]
+    assert not (tmp_path / "k.blend").exists()
+
+
+@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+def test_targets_to_blend_is_the_reconstruction_in_blender(recording, tmp_path, kind):
+    """--out keys.blend: reopened in a fresh Blender, each F-curve at every sample is reconstruct's."""
+    from dppla_bench.keys.blend import bpy_available
+
+    if not bpy_available():
+        pytest.skip("bpy (Blender as a Python module: pip install \"dppla-bench[peers]\" or make) cannot be imported")
+    out = tmp_path / "k.blend"
+    r = cli("targets", recording, *ARGS, "--rate", "0.9", "--kind", kind, "--out", out)
+    assert r.returncode == 0, r.stderr
+    X = db.load_recording(str(recording), endpoint="centusrs", origin="ac").X
+    frames = tmp_path / "frames.npy"
+    np.save(frames, np.arange(len(X), dtype=float))
+    worker = Path(__file__).resolve().parent / "blender_blend_worker.py"
+    proc = subprocess.run([sys.executable, str(worker), str(tmp_path / "s.npz"), str(frames), str(out)],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    with np.load(tmp_path / "s.npz") as z:
+        names, curves, meta = list(z["names_0"]), z["curves_0"], json.loads(str(z["meta_0"]))
+    t = np.array(meta["key_samples"])
+    assert names == ["centusrs"] and meta["kind"] == kind and len(t) == db.budget(len(X), 0.9)
+    Y = db.reconstruct(X, t, kind)
+    err = float(np.abs(curves[0] - Y).max())
+    print(f"dppla-bench targets --kind {kind} --out k.blend: {err:.3g} m")
+    assert err < 1e-6

@@ -24,11 +24,16 @@ EXAMPLES = """examples:
   dppla-bench targets reach.npy --max-error 0.002 --kind bezier --out keys.json
   dppla-bench targets reach.npy --max-error 0.005 --max-error-kind max --out keys.csv
   dppla-bench targets walk.bvh --endpoint all --origin hip --units cm --rate 0.95 --kind hermite --out keys.gltf
+  dppla-bench targets walk.bvh --endpoint all --origin hip --units cm --rate 0.95 --kind bezier --out keys.blend
+  dppla-bench targets trial.tsv --endpoint hand_right --origin right_shoulder --rate 0.9 --out keys.csv
   dppla-bench reconstruct walk.bvh --endpoint rHand --origin rShldr --units cm --rate 0.95 \\
       --kind hermite --frames 100 900 --out recon.csv
   dppla-bench reconstruct "my serve.c3d" --endpoint all --origin RSHO --rate 0.9 --out recon.c3d
 
 Lengths are in metres (recordings are converted; arrays are scaled by --units).
+A .blend (Blender F-curves, the handles DPPLA chose) and the glTF route into Blender with
+the tangents Blender 4.2's importer drops need bpy (pip install "dppla-bench[peers]", or make):
+  python -m dppla_bench.keys.blender_import keys.gltf keys.blend
 """
 SHEET_EXAMPLE = """example:
   dppla-bench sheet /data/mocap --out config/my_recordings.tsv
@@ -45,8 +50,9 @@ FS_MAX = 10_000.0
 MAX_GAP_MAX = 60.0
 #: frame numbers above this (--frames) are refused
 FRAMES_MAX = 10**9
-RECORDINGS = (".c3d", ".trc", ".bvh")
+RECORDINGS = (".c3d", ".trc", ".bvh", ".tsv")
 GLTF = (".gltf", ".glb")
+BLEND = (".blend",)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -70,7 +76,8 @@ def _parser():
                        ("reconstruct", "write the reconstruction at every sample")):
         s = sub.add_parser(name, help=what, description=what, epilog=EXAMPLES,
                            formatter_class=argparse.RawDescriptionHelpFormatter)
-        s.add_argument("file", metavar="FILE", help="C3D, TRC or BVH recording, or a .npy/.csv array (n, d)")
+        s.add_argument("file", metavar="FILE", help="C3D, TRC, BVH or Qualisys (QTM) TSV recording, "
+                       "or a .npy/.csv array (n, d)")
         s.add_argument("--endpoint", metavar="E", help="marker or joint followed (recordings; "
                        "names separated by ';' as in the sheet, e.g. 'RWRA;RWRB': their midpoint; 'all': every marker or joint, the whole posture)")
         s.add_argument("--origin", metavar="O", help="marker or joint subtracted (recordings), e.g. the shoulder")
@@ -100,7 +107,10 @@ def _parser():
         if name == "targets":
             outputs = (".csv or .json (columns named after the point and axis, e.g. LWRI_x; a missing "
                        "value is nan in CSV, null in JSON), or .gltf/.glb (a glTF 2.0 animation: one node "
-                       "per point, LINEAR or CUBICSPLINE samplers)")
+                       "per point, LINEAR or CUBICSPLINE samplers; into Blender with its tangents: python -m "
+                       "dppla_bench.keys.blender_import keys.gltf keys.blend), or .blend (Blender F-curves, "
+                       "one empty per point, the Bezier handles DPPLA chose, frame = sample, scene rate --fs, "
+                       "the keys' own axes; needs bpy: pip install \"dppla-bench[peers]\" or make)")
         else:
             outputs = (".csv or .json (the positions relative to --origin, at --fs), or .c3d (markers at "
                        "the recording's rate, every frame of the recording or of --frames, beside the "
@@ -285,7 +295,7 @@ def _load_points(args):
         names = g.meta.get("names", [g.meta["endpoint"]])
         return g.X, names, float(g.meta["original_rate"]), (tuple(g.meta["frames"]), split[1])
     if ext not in (".npy", ".csv"):
-        raise InputError(f"{path}: unknown file type {ext!r}; use C3D, TRC, BVH, .npy or .csv")
+        raise InputError(f"{path}: unknown file type {ext!r}; use C3D, TRC, BVH, QTM TSV, .npy or .csv")
     try:
         X = np.load(path, allow_pickle=False) if ext == ".npy" else _read_csv(path)
         X = np.asarray(X, dtype=np.float64)
@@ -360,12 +370,18 @@ def _check_out(args, ext, points, d):
     """The output's type fits the command and the trajectory (checked before any work)."""
     if args.out is None or ext in (".csv", ".json"):
         return
-    allowed = GLTF if args.command == "targets" else (".c3d",)
+    allowed = GLTF + BLEND if args.command == "targets" else (".c3d",)
     if ext not in allowed:
         raise InputError(f"--out must end in .csv, .json or {' or '.join(allowed)} for {args.command}; "
                          f"got {args.out!r}")
     if points is None:
         raise InputError(f"--out {ext} needs points of three coordinates (x, y, z); the array has d = {d} columns")
+    if ext in BLEND:
+        from .keys.blend import GET_BPY, BlenderUnavailable, bpy_available
+
+        if not bpy_available():
+            raise BlenderUnavailable(f"--out {ext} needs bpy (Blender as a Python module), which cannot be "
+                                     f"imported here: {GET_BPY}")
 
 
 def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
@@ -398,7 +414,7 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     targets, info = choose_keys(X, n_targets=M, max_error=args.max_error, method=args.method,
                                 kind=args.kind, fs=args.fs, max_error_kind=args.max_error_kind)
     c3d = args.command == "reconstruct" and ext == ".c3d"
-    progress("reconstructing" if c3d else "writing")
+    progress("reconstructing" if c3d else f"writing {args.out} (Blender)" if ext in BLEND else "writing")
     meta = {k: info[k] for k in ("kind", "method", "n_targets", "sse", "rms", "max_error", "optimal",
                                  "certified_gap")}
     meta.update({k: info[k] for k in ("max_error_kind", "certified", "infeasible_up_to") if k in info})
@@ -412,6 +428,11 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
         from .keys.export import write_gltf
 
         write_gltf(args.out, make_keys(X, targets, args.kind, fs=args.fs), points)
+        return
+    if args.command == "targets" and ext in BLEND:
+        from .keys.blend import write_blend
+
+        write_blend(args.out, make_keys(X, targets, args.kind, fs=args.fs), points)
         return
     if c3d:
         from .keys.export import write_c3d
