@@ -7,7 +7,6 @@ with one-line InputErrors. The packages come with the ``interop`` extra (make in
 
 import sys
 
-import kineticstoolkit as ktk
 import numpy as np
 import pyomeca
 import pytest
@@ -17,7 +16,11 @@ import dppla_bench as db
 from conftest import ROOT
 from dppla_bench.data import as_array, as_gesture, from_kineticstoolkit, from_pyomeca, to_kineticstoolkit, to_pyomeca
 from dppla_bench.data.gestures.markers import Markers
+from dppla_bench.data.interop import offline_import
+
 from dppla_bench.errors import InputError
+
+ktk = offline_import("kineticstoolkit")  # no network: its online version check skipped
 
 MOCAP = ROOT / "resources" / "mocap"
 TRC = MOCAP / "ABD_NL001_FP03.trc"  # 24 markers, 100 Hz, metres

@@ -24,12 +24,15 @@ kineticstoolkit's events are not kept; BVH joint rotations are not exported.
 
 The two libraries are optional (``pip install "dppla-bench[interop]"``): the ``from_*``
 functions only read the objects' attributes, the ``to_*`` ones import the library
-(kineticstoolkit's import checks its version online, which can take seconds offline).
+(kineticstoolkit's import would check its version online: :func:`offline_import` skips that).
 :func:`as_array` and :func:`as_gesture` take any of these objects where the API takes
 an array or a gesture, e.g. ``db.select_targets(as_array(ts), 12)``.
 """
 
 from __future__ import annotations
+
+import importlib
+import sys
 
 from typing import Any
 
@@ -39,16 +42,46 @@ from ..errors import InputError
 from .gestures.base import Gesture
 from .gestures.markers import UNITS, Markers
 
-__all__ = ["as_array", "as_gesture", "from_kineticstoolkit", "from_pyomeca", "to_kineticstoolkit", "to_pyomeca"]
+__all__ = ["as_array", "as_gesture", "from_kineticstoolkit", "from_pyomeca", "offline_import", "to_kineticstoolkit",
+           "to_pyomeca"]
 
 #: the optional dependencies' extra
 EXTRA = 'pip install "dppla-bench[interop]"'
 
 
-def _require(module: str, caller: str) -> Any:
-    """Import an optional library, or an :class:`InputError` naming the extra."""
+def offline_import(module: str) -> Any:
+    """Import a library with no network access: kineticstoolkit's import asks its web site
+    whether its version has a warning (through ``requests_cache``); the project does
+    nothing over the network, so that module is hidden while the library is imported
+    (its check is skipped, as it is offline).
+
+    Parameters
+    ----------
+    module : str
+
+    Returns
+    -------
+    module
+
+    Raises
+    ------
+    ImportError
+        If the library is not installed.
+    """
+    hide = "requests_cache" not in sys.modules
+    if hide:
+        sys.modules["requests_cache"] = None  # type: ignore[assignment]
     try:
-        return __import__(module)
+        return importlib.import_module(module)
+    finally:
+        if hide and sys.modules.get("requests_cache", 0) is None:
+            del sys.modules["requests_cache"]
+
+
+def _require(module: str, caller: str) -> Any:
+    """Import an optional library (offline), or an :class:`InputError` naming the extra."""
+    try:
+        return offline_import(module)
     except ImportError:
         raise InputError(f"{caller} needs the {module} package, which is not installed: {EXTRA}") from None
 
@@ -176,7 +209,7 @@ def from_kineticstoolkit(ts: Any, points: str | list[str] | None = None, *, unit
 
     Examples
     --------
-    >>> import kineticstoolkit as ktk
+    >>> ktk = offline_import("kineticstoolkit")
     >>> points = ktk.read_c3d("resources/mocap/CMU_85_12.c3d", convert_point_unit=True)["Points"]
     >>> m = from_kineticstoolkit(points)
     >>> m.fs, list(m.positions)[:2]
