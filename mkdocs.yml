@@ -76,6 +76,8 @@ nav:
   - Getting started: getting-started.md
   - The method and its variants: method.md
   - The study's design and plan: study.md
+  - Running the study: guide.md
+  - The command line: command-line.md
   - Compression schemes: compression-schemes.md
   - Design notes (definitions): design.md
   - Measured results (summary): summary.md

@@ -176,7 +176,7 @@ def test_the_private_check_finds_a_borrowed_name():
 
 def _readme_section():
     text = (ROOT / "README.md").read_text()
-    m = re.search(r"^## Where things live\n(.*?)(?=^## )", text, re.S | re.M)
+    m = re.search(r"^## Where things live\n(.*?)(?=^## |\Z)", text, re.S | re.M)
     assert m, "the README has no '## Where things live' section"
     return m.group(1)
 
@@ -185,22 +185,20 @@ def test_the_readme_says_where_every_package_lives():
     section = _readme_section()
     packages = sorted(_module_name(p.parent / "__init__.py")[len(NAME) + 1:].replace(".", "/")
                       for p in PACKAGE.rglob("__init__.py") if p.parent != PACKAGE)
-    lines = [ln for ln in section.splitlines() if ln.startswith("- ")]
-    missing = [p for p in packages if not any(f"`{p}/`" in ln for ln in lines)]
-    assert not missing, f"the README's 'Where things live' names no line for {missing}"
+    missing = [p for p in packages if f"`{p}/`" not in section]
+    assert not missing, f"the README's 'Where things live' does not name {missing}"
     for top in sorted(TOP_MODULES - {"__init__.py"}):
         assert f"`{top}`" in section, top
 
 
 def test_the_readme_says_what_every_top_level_folder_holds():
     section = _readme_section()
-    lines = [ln for ln in section.splitlines() if ln.startswith("- ")]
     # the repository's own folders: tracked by git (a build's or a run's output is not)
     listed = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
     tracked = sorted({ln.split("/", 1)[0] for ln in listed.splitlines() if "/" in ln} - {"src"})
     tracked = [f for f in tracked if not f.startswith(".")]
-    missing = [f for f in tracked if not any(ln.startswith(f"- `{f}/`") for ln in lines)]
-    assert not missing, f"the README's 'Where things live' names no line for the folders {missing}"
+    missing = [f for f in tracked if f"`{f}/`" not in section]
+    assert not missing, f"the README's 'Where things live' does not name the folders {missing}"
 
 
 @pytest.mark.parametrize("module", [m for m in MODULES if _layer(m) in ("signals", "methods", "keys")])

@@ -1,19 +1,25 @@
-"""The README's generated blocks: what `make reproduce` measured, what other commands
-measured, and the methods table.
+"""The README's generated blocks, ``docs/summary.md`` and the methods table.
+
+The README carries one generated block, the study at a glance (:func:`glance`: the
+claims' table from ``tables/primary.csv``, the compression table from
+``tables/compression_summary.csv`` and the wall time of ``make reproduce``, between
+:data:`GLANCE_BEGIN` and :data:`GLANCE_END`); ``docs/summary.md`` carries it too, with
+the long sentences of what ``make reproduce`` and the other commands measured.
 
 The methods table is built from the method specs (:func:`methods_table`, between
 :data:`METHODS_BEGIN` and :data:`METHODS_END`).
 
 ``python -m dppla_bench.study.reporting.readme`` (``make readme``) builds ``docs/summary.md`` from
 ``results/summary.md`` (the study's headline, written by the workflow) and the tables
-``make reproduce`` writes (:data:`SOURCES`: its wall time in ``results/benchmarks/runs.csv``,
-the compression verdicts in ``results/tables/compression_summary.csv``), then rewrites the README's "Measured" block between
-:data:`BEGIN` and :data:`END` from it (:func:`update_readme`). Numbers from other
-commands (sweeps, the SLURM test, the corpus, the engine benchmark; :data:`OTHER_SOURCES`)
-go to a block of their own (:data:`OTHER_BEGIN` ... :data:`OTHER_END`), each line naming
-the command and the machine recorded beside the numbers
-(:func:`dppla_bench.utils.machine`). Every README block is written here. A test checks
-that the README and ``docs/summary.md`` agree.
+``make reproduce`` writes: the at-a-glance block first, then the summary with the lines
+of :data:`SOURCES` (its wall time in ``results/benchmarks/runs.csv``, the compression
+verdicts in ``results/tables/compression_summary.csv``) in its headline (between
+:data:`BEGIN` and :data:`END`), then the numbers of other commands (sweeps, the SLURM
+test, the corpus, the engine benchmark; :data:`OTHER_SOURCES`, between
+:data:`OTHER_BEGIN` and :data:`OTHER_END`), each line naming the command and the machine
+recorded beside the numbers (:func:`dppla_bench.utils.machine`); then it rewrites the
+README's block (:func:`update_readme`). A test checks that the README and
+``docs/summary.md`` agree.
 """
 
 from __future__ import annotations
@@ -36,6 +42,8 @@ BEGIN = "<!-- measured:begin (generated from results/summary.md; do not edit) --
 END = "<!-- measured:end -->"
 OTHER_BEGIN = "<!-- other:begin (generated from results/benchmarks/ by `make readme`; do not edit) -->"
 OTHER_END = "<!-- other:end -->"
+GLANCE_BEGIN = "<!-- glance:begin (generated from results/tables/ by `make readme`; do not edit) -->"
+GLANCE_END = "<!-- glance:end -->"
 METHODS_BEGIN = "<!-- methods:begin (generated from the method specs by `make readme`; do not edit) -->"
 METHODS_END = "<!-- methods:end -->"
 
@@ -238,6 +246,98 @@ def update_methods(readme: str) -> str:
     return head + methods_table() + tail
 
 
+def _interval(r: Mapping[str, Any]) -> str:
+    return f"{r['value']:.3f} [{r['corrected_low']:.3f}, {r['corrected_high']:.3f}]"
+
+
+def claims_table(primary: pd.DataFrame) -> list[str]:
+    """The README's table of the claims: one row per claim of ``tables/primary.csv``.
+
+    Parameters
+    ----------
+    primary : pandas.DataFrame
+        The primary endpoints (``claim, paper, verdict, at, value, corrected_low,
+        corrected_high, threshold, holds_at``).
+
+    Returns
+    -------
+    list of str
+        Markdown lines: the claim, what the paper says, the threshold tested, the
+        verdict, the pooled value with its corrected interval at the claim's worst rate,
+        and the rates where the corrected lower bound clears the threshold.
+    """
+    out = ["| claim | the paper | tested | verdict | pooled [corrected interval], worst rate | holds at |",
+           "|---|---|---|---|---|---|"]
+    for r in primary.to_dict("records"):
+        holds = r.get("holds_at")
+        holds = "none" if not isinstance(holds, str) or not holds else holds
+        value = _interval(r) if pd.notna(r.get("value")) else "n/a"
+        at = f" at {r['at']:.2f}" if pd.notna(r.get("at")) else ""
+        out.append(f"| {r['claim']} | {r['paper']} | >= {r['threshold']:g} | **{r['verdict']}** | {value}{at} "
+                   f"| {holds} |")
+    return out
+
+
+def compression_table(summary: pd.DataFrame) -> list[str]:
+    """The README's table of the compression verdicts (``tables/compression_summary.csv``).
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        :func:`~dppla_bench.study.analyses.compression_summary.compression_summary`.
+
+    Returns
+    -------
+    list of str
+        Markdown lines: against the peers and against Blender, the cases, those where
+        the best DPPLA scheme meets the goal on all three errors, and the range of the
+        peer's RMSE over DPPLA's; then where a peer wins, by how much. Empty without rows.
+    """
+    if summary.empty:
+        return []
+    out = ["| against | cases | DPPLA meets the goal on RMSE, largest and channel error | peer RMSE / DPPLA RMSE |",
+           "|---|---|---|---|"]
+    peers = summary[summary["comparison"] == "peers"]
+    blender = summary[summary["comparison"] != "peers"]
+    if len(peers):
+        out.append(f"| every peer (splines, FITPACK, Douglas-Peucker, evenly spaced knots), at equal floats "
+                   f"| {len(peers)} | {int(peers['goal'].sum())} (at or below every peer) "
+                   f"| {peers['rmse_ratio'].min():.2g}x to {peers['rmse_ratio'].max():.3g}x |")
+    if len(blender):
+        margin = float(blender["margin"].iloc[0])
+        out.append(f"| Blender's Decimate, within Blender's floats | {len(blender)} | {int(blender['goal'].sum())} "
+                   f"(at least {margin:g}x better) | {blender['rmse_ratio'].min():.3g}x to "
+                   f"{blender['rmse_ratio'].max():.4g}x |")
+    lost = peers[~peers["goal"].astype(bool)] if len(peers) else peers
+    if len(lost):
+        out.append("")
+        out.append("Where a peer wins (its RMSE over DPPLA's below 1): " + "; ".join(
+            f"{r.gesture} at {r.share:.0%} ({r.rmse_ratio:.2f}x)" for r in lost.itertuples()) + ".")
+    return out
+
+
+def glance(results: str = "results") -> str:
+    """The README's at-a-glance block: the claims' table and the compression table.
+
+    Parameters
+    ----------
+    results : str
+        The study's results folder.
+
+    Returns
+    -------
+    str
+        The block's lines (no markers); a line saying what is missing where a table is.
+    """
+    primary = _csv(os.path.join(results, "tables", "primary.csv"))
+    lines = claims_table(primary) if primary is not None else ["- no `tables/primary.csv` yet (`make reproduce`)"]
+    comp = _csv(os.path.join(results, "tables", "compression_summary.csv"))
+    if comp is not None and len(comp):
+        lines += [""] + compression_table(comp)
+    lines += [""] + (_lines(results, [("benchmarks/runs.csv", run_times)]) or ["- `make reproduce`: no run recorded yet."])
+    return "\n".join(lines)
+
+
 def _lines(results: str, sources: list[tuple[str, Callable[[pd.DataFrame], list[str]]]]) -> list[str]:
     out = []
     for rel, lines in sources:
@@ -249,6 +349,8 @@ def _lines(results: str, sources: list[tuple[str, Callable[[pd.DataFrame], list[
 
 #: the heading of the other commands' block in ``docs/summary.md``
 OTHER_HEADING = "## Measured by other commands"
+#: the heading of the at-a-glance tables in ``docs/summary.md``
+GLANCE_HEADING = "## At a glance"
 
 
 def build(results: str = "results") -> str:
@@ -272,6 +374,9 @@ def build(results: str = "results") -> str:
     if extra:
         text = text.replace(end, "\n".join(extra) + "\n" + end, 1)
     other = _lines(results, OTHER_SOURCES) or ["- none yet (see the commands in the README)"]
+    head, rest = text.split("\n", 1) if text.startswith("# ") else ("", text)
+    at_a_glance = f"{GLANCE_HEADING}\n\n{GLANCE_BEGIN}\n{glance(results)}\n{GLANCE_END}\n"
+    text = f"{head}\n\n{at_a_glance}\n{rest.lstrip()}" if head else f"{at_a_glance}\n{rest}"
     return f"{text.rstrip()}\n\n{OTHER_HEADING}\n\n{OTHER_BEGIN}\n" + "\n".join(other) + f"\n{OTHER_END}\n"
 
 
@@ -304,6 +409,26 @@ def measured_section(summary: str) -> str:
     return f"{BEGIN}\n{_between(summary, HEADLINE[0], HEADLINE[1], 'headline')}\n{END}"
 
 
+def glance_section(summary: str) -> str:
+    """The README's at-a-glance block (the claims' and the compression tables), markers
+    included, as in ``summary`` (``docs/summary.md``'s text, :func:`build`).
+
+    Parameters
+    ----------
+    summary : str
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        If ``summary`` has no at-a-glance markers.
+    """
+    return f"{GLANCE_BEGIN}\n{_between(summary, GLANCE_BEGIN, GLANCE_END, 'at-a-glance')}\n{GLANCE_END}"
+
+
 def _other_section(summary: str) -> str:
     """The README's block of other commands' numbers, markers included, as in ``summary``
     (``docs/summary.md``'s text, :func:`build`); an :class:`InputError` if it has none."""
@@ -311,7 +436,8 @@ def _other_section(summary: str) -> str:
 
 
 #: the README's generated blocks from the summary: (begin, end, the block from the summary)
-BLOCKS = ((BEGIN, END, measured_section), (OTHER_BEGIN, OTHER_END, _other_section))
+#: (the long sentences of the measured and other-commands blocks stay in docs/summary.md)
+BLOCKS = ((GLANCE_BEGIN, GLANCE_END, glance_section),)
 
 
 def split_block(readme: str, begin: str = BEGIN, end: str = END) -> tuple[str, str]:
