@@ -18,8 +18,25 @@ from __future__ import annotations
 
 import json
 import os
+import struct
 import sys
 from collections.abc import Sequence
+
+from ..errors import DpplaError
+from .blend import GET_BPY, scene_rate
+from .export import _fail, apply_gltf_tangents_in_blender, read_gltf_tracks
+
+
+def _meta(path: str) -> dict:
+    """The ``dppla_bench`` extras of a ``.gltf`` or ``.glb`` asset (empty if none)."""
+    with open(path, "rb") as fh:
+        raw = fh.read()
+    if raw[:4] == b"glTF":
+        n = struct.unpack_from("<I", raw, 12)[0]
+        doc = json.loads(raw[20:20 + n])
+    else:
+        doc = json.loads(raw)
+    return doc.get("asset", {}).get("extras", {}).get("dppla_bench", {})
 
 
 def import_gltf(path: str, out: str) -> tuple[int, int]:
@@ -37,25 +54,10 @@ def import_gltf(path: str, out: str) -> tuple[int, int]:
     (int, int)
         The objects animated and the F-curves given tangents.
     """
-    import bpy
-
-    from .blend import scene_rate
-    from .export import _fail, apply_gltf_tangents_in_blender, read_gltf_tracks
+    import bpy  # only here: this module runs as its own process
 
     tracks = read_gltf_tracks(path)  # checks the file before Blender starts on it
-    with open(path, "rb") as fh:
-        head = fh.read(4)
-    meta = {}
-    if head != b"glTF":
-        with open(path, encoding="utf-8") as fh:
-            meta = json.load(fh).get("asset", {}).get("extras", {}).get("dppla_bench", {})
-    else:
-        import struct
-
-        with open(path, "rb") as fh:
-            raw = fh.read()
-        n = struct.unpack_from("<I", raw, 12)[0]
-        meta = json.loads(raw[20:20 + n]).get("asset", {}).get("extras", {}).get("dppla_bench", {})
+    meta = _meta(path)
     bpy.ops.wm.read_factory_settings(use_empty=True)
     scene = bpy.context.scene
     if "fs" in meta:
@@ -72,7 +74,18 @@ def import_gltf(path: str, out: str) -> tuple[int, int]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run ``IN.gltf OUT.blend``; 0 on success, 2 with one line on stderr otherwise."""
+    """Run ``IN.gltf OUT.blend``.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        ``[IN.gltf, OUT.blend]``; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        0 on success, 2 with one line on stderr otherwise (no ``bpy``, a bad file).
+    """
     argv = list(sys.argv[1:] if argv is None else argv)
     prog = "python -m dppla_bench.keys.blender_import"
     if len(argv) != 2 or argv[0] in ("-h", "--help"):
@@ -80,8 +93,6 @@ def main(argv: Sequence[str] | None = None) -> int:
               file=sys.stdout if argv[:1] in (["-h"], ["--help"]) else sys.stderr)
         return 0 if argv[:1] in (["-h"], ["--help"]) else 2
     src, out = argv
-    from .blend import GET_BPY
-
     if os.path.splitext(src)[1].lower() not in (".gltf", ".glb") or not os.path.isfile(src):
         print(f"{prog}: error: {src}: no such .gltf or .glb file", file=sys.stderr)
         return 2
@@ -94,8 +105,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{prog}: error: bpy cannot be imported ({type(exc).__name__}: {exc}): {GET_BPY}",
               file=sys.stderr)
         return 2
-    from ..errors import DpplaError
-
     try:
         n, changed = import_gltf(src, out)
     except (DpplaError, OSError, ValueError, KeyError) as exc:
