@@ -227,8 +227,9 @@ def regime_lines(table: pd.DataFrame | None) -> list[str]:
         by = {s: dict(zip(d["claim"], d["verdict"])) for s, d in pooled.groupby("subset")}
         short_name = pooled.loc[pooled["subset"] == "short", "unit"]
         changed = [c for c in by.get("all", {}) if by.get("short", {}).get(c) != by["all"][c]]
-        what = (f"changes {', '.join(f'{c} ({by['all'][c]} with, {by.get('short', {}).get(c, 'n/a')} without)' for c in changed)}"
-                if changed else "changes no verdict")
+        short = by.get("short", {})
+        listed = ", ".join(f"{c} ({by['all'][c]} with, {short.get(c, 'n/a')} without)" for c in changed)
+        what = f"changes {listed}" if changed else "changes no verdict"
         out.append(f"- Length (`tables/regime.csv`): judging the {short_name.iloc[0] if len(short_name) else 'domain'} "
                    f"{what}.")
     win = table[table["kind"] == "window"]
