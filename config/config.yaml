@@ -117,7 +117,7 @@ plan:
   applications:
     rate: 0.80
     segmentation: [kappa_w, f1_target]
-    synthesis: [joint_rmse_deg, endpoint_rmse_targets]
+    synthesis: [joint_rmse_deg_aligned, endpoint_rmse_targets, joint_rmse_deg]
 # the regime table (tables/regime.csv): per recording, pooled with and without the recordings
 # of at least long_s seconds, and each long recording on consecutive windows of windows_s
 regime:

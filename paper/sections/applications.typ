@@ -43,12 +43,16 @@
   #v("synthesis.rate_high"), with #v("synthesis.saved_low") and #v("synthesis.saved_high")
   of the IK iterations saved. At the highest rate the least median error is that of
   #v("synthesis.best_high") (#v("synthesis.best_high_rmse") mm).
+  The IK can switch its arm's configuration between two postures that put the hand at the
+  same place; the joint error is therefore also given with the switches left out (the
+  target-driven joints against an IK of the full trajectory started from them at each
+  target): #v("synthesis.comparisons_aligned") Over every sample:
   #v("synthesis.comparisons_joint") @tab-synthesis gives every method and rate
   #if has("figures.synthesis_error") [and @fig-synthesis-error
   #if has("figures.wrist") [and @fig-wrist] two examples].
 
   #figure(
-    csv-table(v("files.synthesis"), columns: (1.45fr, 0.5fr, 1.45fr, 0.9fr, 0.85fr), size: 6.8pt),
+    csv-table(v("files.synthesis"), columns: (1.45fr, 0.5fr, 1.45fr, 0.9fr, 0.9fr, 0.85fr), size: 6.8pt),
     caption: [Synthesis by inverse kinematics driven by the targets: per method and rate,
       the median over the #v("synthesis.n_gestures") gestures of the end-point RMSE against
       the original (the largest in brackets), of the joint-angle RMSE against the arm

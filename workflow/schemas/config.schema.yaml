@@ -395,7 +395,7 @@ properties:
         properties:
           rate: {type: number, minimum: 0, exclusiveMaximum: 1, description: The rate (one of rates and of synthesis.rates).}
           segmentation: {type: array, items: {type: string, enum: [kappa_w, f1_target, share_same]}, description: The segmentation statistics compared.}
-          synthesis: {type: array, items: {type: string, enum: [joint_rmse_deg, endpoint_rmse_targets]}, description: The synthesis statistics compared.}
+          synthesis: {type: array, items: {type: string, enum: [joint_rmse_deg, joint_rmse_deg_aligned, endpoint_rmse_targets]}, description: "The synthesis statistics compared (joint_rmse_deg_aligned: the joint error with the IK's configuration switches left out, the primary one)."}
   sensitivity:
     type: object
     description: The sensitivity of the primary verdicts to the shipped sweeps (full study only).

@@ -58,7 +58,7 @@ COMPARISON_COLUMNS = [
 ]
 #: which way each application statistic is better (an error is better when lower)
 HIGHER_IS_BETTER = {"kappa_w": True, "f1_target": True, "share_same": True, "joint_rmse_deg": False,
-                    "endpoint_rmse_targets": False}
+                    "joint_rmse_deg_aligned": False, "endpoint_rmse_targets": False}
 
 
 def rate_ranges(rates: Sequence[float], grid: Sequence[float]) -> str:

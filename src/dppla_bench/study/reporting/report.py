@@ -51,7 +51,7 @@ def engine_markdown(engine: pd.DataFrame) -> list[str]:
                 "JIT excluded; below 1 means exact is faster):", "",
                 _table(_pivot(r, "exact/plain")), "", _table(r), ""]
     out += ["Median seconds and error ratio to the exact optimum, at the largest sizes:", ""]
-    for n in sorted(d0["n"].unique())[-2:]:  # the wide runs have sizes of their own
+    for n in sorted(d0.loc[d0["rate"].notna(), "n"].unique())[-2:]:  # the wide and error-bounded runs: own sizes
         d = d0[d0["n"] == n]
         piv = d.pivot_table(index="method", columns="rate", values=["seconds", "error_ratio"],
                             aggfunc="first")

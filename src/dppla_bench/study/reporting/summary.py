@@ -24,6 +24,7 @@ _NAMES = {"velocity": "Velocity", "acceleration": "Acceleration", "acceleration_
 _STATS = {"velocity": "velocity r", "acceleration": "acceleration r", "curvature": "curvature r",
           "curvature_given_speed": "partial curvature r (given speed)", "kappa_w": "weighted kappa of the codings",
           "f1_target": "boundary F1", "joint_rmse_deg": "joint-angle RMSE (deg)",
+          "joint_rmse_deg_aligned": "joint-angle RMSE without the IK's configuration switches (deg)",
           "endpoint_rmse_targets": "end-point RMSE of the target-driven IK (m)"}
 
 

@@ -58,6 +58,7 @@ STATISTIC = {"pearson": "r", "drop": "one-step drop of r", "kappa_w": "weighted 
 COMPARED = {"velocity": "velocity r", "acceleration": "acceleration r", "curvature": "curvature r",
             "curvature_given_speed": "partial curvature r", "kappa_w": "weighted kappa",
             "f1_target": "boundary F1", "joint_rmse_deg": "joint RMSE (deg)",
+            "joint_rmse_deg_aligned": "joint RMSE without configuration switches (deg)",
             "endpoint_rmse_targets": "end-point RMSE (m)"}
 #: an outcome of a comparison, in words (the exact method's point of view)
 OUTCOME = {"better": "DPPLA better", "worse": "baseline better", "no difference": "no difference", "n/a": "n/a"}
@@ -699,11 +700,13 @@ def synthesis_values(study: Study) -> tuple[dict[str, str], list[list[str]] | No
     s = s.assign(saved=1.0 - s["iterations_targets"] / s["iterations_full"])
     agg = s.groupby(["method", "rate"], sort=False).agg(
         rmse=("endpoint_rmse_targets", "median"), rmse_max=("endpoint_rmse_targets", "max"),
-        joint=("joint_rmse_deg", "median"), saved=("saved", "median"))
-    rows = [["method", "rate", "end-point RMSE, mm (max)", "joint RMSE, deg", "IK work saved"]]
+        joint=("joint_rmse_deg", "median"), saved=("saved", "median"),
+        **({"aligned": ("joint_rmse_deg_aligned", "median")} if "joint_rmse_deg_aligned" in s else {}))
+    rows = [["method", "rate", "end-point RMSE, mm (max)", "joint RMSE, deg", "without switches, deg",
+             "IK work saved"]]
     for (m, r), a in agg.iterrows():
         rows.append([str(m), w.rate(r), f"{w.mm(a.rmse)} ({w.mm(a.rmse_max)})", w.num(a.joint, "{:.2f}"),
-                     w.percent(a.saved)])
+                     w.num(getattr(a, "aligned", float("nan")), "{:.2f}"), w.percent(a.saved)])
     m = study.method if study.method in set(s["method"]) else str(s["method"].iloc[0])
     d = agg.loc[m]
     rates = sorted(d.index)
@@ -717,6 +720,7 @@ def synthesis_values(study: Study) -> tuple[dict[str, str], list[list[str]] | No
               "saved_low": w.percent(d.loc[lo, "saved"]), "saved_high": w.percent(d.loc[hi, "saved"]),
               "best_high": str(at_hi.idxmin()), "best_high_rmse": w.mm(at_hi.min()),
               "comparisons_joint": _compared(study, "joint_rmse_deg"),
+              "comparisons_aligned": _compared(study, "joint_rmse_deg_aligned"),
               "comparisons_endpoint": _compared(study, "endpoint_rmse_targets")}
     return values, rows
 
