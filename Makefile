@@ -24,6 +24,7 @@ TIMED := $(BIN)/python -m dppla_bench.study.pipeline.timed
 
 reproduce: $(STAMP)
 	$(TIMED) results/benchmarks/runs.csv reproduce -- $(BIN)/snakemake --cores all --printshellcmds
+	$(BIN)/python -m dppla_bench.study.reporting.jobs results
 	$(BIN)/snakemake --cores all results/paper.pdf
 
 # the reproduction paper (and whatever of the study it needs); after `make reproduce`

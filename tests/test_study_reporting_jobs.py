@@ -39,3 +39,14 @@ def test_the_command_writes_the_table_and_refuses_extra_arguments(tmp_path, caps
     assert list(written["rule"]) == ["timescale", "all"]
     assert "timescale 10.0 s" in capsys.readouterr().err
     assert main(["a", "b"]) == 2
+
+
+def test_the_summary_line_names_the_costliest_rules_and_the_largest_memory(tmp_path):
+    from dppla_bench.study.reporting.readme import rule_times
+
+    _bench(tmp_path, "select_targets", "a", 2.0, 300.0, 3.5)
+    _bench(tmp_path, "plot_gesture", "a", 9.0, 900.0, 8.0)
+    (line,) = rule_times(rule_table(tmp_path))
+    assert "2 jobs, 11 job-seconds" in line and line.index("plot_gesture") < line.index("select_targets")
+    assert line.endswith("900 MB (plot_gesture).")
+    assert rule_times(rule_table(tmp_path / "nothing")) == []

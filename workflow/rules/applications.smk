@@ -9,6 +9,8 @@ rule synthesise_gesture:
         **RUNS.stage_outputs("synthesis"),
     log:
         RUNS.stage_log("synthesis"),
+    benchmark:
+        RUNS.stage_benchmark("synthesis")
     params:
         **RUNS.stage_params("synthesis"),
     script:
@@ -26,5 +28,7 @@ rule aggregate_synthesis:
         ),
     log:
         "{study}/logs/aggregate_synthesis.log",
+    benchmark:
+        "{study}/benchmarks/rules/aggregate_synthesis/run.tsv"
     script:
         "../scripts/aggregate_tables.py"

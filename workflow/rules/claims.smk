@@ -36,6 +36,8 @@ rule judge_claims:
         breakpoints="{study}/tables/breakpoints.csv",
     log:
         "{study}/logs/judge_claims.log",
+    benchmark:
+        "{study}/benchmarks/rules/judge_claims/run.tsv"
     params:
         plan=RUNS.param("plan"),
     script:
@@ -59,6 +61,8 @@ rule regime:
         ),
     log:
         "{study}/logs/regime.log",
+    benchmark:
+        "{study}/benchmarks/rules/regime/run.tsv"
     params:
         plan=RUNS.param("plan"),
         regime=RUNS.param("regime"),
@@ -87,6 +91,8 @@ rule write_summary:
         ),
     log:
         "{study}/logs/write_summary.log",
+    benchmark:
+        "{study}/benchmarks/rules/write_summary/run.tsv"
     params:
         plan=RUNS.param("plan"),
         max_cv=RUNS.param("timescale.max_cv"),

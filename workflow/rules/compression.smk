@@ -14,6 +14,8 @@ rule rate_distortion_gesture:
         **RUNS.stage_outputs("compression"),
     log:
         RUNS.stage_log("compression"),
+    benchmark:
+        RUNS.stage_benchmark("compression")
     params:
         **RUNS.stage_params("compression"),
     script:
@@ -27,6 +29,8 @@ rule rate_distortion_skeleton:
         table="{study}/tables/skeletons/{skeleton}/rate_distortion.csv",
     log:
         "{study}/logs/rate_distortion_skeleton/{skeleton}.log",
+    benchmark:
+        "{study}/benchmarks/rules/rate_distortion_skeleton/{skeleton}.tsv"
     params:
         entry=RUNS.skeleton_entry,
         fs=RUNS.param("fs"),
@@ -64,5 +68,7 @@ rule rate_distortion:
         svg="{study}/figures/rate_distortion.svg",
     log:
         "{study}/logs/rate_distortion.log",
+    benchmark:
+        "{study}/benchmarks/rules/rate_distortion/run.tsv"
     script:
         "../scripts/plot_rate_distortion.py"

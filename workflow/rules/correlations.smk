@@ -9,6 +9,8 @@ rule analyse_gesture:
         **RUNS.stage_outputs("analysis"),
     log:
         RUNS.stage_log("analysis"),
+    benchmark:
+        RUNS.stage_benchmark("analysis")
     params:
         **RUNS.stage_params("analysis"),
     script:
@@ -22,6 +24,8 @@ rule evaluate_differentiation:
         **RUNS.stage_outputs("differentiation"),
     log:
         RUNS.stage_log("differentiation"),
+    benchmark:
+        RUNS.stage_benchmark("differentiation")
     params:
         **RUNS.stage_params("differentiation"),
     script:
@@ -57,6 +61,8 @@ rule aggregate_tables:
         ),
     log:
         "{study}/logs/aggregate_tables.log",
+    benchmark:
+        "{study}/benchmarks/rules/aggregate_tables/run.tsv"
     script:
         "../scripts/aggregate_tables.py"
 
@@ -77,6 +83,8 @@ rule aggregate_differentiation:
         ),
     log:
         "{study}/logs/aggregate_differentiation.log",
+    benchmark:
+        "{study}/benchmarks/rules/aggregate_differentiation/run.tsv"
     params:
         filter=RUNS.param("filter"),
     script:

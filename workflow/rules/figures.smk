@@ -42,6 +42,8 @@ rule plot_gesture:
         svg4="{study}/figures/fig4_segmentation/{gesture}.svg",
     log:
         "{study}/logs/plot_gesture/{gesture}.log",
+    benchmark:
+        "{study}/benchmarks/rules/plot_gesture/{gesture}.tsv"
     params:
         rate=RUNS.param("figures.rate"),
         target_curvature=RUNS.param("target_curvature"),
@@ -71,6 +73,8 @@ rule plot_synthesis:
         svg6="{study}/figures/fig6_wrist/{gesture}.svg",
     log:
         "{study}/logs/plot_synthesis/{gesture}.log",
+    benchmark:
+        "{study}/benchmarks/rules/plot_synthesis/{gesture}.tsv"
     params:
         rate=RUNS.param("figures.rate"),
         method=RUNS.param("synthesis.methods"),
@@ -122,6 +126,8 @@ rule plot_summary:
         svg_geometry="{study}/figures/geometry.svg",
     log:
         "{study}/logs/plot_summary.log",
+    benchmark:
+        "{study}/benchmarks/rules/plot_summary/run.tsv"
     params:
         plan=RUNS.param("plan"),
     script:
@@ -136,5 +142,7 @@ rule plot_stroke_gaps:
         svg="{study}/figures/stroke_gaps.svg",
     log:
         "{study}/logs/plot_stroke_gaps.log",
+    benchmark:
+        "{study}/benchmarks/rules/plot_stroke_gaps/run.tsv"
     script:
         "../scripts/plot_stroke_gaps.py"

@@ -10,6 +10,8 @@ rule make_gesture:
         **RUNS.stage_outputs("gesture"),
     log:
         RUNS.stage_log("gesture"),
+    benchmark:
+        RUNS.stage_benchmark("gesture")
     params:
         **RUNS.stage_params("gesture"),
     script:
@@ -23,6 +25,8 @@ rule estimate_kinematics:
         **RUNS.stage_outputs("kinematics"),
     log:
         RUNS.stage_log("kinematics"),
+    benchmark:
+        RUNS.stage_benchmark("kinematics")
     params:
         **RUNS.stage_params("kinematics"),
     script:

@@ -40,6 +40,8 @@ rule build_paper:
         tables=directory("{study}/paper/tables"),
     log:
         "{study}/logs/build_paper.log",
+    benchmark:
+        "{study}/benchmarks/rules/build_paper/run.tsv"
     params:
         config=lambda wildcards: RUNS.configs[wildcards.study],
         configfiles=[os.path.relpath(f) for f in workflow.configfiles],

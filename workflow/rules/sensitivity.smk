@@ -16,6 +16,8 @@ rule sensitivity_sweep:
         table="{study}/sensitivity/{sweep}.csv",
     log:
         "{study}/logs/sensitivity_sweep/{sweep}.log",
+    benchmark:
+        "{study}/benchmarks/rules/sensitivity_sweep/{sweep}.tsv"
     params:
         values=RUNS.sensitivity_values,
         n_resamples=RUNS.param("sensitivity.n_resamples"),
@@ -36,6 +38,8 @@ rule aggregate_sensitivity:
         ),
     log:
         "{study}/logs/aggregate_sensitivity.log",
+    benchmark:
+        "{study}/benchmarks/rules/aggregate_sensitivity/run.tsv"
     script:
         "../scripts/aggregate_sensitivity.py"
 
@@ -49,6 +53,8 @@ rule timescale:
         ),
     log:
         "{study}/logs/timescale.log",
+    benchmark:
+        "{study}/benchmarks/rules/timescale/run.tsv"
     params:
         timescale=RUNS.param("timescale"),
         rates=RUNS.param("timescale.rates"),
@@ -71,6 +77,8 @@ rule stroke_gaps:
         table="{study}/tables/stroke_gaps.csv",
     log:
         "{study}/logs/stroke_gaps.log",
+    benchmark:
+        "{study}/benchmarks/rules/stroke_gaps/run.tsv"
     params:
         plan=RUNS.param("plan"),
         exact_method=EXACT,

@@ -9,6 +9,8 @@ rule select_targets:
         **RUNS.stage_outputs("targets"),
     log:
         RUNS.stage_log("targets"),
+    benchmark:
+        RUNS.stage_benchmark("targets")
     # memory and runtime: profiles/default
     threads: 2
     params:

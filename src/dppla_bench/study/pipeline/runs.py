@@ -258,6 +258,20 @@ class Runs:
         """
         return f"{{study}}/logs/{self.stages[stage].rule}/{{gesture}}.log"
 
+    def stage_benchmark(self, stage: str) -> str:
+        """The benchmark file of a stage's job (wall and CPU seconds, peak memory), summed
+        per rule by :func:`dppla_bench.study.reporting.jobs.rule_table`.
+
+        Parameters
+        ----------
+        stage : str
+
+        Returns
+        -------
+        str
+        """
+        return f"{{study}}/benchmarks/rules/{self.stages[stage].rule}/{{gesture}}.tsv"
+
     def output_of(self, stage: str, name: str | None = None) -> Callable[[Any], str | list[str]]:
         """An input function: one output of a stage (its first by default), from the run that makes it.
 

@@ -99,6 +99,31 @@ def run_times(runs: pd.DataFrame) -> list[str]:
             f"{on_machine(r)}."]
 
 
+def rule_times(table: pd.DataFrame) -> list[str]:
+    """The line of the per-rule table (:func:`dppla_bench.study.reporting.jobs.rule_table`):
+    where the job time went, the cost of a job and the largest peak memory.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        ``benchmarks/rules.csv``.
+
+    Returns
+    -------
+    list of str
+        One bullet, or none without rows.
+    """
+    rules = table[table["rule"] != "all"]
+    if rules.empty:
+        return []
+    total = table[table["rule"] == "all"].iloc[0]
+    top = "; ".join(f"{r.rule} {r.jobs} jobs {r.wall_s:.0f} s" for r in rules.head(5).itertuples())
+    big = rules.loc[rules["max_rss_mb"].idxmax()]
+    return [f"- Where the job time went (`benchmarks/rules.csv`, {int(total['jobs'])} jobs, {total['wall_s']:.0f} "
+            f"job-seconds, {total['cpu_s']:.0f} CPU-seconds): {top}; the largest peak memory of a job "
+            f"{big['max_rss_mb']:.0f} MB ({big['rule']})."]
+
+
 def sweep_times(runs: pd.DataFrame) -> list[str]:
     """Wall time of each sweep's last successful ``make sweep``, on its machine.
 
@@ -200,6 +225,7 @@ def engine(table: pd.DataFrame) -> list[str]:
 #: what `make reproduce` writes: (path under results/, reader of the lines it gives)
 SOURCES: list[tuple[str, Callable[[pd.DataFrame], list[str]]]] = [
     ("benchmarks/runs.csv", run_times),
+    ("benchmarks/rules.csv", rule_times),
     ("tables/compression_summary.csv", compression_lines),
 ]
 #: what other commands write
