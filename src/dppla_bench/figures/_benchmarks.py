@@ -60,6 +60,8 @@ def fig_engine_time(df: pd.DataFrame, ncols: int = 2) -> FigAxes:
     axes : array (rows, ncols) of matplotlib Axes
         Unused panels hidden.
     """
+    from matplotlib.ticker import NullFormatter
+
     plt, sns = plt_sns()
     d = df[(df["d"] == df["d"].min()) & ~df["method"].isin(["ruptures.Dynp", "lower_bound"])]
     d = d[np.isfinite(d["rate"].astype(float)) & (d["seconds"].astype(float) > 0)]
@@ -79,6 +81,7 @@ def fig_engine_time(df: pd.DataFrame, ncols: int = 2) -> FigAxes:
                 ax.plot(q.index, q.to_numpy(), **method_style(m, palette))
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # the decades only: minor labels overlap
         ax.set_title(f"rate {rate:.2f}")
         if k % ncols == 0:
             ax.set_ylabel("time (s, median of repeats)")
