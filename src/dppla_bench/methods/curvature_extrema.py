@@ -4,7 +4,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
-from scipy.signal import find_peaks
 
 from ..signals.kinematics import DEFAULT_DIFFERENTIATION, derivatives, kinematic_measures
 from ..signals.validation import check_positive
@@ -50,6 +49,9 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, fs: float = 120.0,
     ndarray of int64
         The sorted targets: end-points, curvature peaks, then the highest curvature left.
     """
+    # imported here: scipy.signal costs a second, and every selection job imports the methods
+    from scipy.signal import find_peaks
+
     fs = check_positive(fs, "fs")
     sep = float(min_separation_s)
     opts = dict(differentiation or {})

@@ -8,9 +8,13 @@ Target-based measures use the targets only.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import numpy.typing as npt
-import pandas as pd
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 from .validation import check_positive, check_targets, check_trajectory
 from ..errors import InputError
@@ -142,6 +146,8 @@ def kinematics(X: npt.ArrayLike, fs: float, *, method: str = DEFAULT_DIFFERENTIA
     >>> round(float(k["speed"][120]), 3), round(float(k["curvature"][120]), 1)
     (0.628, 10.0)
     """
+    import pandas as pd  # here, not at the top: the methods import this module, a selection job needs no pandas
+
     dX, ddX = derivatives(X, fs, method, **params)
     speed, acc, curv = kinematic_measures(dX, ddX)
     return pd.DataFrame({"speed": speed, "acceleration": acc, "curvature": curv})
@@ -190,6 +196,8 @@ def target_kinematics(X: npt.ArrayLike, targets: npt.ArrayLike, fs: float, *, cu
     >>> round(float(tk.loc[120, "speed"]), 3), round(float(tk.loc[120, "curvature"]), 2)
     (0.588, 16.18)
     """
+    import pandas as pd
+
     X = check_trajectory(X)
     targets = check_targets(targets, X.shape[0])
     fs = check_positive(fs, "fs")

@@ -23,19 +23,15 @@ import json
 import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
-
-from ...compression.rate_distortion import rate_distortion
 from ...errors import InputError
-from . import config as cfgs
-from ..science.segmentation import gesture_row, segment_gesture
-from ..science.synthesis import synthesise_gesture
-from ..science.correlations import analyse_gesture, error_table, tag, timing_table
-from ..science.gestures import gesture_entries, gesture_from_config
-from ..science.kinematics import estimate_kinematics, evaluate_differentiation
-from ..science.targets import method_options, run_method
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+# A job runs one stage: each stage's run (and the config's helpers, needed to plan, not
+# to run) imports its science when called, so that a job imports only its own.
 
 
 @dataclass(frozen=True)
@@ -87,6 +83,9 @@ def entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
         (:func:`dppla_bench.study.pipeline.config.recordings`). Made once per distinct config
         and sheet (the params functions ask for every job): do not change it in place.
     """
+    from ..science.gestures import gesture_entries
+    from . import config as cfgs
+
     key = json.dumps([conf["synthetic"], conf.get("recordings"), conf["synthetic_noise_mm"],
                       _sheet_stamp(conf.get("recordings_sheet"))], sort_keys=True, default=str)
     if key not in _ENTRIES:
@@ -113,6 +112,8 @@ def _entry(conf: Mapping[str, Any], gesture: str) -> dict[str, Any]:
 
 
 def _options(conf: Mapping[str, Any], gesture: str) -> dict[str, dict[str, Any]]:
+    from ..science.targets import method_options
+
     return {m: method_options(m, conf["methods"][m], fs=conf["fs"], differentiation=conf["differentiation"])
             for m in conf["methods"]}
 
@@ -134,18 +135,29 @@ DERIVED: dict[str, Callable[[Mapping[str, Any], str], Any]] = {
 
 # -- what each stage does to one gesture ---------------------------------------------
 def _make(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> Any:
+    from ..science.gestures import gesture_from_config
+
     return gesture_from_config(p["entry"], p, path=inputs.get("recording") or None)
 
 
 def _kinematics(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> Any:
+    from ..science.kinematics import estimate_kinematics
+
     return estimate_kinematics(inputs["gesture"], differentiation=p["differentiation"])
 
 
 def _targets(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> dict[str, Any]:
+    from ..science.targets import run_method
+
     return {m: run_method(inputs["gesture"], m, p["rates"], o) for m, o in p["options"].items()}
 
 
 def _analysis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> dict[str, pd.DataFrame]:
+    import pandas as pd
+
+    from ..science.correlations import analyse_gesture, error_table, tag, timing_table
+    from ..science.segmentation import gesture_row, segment_gesture
+
     g, kin, sweeps = inputs["gesture"], inputs["kinematics"], inputs["targets"]
     a = analyse_gesture(gid, g, kin, sweeps, target_curvature=p["target_curvature"], bootstrap=p["bootstrap"],
                         seed=p["seed"], baselines=p["baselines"])
@@ -158,15 +170,22 @@ def _analysis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> dict
 
 
 def _differentiation(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> pd.DataFrame:
+    from ..science.kinematics import evaluate_differentiation
+
     return evaluate_differentiation(gid, inputs["gesture"], p["candidates"])
 
 
 def _synthesis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> tuple[pd.DataFrame, dict]:
+    from ..science.correlations import tag
+    from ..science.synthesis import synthesise_gesture
+
     table, shown = synthesise_gesture(gid, inputs["gesture"], inputs["targets"], synthesis=p["synthesis"])
     return tag(table, p["entry"]), shown
 
 
 def _compression(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> pd.DataFrame:
+    from ...compression.rate_distortion import rate_distortion
+
     g = inputs["gesture"]
     return rate_distortion(g.X, g.fs, gesture=gid, shares=p["shares"], schemes=p["schemes"], blender=p["blender"],
                            blender_ratios=p["blender_ratios"], blender_errors=p["blender_errors"],
@@ -282,6 +301,8 @@ def skeleton_entries(conf: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
     InputError
         If a name is not one of the config's recordings.
     """
+    from . import config as cfgs
+
     recordings = {r["name"]: r for r in cfgs.recordings(conf)}
     out = {}
     for name in cfgs.skeleton_recordings(conf):
@@ -327,6 +348,8 @@ def param_value(conf: Mapping[str, Any], spec: str, gesture: str) -> Any:
     -------
     object
     """
+    from . import config as cfgs
+
     return DERIVED[spec](conf, gesture) if spec in DERIVED else cfgs.get(conf, spec)
 
 

@@ -22,9 +22,7 @@ from ...data.gestures import Gesture
 from ...signals.kinematics import (
     LINEAR_TIME, cutoff_hz, derivative_gain, derivatives, kinematic_measures, kinematics,
 )
-from ...signals.preprocess import lowpass
 from ...utils import atomic_write
-from .targets import differentiation_options
 
 #: the per-sample measures of a reference, in the order of every table
 MEASURE_COLUMNS = ("speed", "acceleration", "curvature")
@@ -116,6 +114,9 @@ def estimate_kinematics(gesture: Gesture, *, differentiation: Mapping[str, Any])
     -------
     GestureKinematics
     """
+    # imported here: the targets import the methods (numba), which a kinematics job needs not
+    from .targets import differentiation_options
+
     d = differentiation_options(differentiation)
     dX, ddX = derivatives(gesture.X, gesture.fs, d.pop("method"), **d)
     estimated = pd.DataFrame(dict(zip(MEASURE_COLUMNS, kinematic_measures(dX, ddX))))
@@ -193,6 +194,8 @@ def filter_cutoff(fs: float, cutoff: float, order: int) -> float:
     -------
     float
     """
+    from ...signals.preprocess import lowpass  # imported here: scipy.signal costs a second
+
     freqs = _FREQUENCIES[_FREQUENCIES < fs / 2]
     t = np.arange(int(round(20.0 * fs))) / fs
     edge = int(round(2.0 * fs))
