@@ -26,8 +26,9 @@ import json
 import os
 import platform
 import subprocess
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import partial
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -66,6 +67,10 @@ OUTCOME = {"better": "DPPLA better", "worse": "baseline better", "no difference"
 VERDICTS = claims.VERDICTS
 #: the verdicts where a claim does not hold (the limitations list them)
 FAILING = ("inconclusive", "contradicted")
+
+
+#: what a section of the paper's values gives: its values and its generated table (or None)
+Section = tuple[dict[str, Any], "list[list[str]] | None"]
 
 
 class MissingInput(DpplaError, FileNotFoundError):
@@ -1135,33 +1140,51 @@ def paper_values(study: Study, *, figures: Mapping[str, Mapping[str, str]], conf
         Name -> rows (header first), written as ``tables/<name>.csv``.
     """
     ids, cl, tabs = claim_values(study)
-    comp, comp_rows = comparison_values(study)
-    sens, sens_rows = sensitivity_values(study, ids, {c: cl[c]["title"] for c in ids})
-    ts, ts_rows = timescale_values(study)
-    syn, syn_rows = synthesis_values(study)
-    rd, rd_rows = compression_values(study)
-    diff, diff_rows = differentiation_values(study)
-    plan, plan_rows = plan_values(study)
-    tabs.update({"comparisons": comp_rows, "plan": plan_rows})
-    for name, rows in (("sensitivity", sens_rows), ("timescale", ts_rows), ("synthesis", syn_rows),
-                       ("compression", rd_rows), ("differentiation", diff_rows)):
-        if rows is not None:
-            tabs[name] = rows
-    values = {
+    values: dict[str, Any] = {
         "meta": {"title": "Optimal key samples of gestures, re-measured",
                  "subtitle": "A reproduction of DPPLA's target-based kinematics, compression, segmentation "
                              "and synthesis",
                  "authors": "dppla-bench"},
-        "plan": plan, "study": study_values(study), "claim_ids": ids, "claims": cl,
-        "abstract": abstract_values(ids, cl), "comparisons": comp, "sensitivity": sens, "timescale": ts,
-        "breakpoints": breakpoint_values(study), "segmentation": segmentation_values(study), "synthesis": syn,
-        "compression": rd, "differentiation": diff,
-        "limits": limitation_values(study, ids, cl, comp, sens, ts),
-        "figures": {k: dict(v) for k, v in figures.items()},
-        "files": {k: f"/tables/{k}.csv" for k in tabs},
-        "repro": repro_values(study.results, study.config, configfiles=configfiles, repo=repo, run=run),
+        "claim_ids": ids, "claims": cl, "abstract": abstract_values(ids, cl),
     }
+    sections: dict[str, Callable[[], Section]] = {
+        name: partial(section, study) for name, section in SECTIONS.items()}
+    sections["sensitivity"] = partial(sensitivity_values, study, ids, {c: cl[c]["title"] for c in ids})
+    for name, section in sections.items():
+        values[name], rows = section()
+        if rows is not None:
+            tabs[name] = rows
+    values["limits"] = limitation_values(study, ids, cl, values["comparisons"], values["sensitivity"],
+                                         values["timescale"])
+    values["figures"] = {k: dict(v) for k, v in figures.items()}
+    values["files"] = {k: f"/tables/{k}.csv" for k in tabs}
+    values["repro"] = repro_values(study.results, study.config, configfiles=configfiles, repo=repo, run=run)
     return values, tabs
+
+
+def _no_table(values: Callable[[Study], dict[str, str]]) -> Callable[[Study], Section]:
+    """A section of values only (no generated table)."""
+    def section(study: Study) -> Section:
+        return values(study), None
+    section.__doc__ = values.__doc__
+    return section
+
+
+#: the paper's sections of values, each ``study -> (values, rows or None)``: the name is the
+#: key of ``values.json`` and of its generated table (``tables/<name>.csv``); the claims,
+#: the abstract, the sensitivity (it reads the claims' titles) and the limitations (they
+#: read the other sections) are made around this loop by :func:`paper_values`
+SECTIONS: dict[str, Callable[[Study], Section]] = {
+    "plan": plan_values,
+    "study": _no_table(study_values),
+    "comparisons": comparison_values,
+    "timescale": timescale_values,
+    "breakpoints": _no_table(breakpoint_values),
+    "segmentation": _no_table(segmentation_values),
+    "synthesis": synthesis_values,
+    "compression": compression_values,
+    "differentiation": differentiation_values,
+}
 
 
 def write_tables(tables: Mapping[str, Sequence[Sequence[str]]], out_dir: str | os.PathLike) -> list[Path]:
