@@ -29,10 +29,11 @@ key's left handle and the last key's right handle lie flat outside the keys (unu
 extrapolation is constant).
 
 Precision: Blender stores keyframes and handles as float32: positions keep about
-6e-8 m near 1 m from the origin, and a handle's frame ``f + L / 3`` is rounded by
-about ``6e-8 f``, which bends time within a segment by that much: a position error
-near ``|velocity| / fs * 6e-8 * f``, under 1e-6 m for recordings of minutes at
-ordinary speeds.
+6e-8 m near 1 m from the origin, and a handle's frame ``f + L / 3`` is rounded by up
+to ``6e-8 f``, which bends time within the segment: a position error of at most about
+``3e-8 f |v| / fs`` m (``|v|`` in m/s), e.g. 5e-7 m at frame 7200 (60 s at 120 Hz)
+at 0.3 m/s. Measured in Blender 4.2: 9e-8 m on the 60 s hand recording of
+``resources/mocap`` (QTM TSV, 720 keys), 2e-7 m on the tests' 2 s gesture.
 
 ``bpy`` (Blender as a Python module, the ``peers`` extra, which ``make`` installs) is
 imported only in a subprocess (``python -m dppla_bench.keys._blend_worker``), as the
