@@ -105,7 +105,7 @@ def test_bad_input_exits_2_with_one_line(args, words, recording, tmp_path):
     args = [a.format(dir=tmp_path, rec=recording, gap=tmp_path / "gap.npy") for a in args]
     r = cli(*args)
     assert r.returncode == 2
-    lines = r.stderr.strip().splitlines()
+    lines = messages(r.stderr)
     assert len(lines) == 1 and words in lines[0] and "Traceback" not in r.stderr
 
 
@@ -187,7 +187,13 @@ def run_main(capsys, *args):
 
     code = main([str(a) for a in args])
     out, err = capsys.readouterr()
-    return code, out, [ln for ln in err.splitlines() if ln.strip()]
+    return code, out, messages(err)
+
+
+def messages(stderr):
+    """The lines of stderr other than the progress lines (which a slow step, as on a loaded
+    machine, shows before an error)."""
+    return [ln for ln in stderr.splitlines() if ln.strip() and not PROGRESS.fullmatch(ln)]
 
 
 def strict_json(path):
@@ -360,7 +366,7 @@ def test_every_error_speaks_the_command_line(args, names, bad_files, data_dir, c
     try:
         code, _, err = run_main(capsys, *args)
     except SystemExit as exc:  # argparse's own errors
-        code, err = exc.code, [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
+        code, err = exc.code, messages(capsys.readouterr().err)
     assert code == 2, err
     err = [ln for ln in err if not PROGRESS.fullmatch(ln)]  # a slow read (C3D) shows its step first
     assert len(err) == 1 and err[0].startswith("dppla-bench: error: "), err
@@ -392,14 +398,14 @@ def test_library_errors_keep_the_api_words(data_dir):
 def test_fs_is_bounded_before_any_allocation(tmp_path):
     np.save(tmp_path / "a.npy", np.zeros((10, 3)))
     r = cli("targets", tmp_path / "a.npy", "--rate", "0.5", "--fs", "1e7", "--kind", "hermite")
-    assert r.returncode == 2 and r.stderr.strip().splitlines() == [
+    assert r.returncode == 2 and messages(r.stderr) == [
         "dppla-bench: error: --fs must be a rate in Hz above 0 and at most 10000; got 1e+07"]
 
 
 def test_empty_csv_gives_one_line_without_numpys_warning(tmp_path):
     (tmp_path / "e.csv").write_text("")
     r = cli("targets", tmp_path / "e.csv", "--rate", "0.5")
-    lines = r.stderr.strip().splitlines()
+    lines = messages(r.stderr)
     assert r.returncode == 2 and len(lines) == 1 and "empty" in lines[0]
     assert "Warning" not in r.stderr and "loadtxt" not in r.stderr
 
