@@ -401,6 +401,7 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     """
     from .keys.reconstruct import make_keys, reconstruct
     from .keys.selection import budget, choose_keys
+    from .methods import kernels_cached
 
     progress(f"reading {args.file}")
     X, points, source_rate, source = _load_points(args)
@@ -410,6 +411,9 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     if n < 3:
         raise InputError(f"{args.file}: {n} samples; at least 3 are needed")
     M = budget(n, args.rate) if args.rate is not None else None
+    if kernels_cached() is False:  # a first run: numba compiles the kernels, once
+        print("dppla-bench: compiling the selection kernels, once (up to a minute or two; cached for later "
+              "runs) ...", file=sys.stderr, flush=True)
     progress(f"choosing keys ({args.method}, {args.kind}, {n} samples)")
     targets, info = choose_keys(X, n_targets=M, max_error=args.max_error, method=args.method,
                                 kind=args.kind, fs=args.fs, max_error_kind=args.max_error_kind)
