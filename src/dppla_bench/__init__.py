@@ -38,8 +38,9 @@ _LAZY = {
     **dict.fromkeys(("METHODS", "budget", "interpolation_error", "lower_bound", "select_targets"),
                     ".keys.selection"),
 }
-#: the packages and modules below, reachable as attributes (``db.methods``) without an import
-_SUBMODULES = ("cli", "compression", "data", "errors", "figures", "keys", "methods", "signals", "study", "utils")
+#: the packages and modules below, attributes of the package (``db.methods``) without an import
+_SUBMODULES = ("cli", "compression", "data", "errors", "figures", "keys", "methods", "signals", "study",
+               "utils")
 
 __all__ = [
     "METHODS",

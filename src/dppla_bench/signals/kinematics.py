@@ -146,7 +146,7 @@ def kinematics(X: npt.ArrayLike, fs: float, *, method: str = DEFAULT_DIFFERENTIA
     >>> round(float(k["speed"][120]), 3), round(float(k["curvature"][120]), 1)
     (0.628, 10.0)
     """
-    import pandas as pd  # here, not at the top: the methods import this module, a selection job needs no pandas
+    import pandas as pd  # here: the methods import this module, and a selection job needs no pandas
 
     dX, ddX = derivatives(X, fs, method, **params)
     speed, acc, curv = kinematic_measures(dX, ddX)

@@ -25,7 +25,9 @@ if TYPE_CHECKING:  # what static tools see; imported on first use below
     from .science.synthesis import synthesise_gesture
     from .science.correlations import analyse_gesture, error_table, timing_table
     from .science.gestures import build_gesture, gesture_entries
-    from .science.kinematics import GestureKinematics, choose_differentiation, estimate_kinematics, evaluate_differentiation
+    from .science.kinematics import (
+        GestureKinematics, choose_differentiation, estimate_kinematics, evaluate_differentiation,
+    )
     from .pipeline.tables import concat_csv, write_csv
     from .science.targets import TargetSweep, figure_targets, load_sweeps, method_options, run_method
 
