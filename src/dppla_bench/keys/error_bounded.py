@@ -17,7 +17,7 @@ guarantee:
   failing one: not certified.
 - **certified** (the exact method, the one of spec kind ``"exact"``): for ``"rms"``,
   any kind, every count is decided in one search
-  (:func:`dppla_bench.methods._engine.fewest_within`): over the segments whose fit
+  (:func:`dppla_bench.methods.fewest_within`): over the segments whose fit
   is within the limit (no solution within it uses another), the penalised DPs find
   the two vertices of the lower convex hull of the least error per count around the
   limit; the Lagrangian line through them proves every count below a ``k_min``
@@ -47,7 +47,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from ..methods import _engine, exact_method
+from ..methods import TooLarge, exact_method, fewest_within
 from ..methods.costs import cost_args, dual_bound, fewest_within_max
 from ..signals.validation import check_choice, check_number
 from .core import error, exact_count, largest_error, prepare
@@ -227,13 +227,13 @@ def _fewest_rms(p, e, spec, opts, certifiable):
 
 def _fewest_all_counts(p, limit):
     """The exact method's fewest keys within the SSE ``limit``, every count decided in
-    one search (:func:`dppla_bench.methods._engine.fewest_within`), any kind:
+    one search (:func:`dppla_bench.methods.fewest_within`), any kind:
     ``(targets, proved)``, or None where its segment set would be too large or the
     reconstruction's own error disagrees with the cost (rounding; never seen)."""
     args = cost_args(p.Xc, p.kind, p.V_per_sample)
     try:
-        targets, _, proved = _engine.fewest_within(args, limit)
-    except _engine.TooLarge:
+        targets, _, proved = fewest_within(args, limit)
+    except TooLarge:
         return None
     if p.kind != "linear" and error(p, targets) > limit:
         return None

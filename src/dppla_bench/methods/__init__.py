@@ -18,6 +18,7 @@ from importlib import import_module
 import numpy as np
 
 from . import _engine
+from ._engine import TooLarge, fewest_within
 from .base import MethodSpec
 from .costs import cost_args
 
@@ -135,6 +136,10 @@ def kernels_cached() -> bool | None:
     before it starts. None when numba's cache cannot be inspected (its internals moved).
     Looks at the kernels of :data:`CACHE_PROBES` (the helpers inlined into them have
     no cache of their own).
+
+    Returns
+    -------
+    bool or None
     """
     import os
 

@@ -262,7 +262,7 @@ def _crossing(R, limit, kmin, slack):
     raise RuntimeError("the penalty search did not converge (a bug)")
 
 
-def fewest_within(args, limit):
+def fewest_within(args: tuple, limit: float) -> tuple[np.ndarray, float, int]:
     """The fewest targets whose least error (sum of segment costs) is at most ``limit``.
 
     One exact search for every count at once, instead of one DP per count:
@@ -280,10 +280,29 @@ def fewest_within(args, limit):
        row bounded as in :func:`prune`); the last row holds the least error of each
        count, and the first within the limit is the fewest.
 
-    Returns ``(targets, error, proved)``: ``proved`` the largest count of targets
-    proved infeasible below the answer (``len(targets) - 1`` when certified; it can
-    only be less when rounding defeats the slack, never seen). Raises
-    :class:`TooLarge` when ``R`` would exceed :data:`MAX_SEGMENTS`.
+    Parameters
+    ----------
+    args : tuple
+        The segment costs' arguments (:func:`dppla_bench.methods.costs.cost_args`), the
+        centred trajectory second.
+    limit : float
+        The bound on the total error (the sum of the segment costs).
+
+    Returns
+    -------
+    targets : int array
+        The fewest targets within the limit, optimal for their count.
+    error : float
+        Their total error.
+    proved : int
+        The largest count of targets proved infeasible below the answer
+        (``len(targets) - 1`` when certified; it can only be less when rounding
+        defeats the slack, never seen).
+
+    Raises
+    ------
+    TooLarge
+        When ``R`` would exceed :data:`MAX_SEGMENTS`.
     """
     Xc = args[1]
     n = Xc.shape[0]

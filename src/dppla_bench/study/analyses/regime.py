@@ -20,7 +20,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -28,6 +28,11 @@ import pandas as pd
 from ...signals.correlation import MEASURES, correlate
 from ...signals.kinematics import target_kinematics
 from ..claims import Plan, load_plan, primary_endpoints
+
+if TYPE_CHECKING:
+    from ...data.gestures import Gesture
+    from ..science.kinematics import GestureKinematics
+    from ..science.targets import TargetSweep
 
 #: a statistic whose mean over windows of some length differs from the whole recording's by more
 #: than this is moved by length; otherwise length narrows its spread only (stated before the data)
@@ -74,7 +79,7 @@ def _worst(values: Mapping[float, float], claim) -> float:
     return float(min(inside)) if inside else float("nan")
 
 
-def window_statistics(gesture, kin, sweep, plan: Plan, windows_s: Sequence[float], *,
+def window_statistics(gesture: Gesture, kin: GestureKinematics, sweep: TargetSweep, plan: Plan, windows_s: Sequence[float], *,
                       target_curvature: str = "mean", min_pairs: int | None = None) -> list[dict[str, Any]]:
     """One long recording's claims on consecutive windows of each length.
 
@@ -137,7 +142,21 @@ def window_statistics(gesture, kin, sweep, plan: Plan, windows_s: Sequence[float
 
 
 def long_units(plan: Plan, lengths: Mapping[str, float], long_s: float) -> list[str]:
-    """The recordings (not excluded) at least ``long_s`` seconds long."""
+    """The recordings (not excluded) at least ``long_s`` seconds long.
+
+    Parameters
+    ----------
+    plan : Plan
+        The plan, with the sheet's roles.
+    lengths : mapping
+        Recording name -> its length (s).
+    long_s : float
+        The shortest long recording (s).
+
+    Returns
+    -------
+    list of str
+    """
     return [n for n, r in plan.roles.items() if r["role"] != "excluded" and lengths.get(n, 0.0) >= long_s]
 
 

@@ -379,13 +379,33 @@ def complete(config: dict[str, Any]) -> dict[str, Any]:
 
 
 def compressed_recordings(config: Mapping[str, Any]) -> list[str]:
-    """The recordings whose end-point enters the rate-distortion study (the sheet's ``compress``)."""
+    """The recordings whose end-point enters the rate-distortion study (the sheet's ``compress``).
+
+    Parameters
+    ----------
+    config : mapping
+        A validated config.
+
+    Returns
+    -------
+    list of str
+    """
     return [r["name"] for r in recording_rows(config) if r["role"] != "excluded" and r["compress"] == "yes"]
 
 
 def skeleton_recordings(config: Mapping[str, Any]) -> list[str]:
     """The recordings compressed as whole postures: ``rate_distortion.skeletons`` if set, else the
-    sheet's ``skeleton`` column."""
+    sheet's ``skeleton`` column.
+
+    Parameters
+    ----------
+    config : mapping
+        A validated config.
+
+    Returns
+    -------
+    list of str
+    """
     chosen = (config.get("rate_distortion") or {}).get("skeletons")
     if chosen is not None:
         return list(chosen)

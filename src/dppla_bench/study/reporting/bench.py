@@ -136,7 +136,21 @@ def timed(X: npt.NDArray[np.float64], M: int, method: str, repeats: int, min_sec
 
 
 def timed_call(run: Any, repeats: int, min_seconds: float = 0.2) -> tuple[Any, float, float]:
-    """:func:`timed` for any call ``run()``: its result, median seconds and peak memory growth (MB)."""
+    """:func:`timed` for any call ``run()``: its result, median seconds and peak memory growth (MB).
+
+    Parameters
+    ----------
+    run : callable
+        Called with no argument.
+    repeats : int
+        Timed calls (one call over a second is not repeated).
+    min_seconds : float
+        The least total time of the repeats.
+
+    Returns
+    -------
+    result, seconds, megabytes : object, float, float
+    """
     with PeakMemory() as mem:
         t0 = time.perf_counter()
         t = run()
@@ -250,7 +264,17 @@ def with_extra_runs(cfg: Mapping[str, Any]) -> dict[str, Any]:
     those of :data:`EXTRA_RUNS` for a full benchmark (its ``large_sizes`` reach 100000),
     else sizes of the section's own (a small config: the CI's), the largest regular size
     and the large ones for the error-bounded runs, the largest regular size for the
-    smooth kinds, the large sizes for the random walk."""
+    smooth kinds, the large sizes for the random walk.
+
+    Parameters
+    ----------
+    cfg : mapping
+        The config's ``benchmark`` section.
+
+    Returns
+    -------
+    dict
+    """
     large = list(cfg.get("large_sizes", []))
     if max(large, default=0) >= 100_000:
         return {**EXTRA_RUNS, **cfg}
@@ -260,7 +284,18 @@ def with_extra_runs(cfg: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def walk(n: int, seed: int = 0) -> npt.NDArray[np.float64]:
-    """The rough benchmark signal: a 3-D Gaussian random walk of 1 mm steps (metres)."""
+    """The rough benchmark signal: a 3-D Gaussian random walk of 1 mm steps (metres).
+
+    Parameters
+    ----------
+    n : int
+        Samples.
+    seed : int
+
+    Returns
+    -------
+    array (n, 3)
+    """
     return np.cumsum(np.random.default_rng(seed).normal(scale=1e-3, size=(n, 3)), axis=0)
 
 
@@ -272,6 +307,17 @@ def extra_runs(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame
     the count is the answer, ``n_targets``) and give the bound (``max_error``,
     ``max_error_kind``); their error ratio is to the exact optimum of their count for
     their kind. The random walk's rows are ``dppla_walk`` (their own optimum: ratio 1).
+
+    Parameters
+    ----------
+    cfg : mapping
+        The ``benchmark`` section (:func:`with_extra_runs`).
+    log : file
+        Where each row is printed as it is measured.
+
+    Returns
+    -------
+    pandas.DataFrame
     """
     rows = []
     e = cfg.get("bounded_error", 0.001)
