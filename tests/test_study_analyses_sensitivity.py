@@ -20,7 +20,7 @@ def _tiny_config():
     conf["recordings_sheet"] = str(ROOT / conf["recordings_sheet"])
     conf = cfgs.coerce(conf, SCHEMA)
     cfgs.validate(conf, SCHEMA)
-    return conf
+    return cfgs.complete(conf)  # the plan's roles from the sheet, as the workflow's runs have them
 
 
 def test_a_value_equal_to_the_study_config_gives_the_study_primary_numbers(tiny_run):
@@ -46,8 +46,9 @@ def test_the_in_process_stages_give_the_workflow_tables(tiny_run):
         keep = [c for c in written.columns if not c.endswith("seconds") and c != "seconds"]
         if name == "timings":
             continue
+        # the tables are written with 10 significant digits (study.pipeline.tables.write_csv)
         pd.testing.assert_frame_equal(table.reset_index(drop=True)[keep], written[keep], check_dtype=False,
-                                      rtol=1e-12, atol=1e-12)
+                                      rtol=1e-9, atol=1e-12)
 
 
 def test_run_gesture_runs_only_what_the_named_stage_reads_and_caches_it():

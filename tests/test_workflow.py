@@ -133,8 +133,10 @@ PAPER_RULES = {"build_paper"}
     (("filter={cutoff_hz: 6.0}",), None),
     # the segmentation is aggregated with the correlations: the synthesis is not touched
     # the sensitivity's bootstrap is its own: its sweeps are not rerun, only compared again with the study
+    # (and what reads the correlations' intervals: the regime, the stroke gaps and their figure)
     (('bootstrap={"n_resamples": 20}',), {"analyse_gesture", "aggregate_tables", "judge_claims", "aggregate_sensitivity",
-                                          "write_summary", "plot_summary", "plot_gesture"} | PAPER_RULES),
+                                          "write_summary", "plot_summary", "plot_gesture", "regime", "stroke_gaps",
+                                          "plot_stroke_gaps"} | PAPER_RULES),
     (("figures={rate: 0.5}",), FIGURE_RULES | PAPER_RULES),
 ])
 def test_a_changed_config_key_reruns_exactly_what_depends_on_it(tiny_run, change, expected):

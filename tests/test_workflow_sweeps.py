@@ -30,8 +30,8 @@ def test_a_correlation_only_sweep_shares_the_targets_and_keeps_every_result(tmp_
     work = copy_workflow(tmp_path)
     write_sweep(work, "boot", {"bootstrap.n_resamples": [10, 30]})
     jobs = planned_jobs(work, "sweep=boot")
-    # gestures, kinematics, targets and synthesis once (first value); correlations per value
-    assert jobs["make_gesture"] == 3 and jobs["select_targets"] == 3 and jobs["synthesise_gesture"] == 2
+    # gestures, kinematics, targets and synthesis (every seed) once (first value); correlations per value
+    assert jobs["make_gesture"] == 3 and jobs["select_targets"] == 3 and jobs["synthesise_gesture"] == 3
     assert jobs["estimate_kinematics"] == 3  # one differentiation, shared by every value
     assert jobs["analyse_gesture"] == 6 and jobs["aggregate_tables"] == 2
     run_snakemake(work, config=["sweep=boot"])

@@ -425,7 +425,7 @@ def claim_values(study: Study) -> tuple[list[str], dict[str, dict[str, Any]], di
             "n_inconclusive_units": str(len(bad["inconclusive"])),
             "contradicted_units": w.listing(bad["contradicted"], "no unit"),
             "n_contradicted_units": str(len(bad["contradicted"])),
-            "holds_at": _text(row.get("holds_at"), "none"),
+            "holds_at": "no rate" if _text(row.get("holds_at"), "none") == "none" else _text(row.get("holds_at")),
             "gap_samples": w.num(row.get("gap_samples"), "{:.1f}"),
             "fall": _fall_phrase(row),
             "comparisons": _compared(study, stat_name) if stat_name else "",
