@@ -141,6 +141,24 @@ of #v("comparisons.controls_n") comparisons can be tested: exact DPPLA is better
   ) <tab-sensitivity>
 ]
 
+#if available("regime") [
+  == The recordings' regime
+
+  The paper keys sequences of about 10000 frames at 120 Hz; the study's #v("regime.n")
+  recordings (@tab-regime) are shorter, and #v("regime.n_long") of them are long enough to be
+  cut into windows of 10, 20 and 40 s, which says whether a recording's length moves a
+  statistic or only narrows its interval:
+  #for s in v("regime.lines") [
+    - #s
+  ]
+
+  #figure(
+    csv-table(v("files.regime"), size: 6.8pt),
+    caption: [Each recording's role (the recordings sheet's), its length at the study's
+      rate, its source rate, its median stroke and the flags of the plan's rules.],
+  ) <tab-regime>
+]
+
 #if available("timescale") [
   == The breakpoint as a time-scale law
 

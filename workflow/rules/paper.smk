@@ -29,6 +29,7 @@ rule build_paper:
         synthesis=rules.aggregate_synthesis.output.synthesis,
         sensitivity=RUNS.full_only("aggregate_sensitivity", "table"),
         timescale=RUNS.full_only("timescale", "table"),
+        regime=rules.regime.output.table,
         rate_distortion=RUNS.full_only("rate_distortion", "table"),
         differentiation=study_paper.differentiation_input(
             RUNS.configs, str(rules.aggregate_differentiation.output.table)

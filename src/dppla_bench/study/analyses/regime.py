@@ -259,7 +259,7 @@ def regime_lines(table: pd.DataFrame | None) -> list[str]:
         means, whole = d["value"].to_numpy(float), float(d["whole"].iloc[0])
         moves = bool(np.nanmax(np.abs(means - whole)) > MOVES)
         out.append(f"- {unit}, {claim}: the mean over windows of "
-                   + ", ".join(f"{w:g} s {m:.3f} (range {lo:.3f}-{hi:.3f}, {k})" for w, m, lo, hi, k in
+                   + ", ".join(f"{w:g} s {m:.3f} (range {lo:.3f}-{hi:.3f}, {int(k)} windows)" for w, m, lo, hi, k in
                                zip(d["window_s"], means, d["low"], d["high"], d["n_windows"]))
                    + f" against {whole:.3f} on the whole: length "
                    + ("moves the statistic" if moves else f"narrows its spread only (means within {MOVES:g})")

@@ -41,7 +41,7 @@ from ....compression import rate_distortion
 from ....errors import DpplaError
 from ... import claims
 from .. import summary
-from ...analyses import timescale
+from ...analyses import regime, timescale
 from ...pipeline.config import recordings as config_recordings
 from ...analyses.sensitivity import sensitivity_line
 from . import _words as w
@@ -127,7 +127,7 @@ TEXT_COLUMNS = {"comparisons": {"rates": str}, "sensitivity": {"value": str}, "p
 #: the tables the paper cannot do without, and those it reports when present
 REQUIRED = ("primary", "verdicts", "comparisons", "gestures")
 OPTIONAL = ("breakpoints", "sensitivity", "timescale", "differentiation", "rate_distortion", "segmentation",
-            "synthesis")
+            "synthesis", "regime")
 
 
 def load_study(results_dir: str | os.PathLike, config: Mapping[str, Any]) -> Study:
@@ -1162,6 +1162,35 @@ def paper_values(study: Study, *, figures: Mapping[str, Mapping[str, str]], conf
     return values, tabs
 
 
+def regime_values(study: Study) -> Section:
+    """The regime: each recording's length, source rate, role and median stroke, and what
+    length does to the statistics (the summary's lines on ``tables/regime.csv``).
+
+    Parameters
+    ----------
+    study : Study
+
+    Returns
+    -------
+    values : dict
+        ``available``, ``lines`` (the summary's sentences), ``n``, ``n_long``.
+    table : list of list of str or None
+        One row per recording.
+    """
+    t = study.table("regime")
+    if t is None:
+        return {"available": "no"}, None
+    rec = t[t["kind"] == "recording"].drop_duplicates("unit")
+    rows = [["recording", "role", "length (s)", "source (Hz)", "median stroke (s)", "flags"]]
+    for r in rec.itertuples():
+        rows.append([str(r.unit), str(r.role), w.num(r.length_s, "{:.1f}"), w.num(r.source_hz, "{:g}"),
+                     w.num(r.stroke_s, "{:.2f}"), _text(r.flags, "\u2013")])
+    long_ = t.loc[t["kind"] == "window", "unit"].nunique()
+    lines = [w.plain(s[2:] if s.startswith("- ") else s) for s in regime.regime_lines(t)]
+    return {"available": "yes", "lines": lines or ["No recording is long enough for windows."],
+            "n": str(len(rec)), "n_long": str(long_)}, rows
+
+
 def _no_table(values: Callable[[Study], dict[str, str]]) -> Callable[[Study], Section]:
     """A section of values only (no generated table)."""
     def section(study: Study) -> Section:
@@ -1184,6 +1213,7 @@ SECTIONS: dict[str, Callable[[Study], Section]] = {
     "synthesis": synthesis_values,
     "compression": compression_values,
     "differentiation": differentiation_values,
+    "regime": regime_values,
 }
 
 
