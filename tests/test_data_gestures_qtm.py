@@ -211,3 +211,32 @@ def test_a_tsv_that_is_no_qtm_export_is_named(tmp_path):
         read_markers(p)
     (tmp_path / "bad.tsv").write_bytes(b"NO_OF_FRAMES\t2\r\n\xff\xfe")
     refused(tmp_path / "bad.tsv", "cannot read QTM TSV file")
+
+
+# -- the command line: one line, exit 2, no traceback -----------------------------------------
+
+def _broken_copies(tmp_path, qtm_lines):
+    text = "\r\n".join(qtm_lines)
+    cut = tmp_path / "cut.tsv"
+    cut.write_bytes(text[: len(text) // 2].encode())
+    count = list(qtm_lines)
+    count[2] = "NO_OF_MARKERS\t20"
+    cell = list(qtm_lines)
+    cells = cell[12 + 99].split("\t")
+    cells[3] = "12,5"
+    cell[12 + 99] = "\t".join(cells)
+    return {"truncated": cut, "marker count": write(tmp_path, count, "count.tsv"),
+            "no FREQUENCY": write(tmp_path, [ln for ln in qtm_lines if not ln.startswith("FREQUENCY")], "rate.tsv"),
+            "non-numeric cell": write(tmp_path, cell, "cell.tsv")}
+
+
+def test_every_broken_export_is_one_line_from_the_command_line(tmp_path, qtm_lines):
+    import subprocess
+    import sys
+
+    for what, path in _broken_copies(tmp_path, qtm_lines).items():
+        r = subprocess.run([sys.executable, "-m", "dppla_bench.cli", "targets", str(path), "--endpoint", "hand_right",
+                            "--origin", "right_shoulder", "--rate", "0.9"], capture_output=True, text=True, timeout=300)
+        errors = [ln for ln in r.stderr.splitlines() if ln.startswith("dppla-bench: error: ")]
+        assert r.returncode == 2 and "Traceback" not in r.stderr, (what, r.stderr)
+        assert len(errors) == 1 and str(path) in errors[0], (what, r.stderr)
