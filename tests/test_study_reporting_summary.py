@@ -7,8 +7,7 @@ import pytest
 from conftest import PLAN
 
 from dppla_bench.study.reporting.judge import judge_study, write_summary
-from dppla_bench.study.reporting.readme import (BEGIN, END, OTHER_BEGIN, OTHER_END, OTHER_HEADING, check_readme, measured_section,
-                                      update_readme)
+from dppla_bench.study.reporting.readme import check_readme, measured_section, update_readme
 from dppla_bench.study.reporting.summary import HEADLINE
 
 RATES = np.round(np.arange(0.50, 0.951, 0.05), 2)
@@ -91,21 +90,26 @@ def test_summary_gives_the_new_levels_where_each_claim_holds_and_the_secondary_e
 
 
 def test_readme_block_is_regenerated_and_checked():
+    """The README's one generated block (the study at a glance) follows docs/summary.md's."""
+    from dppla_bench.study.reporting.readme import GLANCE_BEGIN, GLANCE_END, glance_section
+
     _, md = _judged()
-    readme = (f"# Project\n\n### Measured\n\n{BEGIN}\nold numbers\n{END}\n\n### Other\n\n{OTHER_BEGIN}\n"
-              f"- old\n{OTHER_END}\n\nMore text.\n")
-    md += f"\n{OTHER_HEADING}\n\n{OTHER_BEGIN}\n- none yet\n{OTHER_END}\n"
+    table = "| claim | verdict |\n|---|---|\n| velocity | **inconclusive** |"
+    md = f"# Summary\n\n{GLANCE_BEGIN}\n{table}\n{GLANCE_END}\n\n{md}"
+    readme = f"# Project\n\n## At a glance\n\n{GLANCE_BEGIN}\nold numbers\n{GLANCE_END}\n\nMore text.\n"
     assert check_readme(readme, md)  # stale
     new = update_readme(readme, md)
     assert check_readme(new, md) == [] and new.startswith("# Project") and new.endswith("More text.\n")
-    assert measured_section(md) in new and "old numbers" not in new
-    typed = new.replace("**Velocity**", "**Velocity** (typed by hand)")
+    assert glance_section(md) in new and "old numbers" not in new
+    typed = new.replace("**inconclusive**", "**reproduced**")
     problems = check_readme(typed, md)
-    assert len(problems) == 1 and "typed by hand" in problems[0]
-    with pytest.raises(ValueError, match="measured:begin"):
+    assert len(problems) == 1 and "reproduced" in problems[0]
+    with pytest.raises(ValueError, match="glance:begin"):
         update_readme("# no markers\n", md)
     with pytest.raises(ValueError, match="headline markers"):
         measured_section("# not a summary\n")
+    with pytest.raises(ValueError, match="at-a-glance markers"):
+        glance_section("# not a summary\n")
 
 
 def test_the_comparisons_are_listed_per_family_the_controls_apart():
