@@ -127,7 +127,7 @@ regime:
 # each recomputed on the domain's gestures (no bootstrap: the primary endpoints pool units;
 # the first `seeds` seeds of each family: the per-seed work coarsened, not the intervals)
 sensitivity:
-  sweeps: [cutoff, noise, differentiation]
+  sweeps: [cutoff, noise, differentiation, block, min_pairs, target_curvature]
   n_resamples: 0
   seeds: 2
 # the acceleration breakpoint as a time-scale law: reaches of fixed stroke duration at
