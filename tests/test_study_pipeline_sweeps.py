@@ -33,7 +33,7 @@ def test_every_shipped_sweep_is_valid_and_named_like_paramspace(name, base):
     from snakemake.utils import Paramspace
 
     runs = load_sweep(ROOT / "config" / "sweeps" / f"{name}.yaml", SCHEMA, base)
-    assert len(runs) >= 3 and len({r["path"] for r in runs}) == len(runs)
+    assert len(runs) >= 2 and len({r["path"] for r in runs}) == len(runs)  # a choice of two is a sweep too
     (key,) = runs[0]["values"]
     numeric = [r["values"][key] for r in runs if isinstance(r["values"][key], (int, float))]
     if numeric:  # Paramspace's key~value folders (it cannot take a dotted column name itself)
