@@ -9,6 +9,12 @@
 ] else [
   The paper codes $v kappa$ and $V_"Tg" K_"Tg"$ on #v("plan.n_levels") equal-frequency
   levels and reads the phases of a gesture from the coded product (@fig-segmentation).
+  What the target product measures: at a target with gaps $Delta t$ before and after,
+  $V_"Tg" K_"Tg" = (2 slash Delta t) dot "chord" slash "arc"$, the density of targets in time
+  times the straightness of the path between its neighbours. It follows $v kappa$ only as far
+  as the targets sit where the path turns; for evenly spaced keys it ranks against it, so a
+  kappa advantage of DPPLA over uniform keys is no evidence of turning. The codings are
+  compared at the moving samples only ($v kappa$ is noise at rest).
   Over the #v("segmentation.n_gestures") gestures of the domain at rate
   #v("segmentation.rate"), the weighted kappa of the two codings ranges over
   #v("segmentation.kappa") and the share of targets on the same level over

@@ -247,6 +247,13 @@ def plan_lines(plan: Plan) -> list[str]:
            "at the worst rate (below 4 samples the target curvature is quantised); for a drop, its shape: the "
            "first rate whose pooled r falls below the plateau (the median r of the rates before) by more than "
            "the drop's threshold.",
+           "- Segmentation, read at the moving samples only (`segmentation.gate`; v kappa is noise at rest). What "
+           "the target product measures: at a target with gaps dt before and after, V_Tg K_Tg = (2/dt) "
+           "(chord/arc), the density of targets in time times the path's straightness between its neighbours, "
+           "so it follows v kappa as far as DPPLA puts targets where the path turns; for evenly spaced keys it "
+           "ranks against v kappa, so their kappa is negative by construction and DPPLA's kappa advantage over "
+           "uniform keys is no evidence of turning (the turning rate over time, a proxy of its own, is in "
+           "`tables/segmentation.csv`).",
            "- Secondary endpoints (`tables/secondary.csv`), each corrected on its own: the recordings only, "
            "the synthetic families only, the domain without each unit, each length check in place of its "
            "sibling."]
