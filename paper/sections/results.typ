@@ -144,8 +144,9 @@ of #v("comparisons.controls_n") comparisons can be tested: exact DPPLA is better
 #if available("regime") [
   == The recordings' regime
 
-  The paper keys sequences of about 10000 frames at 120 Hz; the study's #v("regime.n")
-  recordings (@tab-regime) are shorter, and #v("regime.n_long") of them are long enough to be
+  The paper keys sequences of about 10000 frames at 120 Hz; no public copy of a take that
+  long could be had, so the study's #v("regime.n") recordings (@tab-regime) are shorter, and
+  #v("regime.n_long") of them are long enough to be
   cut into windows of 10, 20 and 40 s, which says whether a recording's length moves a
   statistic or only narrows its interval:
   #for s in v("regime.lines") [
