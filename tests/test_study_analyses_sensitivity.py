@@ -29,8 +29,9 @@ def test_a_value_equal_to_the_study_config_gives_the_study_primary_numbers(tiny_
     again = primary_of(conf, n_resamples=conf["bootstrap"]["n_resamples"])
     assert list(again["claim"]) == list(study["claim"])
     for col in ("value", "corrected_low", "corrected_high", "p_adjusted", "n_units"):
-        # equal to the 10 significant digits the table is written with (pipeline.tables.write_csv)
-        np.testing.assert_allclose(again[col].to_numpy(float), study[col].to_numpy(float), rtol=1e-9, atol=1e-12,
+        # the study judges the per-gesture tables as written (10 significant digits, pipeline.tables.write_csv),
+        # the in-process run their full values: equal to what those digits carry through the pooling
+        np.testing.assert_allclose(again[col].to_numpy(float), study[col].to_numpy(float), rtol=1e-7, atol=1e-9,
                                    err_msg=col, equal_nan=True)
     assert list(again["verdict"]) == list(study["verdict"])
 

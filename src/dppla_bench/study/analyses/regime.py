@@ -249,8 +249,12 @@ def regime_lines(table: pd.DataFrame | None) -> list[str]:
         short = by.get("short", {})
         listed = ", ".join(f"{c} ({by['all'][c]} with, {short.get(c, 'n/a')} without)" for c in changed)
         what = f"changes {listed}" if changed else "changes no verdict"
-        out.append(f"- Length (`tables/regime.csv`): judging the {short_name.iloc[0] if len(short_name) else 'domain'} "
-                   f"{what}.")
+        left_out = str(short_name.iloc[0]) if len(short_name) else ""
+        if not left_out or left_out in ("none", "domain without none"):
+            out.append("- Length (`tables/regime.csv`): no recording of the domain is long enough to be left out "
+                       "(`regime.long_s`); the pooled verdicts are the study's.")
+        else:
+            out.append(f"- Length (`tables/regime.csv`): judging the {left_out} {what}.")
     win = table[table["kind"] == "window"]
     for (unit, claim), d in win.groupby(["unit", "claim"], sort=False):
         d = d[d["n_windows"] > 0].sort_values("window_s")
