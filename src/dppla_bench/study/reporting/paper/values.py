@@ -1184,7 +1184,8 @@ def regime_values(study: Study) -> Section:
     rows = [["recording", "role", "length (s)", "source (Hz)", "median stroke (s)", "flags"]]
     for r in rec.itertuples():
         rows.append([str(r.unit), str(r.role), w.num(r.length_s, "{:.1f}"), w.num(r.source_hz, "{:g}"),
-                     w.num(r.stroke_s, "{:.2f}"), _text(r.flags, "\u2013")])
+                     w.num(r.stroke_s, "{:.2f}"),
+                     "\u2013" if _text(r.flags, "none") in ("", "none") else _text(r.flags)])
     long_ = t.loc[t["kind"] == "window", "unit"].nunique()
     lines = [w.plain(s[2:] if s.startswith("- ") else s) for s in regime.regime_lines(t)]
     return {"available": "yes", "lines": lines or ["No recording is long enough for windows."],
