@@ -213,7 +213,7 @@ def _plan():
 
 
 def methods_markdown() -> str:
-    """The methods' table, as the README's (generated from the method specs)."""
+    """The methods' table (generated from the method specs)."""
     from dppla_bench.study.reporting.readme import methods_table
 
     return methods_table().strip() + "\n"

@@ -167,16 +167,3 @@ def test_a_toy_scheme_added_to_the_registry_reaches_the_schema_the_table_the_fig
                             config={"rate_distortion": {"shares": [0.05, 0.2]}})
     values, rows = compression_values(study)
     assert "toy peer" in [r[0] for r in rows[1:]] and values["available"] == "yes"
-
-
-def test_readme_compression_example_runs(tmp_path, monkeypatch):
-    """The README's second Python example (after the first, whose X and targets it uses), as written."""
-    text = (ROOT / "README.md").read_text()
-    blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:3]]
-    monkeypatch.chdir(tmp_path)
-    namespace = {}
-    for code in blocks:
-        exec(compile(code, "README.md", "exec"), namespace)
-    s, X = namespace["s"], namespace["X"]
-    assert s.stored_floats <= 0.05 * X.size and s.reconstruction.shape == X.shape
-    assert (tmp_path / "keys.gltf").stat().st_size > 0 and (tmp_path / "recon.c3d").stat().st_size > 0

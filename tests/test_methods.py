@@ -119,9 +119,7 @@ def test_the_shipped_configs_set_only_spec_options(config):
         assert SPECS[name].check(options) == options
 
 
-def test_readme_methods_table_is_generated_from_the_specs():
-    text = (ROOT / "README.md").read_text()
-    assert readme.update_methods(text) == text, "run `make readme` (the methods table is stale)"
+def test_the_docs_methods_table_is_generated_from_the_specs():
     table = readme.methods_table()
     for name, spec in SPECS.items():
         assert f"| `{name}` | {spec.kind} |" in table and spec.summary in table

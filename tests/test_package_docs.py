@@ -121,6 +121,8 @@ def test_the_getting_started_examples_run(tmp_path, monkeypatch):
     for code in python:
         exec(compile(code, "docs/getting-started.md", "exec"), namespace)  # noqa: S102 (the docs' own code)
     assert (tmp_path / "keys.gltf").is_file() and (tmp_path / "recon.c3d").is_file()
+    s, X = namespace["s"], namespace["X"]  # the knot-density spline: within its budget, every sample
+    assert s.stored_floats <= 0.05 * X.size and s.reconstruction.shape == X.shape
     lines = [ln for code in _blocks("sh") for ln in code.splitlines()
              if ln.startswith("dppla-bench ") and "/data/" not in ln]
     assert len(lines) >= 4

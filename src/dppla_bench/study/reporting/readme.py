@@ -1,4 +1,4 @@
-"""The README's generated blocks, ``docs/summary.md`` and the methods table.
+"""The README's generated block, ``docs/summary.md`` and the docs' methods table.
 
 The README carries one generated block, the study at a glance (:func:`glance`: the
 claims' table from ``tables/primary.csv``, the compression table from
@@ -6,8 +6,7 @@ claims' table from ``tables/primary.csv``, the compression table from
 :data:`GLANCE_BEGIN` and :data:`GLANCE_END`); ``docs/summary.md`` carries it too, with
 the long sentences of what ``make reproduce`` and the other commands measured.
 
-The methods table is built from the method specs (:func:`methods_table`, between
-:data:`METHODS_BEGIN` and :data:`METHODS_END`).
+The docs' methods table is built from the method specs (:func:`methods_table`).
 
 ``python -m dppla_bench.study.reporting.readme`` (``make readme``) builds ``docs/summary.md`` from
 ``results/summary.md`` (the study's headline, written by the workflow) and the tables
@@ -44,8 +43,6 @@ OTHER_BEGIN = "<!-- other:begin (generated from results/benchmarks/ by `make rea
 OTHER_END = "<!-- other:end -->"
 GLANCE_BEGIN = "<!-- glance:begin (generated from results/tables/ by `make readme`; do not edit) -->"
 GLANCE_END = "<!-- glance:end -->"
-METHODS_BEGIN = "<!-- methods:begin (generated from the method specs by `make readme`; do not edit) -->"
-METHODS_END = "<!-- methods:end -->"
 
 
 def _csv(path: str) -> pd.DataFrame | None:
@@ -238,38 +235,22 @@ OTHER_SOURCES: list[tuple[str, Callable[[pd.DataFrame], list[str]]]] = [
 
 
 def methods_table() -> str:
-    """The README's methods table, one row per registered method, from its spec.
+    """The methods table of the docs' page "The method", one row per registered method,
+    from its spec (``docs/hooks.py`` puts it in the page when the site is built).
 
     Returns
     -------
     str
-        The table between :data:`METHODS_BEGIN` and :data:`METHODS_END` (markers included).
+        A Markdown table.
     """
     yes = {True: "yes", False: "no"}
-    rows = [METHODS_BEGIN, "| method | kind | options (default) | needs `fs` | n = 100000 | smooth keys "
+    rows = ["| method | kind | options (default) | needs `fs` | n = 100000 | smooth keys "
             "| what it is |", "|---|---|---|---|---|---|---|"]
     for name, s in methods.SPECS.items():
         opts = ", ".join(f"`{k}={v!r}`" for k, v in s.defaults().items()) or "none"
         rows.append(f"| `{name}` | {s.kind} | {opts} | {yes['fs' in s.study_inputs]} | {yes[s.scales_to_100k]} "
                     f"| {yes[s.smooth]} | {s.summary} |")
-    return "\n".join(rows + [METHODS_END])
-
-
-def update_methods(readme: str) -> str:
-    """``readme`` with its methods table regenerated from the specs.
-
-    Parameters
-    ----------
-    readme : str
-        The README's text, with one methods block.
-
-    Returns
-    -------
-    str
-        The new README text.
-    """
-    head, tail = split_block(readme, METHODS_BEGIN, METHODS_END)
-    return head + methods_table() + tail
+    return "\n".join(rows)
 
 
 def _interval(r: Mapping[str, Any]) -> str:
@@ -559,8 +540,8 @@ def main(argv: list[str] | None = None) -> int:
     write_text("docs/summary.md", text)
     with open("README.md") as fh:
         readme = fh.read()
-    write_text("README.md", update_methods(update_readme(readme, text)))
-    print("README.md (measured blocks, methods table) and docs/summary.md regenerated from", results,
+    write_text("README.md", update_readme(readme, text))
+    print("README.md (the at-a-glance block) and docs/summary.md regenerated from", results,
           file=sys.stderr)
     return 0
 
