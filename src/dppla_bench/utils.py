@@ -1,18 +1,26 @@
-"""Helpers every layer uses: atomic file writes, timing after a warm-up, and the
-machine a measurement was made on, recorded beside it (:func:`machine`, :func:`record_row`)."""
+"""Helpers every layer uses: atomic file writes, timing after a warm-up, the
+machine a measurement was made on, recorded beside it (:func:`machine`, :func:`record_row`),
+and the old names of renamed keywords (:func:`renamed_keywords`)."""
 
 from __future__ import annotations
 
 import csv
 import datetime
+import functools
+import inspect
 import os
 import platform
 import statistics
 import tempfile
 import time
+import warnings
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import Any
+from typing import Any, TypeVar
+
+from .errors import InputError
+
+F = TypeVar("F", bound=Callable[..., Any])
 
 
 @contextmanager
@@ -148,3 +156,73 @@ def record_row(path: str | os.PathLike, row: dict[str, Any], replace: dict[str, 
         w = csv.DictWriter(fh, fieldnames=columns, lineterminator="\n")
         w.writeheader()
         w.writerows(rows + [row])
+
+
+def renamed_keywords(**renames: str) -> Callable[[F], F]:
+    """A decorator that still accepts the old names of renamed keywords.
+
+    ``@renamed_keywords(kind="curve")`` lets ``f(..., kind=v)`` call
+    ``f(..., curve=v)`` with a :class:`DeprecationWarning` that names the new
+    keyword; giving both the old and the new name (by keyword, or the new one by
+    position) raises :class:`~dppla_bench.errors.InputError`.
+
+    Parameters
+    ----------
+    **renames : str
+        ``old=new``: each old keyword and the parameter of the function it now is.
+
+    Returns
+    -------
+    callable
+        The decorator; the function it wraps keeps its name, signature and docstring.
+
+    Raises
+    ------
+    InputError
+        At a call, when a keyword is given under its old and its new name.
+
+    Examples
+    --------
+    >>> @renamed_keywords(kind="curve")
+    ... def shape(curve="linear"):
+    ...     return curve
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     shape(kind="bezier"), str(w[0].message)
+    ('bezier', 'shape: the keyword kind= is deprecated; use curve= instead')
+    """
+    def decorate(fn: F) -> F:
+        params = list(inspect.signature(fn).parameters.values())
+        position = {p.name: i for i, p in enumerate(params)
+                    if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)}
+
+        @functools.wraps(fn)
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            for old, new in renames.items():
+                if old not in kwargs:
+                    continue
+                if new in kwargs or position.get(new, len(args)) < len(args):
+                    raise InputError(f"{fn.__name__}: give {new}= only ({old}= is its old name); got both")
+                warn_renamed(f"{fn.__name__}: the keyword {old}=", f"{new}=")
+                kwargs[new] = kwargs.pop(old)
+            return fn(*args, **kwargs)
+
+        return wrapper  # type: ignore[return-value]
+
+    return decorate
+
+
+def warn_renamed(old: str, new: str, stacklevel: int = 3) -> None:
+    """Warn (:class:`DeprecationWarning`) that ``old`` is deprecated and ``new`` is its name now.
+
+    Parameters
+    ----------
+    old, new : str
+        What the caller used and what to use instead, as the message says them
+        (``"select_targets: the keyword kind="``, ``"curve="``).
+    stacklevel : int
+        As in :func:`warnings.warn`; the default points at the caller of the function
+        that calls this one.
+    """
+    warnings.warn(f"{old} is deprecated; use {new} instead", DeprecationWarning, stacklevel=stacklevel)
