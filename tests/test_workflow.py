@@ -150,3 +150,33 @@ def test_a_changed_config_key_reruns_exactly_what_depends_on_it(tiny_run, change
 def test_a_nested_command_line_value_is_typed_by_the_schema(tiny_run):
     proc = run_snakemake(tiny_run, "--dry-run", config=['bootstrap={"n_resamples": 20, "level": 0.9}'])
     assert proc.returncode == 0 and "is not of type" not in proc.stderr
+
+
+def _make_recipe(target):
+    """The command lines of ``target``'s recipe in the Makefile."""
+    lines = (ROOT / "Makefile").read_text().split(f"\n{target}:", 1)[1].split("\n\n", 1)[0].splitlines()[1:]
+    return [ln.strip() for ln in lines if ln.startswith("\t")]
+
+
+def test_after_make_reproduce_an_unchanged_rerun_plans_nothing(tiny_run, tmp_path):
+    """``make reproduce``'s steps on the tiny study (the timed run, which appends its wall
+    time to ``runs.csv``; the per-rule table; the paper rebuilt to quote that time, inside
+    the workflow), then an unchanged dry run: nothing is planned, the paper included."""
+    import shutil
+
+    recipe = _make_recipe("reproduce")
+    assert [ln.split()[0] for ln in recipe] == ["$(TIMED)", "$(BIN)/python", "$(BIN)/snakemake"], recipe
+    assert recipe[-1].endswith("results/paper.pdf"), "make reproduce must end in the workflow's paper rule"
+    work = shutil.copytree(tiny_run, tmp_path / "work", symlinks=True)
+    from workflow_support import snakemake_command
+
+    timed = [sys.executable, "-m", "dppla_bench.study.pipeline.timed", "results/benchmarks/runs.csv", "reproduce",
+             "--", *snakemake_command()]
+    subprocess.run(timed, cwd=work, check=True, capture_output=True, timeout=900)
+    subprocess.run([sys.executable, "-m", "dppla_bench.study.reporting.jobs", "results"], cwd=work, check=True,
+                   capture_output=True, timeout=300)
+    paper = work / "results" / "paper.pdf"
+    before = paper.stat().st_mtime_ns
+    run_snakemake(work, "results/paper.pdf")
+    assert paper.stat().st_mtime_ns > before, "the new wall time must reach the paper"
+    assert planned_jobs(work) == {}
