@@ -37,7 +37,20 @@ def _label(name: str) -> str:
     return s.title(name) if s is not None else name.replace("_", " ")
 
 
-_SPARE = (("-.", "h"), ("-.", "p"), (":", "<"), (":", ">"), ("-.", "H"), (":", "8"))
+#: markers of the schemes without a style of their own, in turn (none of the styled ones')
+_SPARE_MARKERS = ("h", "p", "<", ">", "H", "8", "P", "*", "D", "X", "1", "+")
+
+
+def _spare_style(name: str, k: int) -> tuple[int, str, str]:
+    """The ``k``-th unstyled scheme's colour index, line style and marker: the colours
+    taken in turn through the palette (neighbours in the legend never share one), a solid
+    or dash-dot line for DPPLA's schemes and a dotted one for the peers, so that the two
+    families read apart however many schemes there are."""
+    from ..compression.rate_distortion import DPPLA, scheme_of
+
+    s = scheme_of(name)
+    ls = "-." if s is not None and s.family == DPPLA else ":"
+    return k % 10, ls, _SPARE_MARKERS[k % len(_SPARE_MARKERS)]
 
 
 def fig_rate_distortion_grid(table: pd.DataFrame, ncols: int = 4) -> tuple[Figure, npt.NDArray[np.object_]]:
@@ -79,12 +92,9 @@ def fig_rate_distortion_grid(table: pd.DataFrame, ncols: int = 4) -> tuple[Figur
     schemes = [s for s in styled if s in present] + [s for s in present if s not in styled]
     colours = sns.color_palette("colorblind", 10)
     style = {}
-    for k, s in enumerate(schemes):
-        if s in styled:
-            label, c, ls, mk = styled[s]
-        else:
-            ls, mk = _SPARE[k % len(_SPARE)]
-            label, c = _label(s), 8 + k % 2
+    spare = [s for s in schemes if s not in styled]
+    for s in schemes:
+        label, c, ls, mk = styled[s] if s in styled else (_label(s), *_spare_style(s, spare.index(s)))
         style[s] = (label, colours[c % len(colours)], ls, mk)
     for k, g in enumerate(gestures):
         ax = axes[k // ncols, k % ncols]
