@@ -63,7 +63,7 @@ def test_max_error_json_and_reconstruct(recording, tmp_path):
     assert doc["rms"] <= 0.002 and doc["columns"][:2] == ["sample", "time_s"]
     assert doc["certified_gap"] is not None and doc["certified_gap"] >= -1e-9
     out = tmp_path / "recon.csv"
-    r = cli("reconstruct", recording, *ARGS, "--rate", "0.95", "--kind", "bezier", "--frames", "100", "900",
+    r = cli("reconstruct", recording, *ARGS, "--rate", "0.95", "--curve", "bezier", "--frames", "100", "900",
             "--out", out)
     assert r.returncode == 0, r.stderr
     meta, _, rows = read_csv(out)
@@ -93,7 +93,7 @@ def test_arrays_npy_and_csv(tmp_path):
     (["targets", "{rec}", "--rate", "0.5"], "needs --endpoint and --origin"),
     (["targets", "{gap}", "--rate", "0.5"], "gap"),
     (["targets", "{rec}", *ARGS, "--rate", "0.5", "--method", "magic"], "invalid choice"),
-    (["targets", "{rec}", *ARGS, "--max-error", "0.01", "--max-error-kind", "mean"], "invalid choice"),
+    (["targets", "{rec}", *ARGS, "--max-error", "0.01", "--error-norm", "mean"], "invalid choice"),
     (["targets", "{rec}", *ARGS, "--rate", "0.5", "--out", "{dir}/k.c3d"], "--out must end in .csv, .json or"),
     (["reconstruct", "{rec}", *ARGS, "--rate", "0.5", "--out", "{dir}/k.gltf"], "or .c3d for reconstruct"),
     (["targets", "{gap}", "--rate", "0.5", "--max-gap", "1", "--out", "{dir}/k.glb"], "three coordinates"),
@@ -112,23 +112,23 @@ def test_bad_input_exits_2_with_one_line(args, words, recording, tmp_path):
 def test_help_documents_every_option():
     r = cli("targets", "--help")
     assert r.returncode == 0
-    for opt in ("--endpoint", "--origin", "--rate", "--max-error", "--max-error-kind", "--method", "--kind",
+    for opt in ("--endpoint", "--origin", "--rate", "--max-error", "--error-norm", "--method", "--curve",
                 "--units", "--frames", "--out", ".gltf", "examples:"):
         assert opt in r.stdout
 
 
-@pytest.mark.parametrize("kind", ["bezier", "hermite"])
-def test_smooth_keys_written_are_enough_to_rebuild_the_curve(kind, tmp_path):
+@pytest.mark.parametrize("curve", ["bezier", "hermite"])
+def test_smooth_keys_written_are_enough_to_rebuild_the_curve(curve, tmp_path):
     """From the CSV alone (values plus handles or tangents), the curve of each segment
     is the library's reconstruction."""
     X = db.make_gesture("reach", n_samples=500, seed=3).X
     np.save(tmp_path / "x.npy", X)
-    proc = cli("targets", tmp_path / "x.npy", "--rate", "0.9", "--kind", kind, "--out", tmp_path / "k.csv")
+    proc = cli("targets", tmp_path / "x.npy", "--rate", "0.9", "--curve", curve, "--out", tmp_path / "k.csv")
     assert proc.returncode == 0, proc.stderr
     meta, header, rows = read_csv(tmp_path / "k.csv")
     t = rows[:, 0].astype(int)
     P0 = rows[:, 2:5]
-    if kind == "bezier":
+    if curve == "bezier":
         P1, P2 = rows[:-1, 5:8], rows[:-1, 8:11]
     else:
         V = rows[:, 5:8] / meta["fs"]  # per sample
@@ -139,21 +139,21 @@ def test_smooth_keys_written_are_enough_to_rebuild_the_curve(kind, tmp_path):
         s = ((np.arange(a, b + 1) - a) / (b - a))[:, None]
         Y[a:b + 1] = ((1 - s) ** 3 * P0[k] + 3 * (1 - s) ** 2 * s * P1[k] + 3 * (1 - s) * s**2 * P2[k]
                       + s**3 * P0[k + 1])
-    assert np.allclose(Y, db.reconstruct(X, t, kind), atol=1e-9)
+    assert np.allclose(Y, db.reconstruct(X, t, curve), atol=1e-9)
     assert np.isclose(((X - Y) ** 2).sum(), meta["sse"], rtol=1e-6)
 
 
-def test_max_error_kind_max_bounds_every_sample(recording, tmp_path):
+def test_error_norm_max_bounds_every_sample(recording, tmp_path):
     out = tmp_path / "keys.json"
-    r = cli("targets", recording, *ARGS, "--max-error", "0.002", "--max-error-kind", "max", "--out", out)
+    r = cli("targets", recording, *ARGS, "--max-error", "0.002", "--error-norm", "max", "--out", out)
     assert r.returncode == 0, r.stderr
     doc = json.loads(out.read_text())
     X = db.load_recording(str(recording), endpoint="centusrs", origin="ac").X
     t = np.array(doc["rows"])[:, 0].astype(int)
     Y = db.reconstruct(X, t)
     assert np.sqrt(((X - Y) ** 2).sum(axis=1)).max() <= 0.002 and doc["max_error"] <= 0.002
-    assert doc["max_error_kind"] == "max" and doc["certified"] and doc["infeasible_up_to"] == len(t) - 1
-    assert len(t) == len(db.select_targets(X, max_error=0.002, max_error_kind="max"))
+    assert doc["error_norm"] == "max" and doc["certified"] and doc["infeasible_up_to"] == len(t) - 1
+    assert len(t) == len(db.select_targets(X, max_error=0.002, error_norm="max"))
 
 
 def test_whole_posture_to_gltf_and_c3d(data_dir, tmp_path):
@@ -161,7 +161,7 @@ def test_whole_posture_to_gltf_and_c3d(data_dir, tmp_path):
     from dppla_bench.keys.export import read_gltf_tracks
 
     bvh = data_dir / "dataset-1_bye_feminine_001.bvh"
-    common = ["--endpoint", "all", "--origin", "Hips", "--units", "cm", "--rate", "0.9", "--kind", "hermite"]
+    common = ["--endpoint", "all", "--origin", "Hips", "--units", "cm", "--rate", "0.9", "--curve", "hermite"]
     r = cli("targets", bvh, *common, "--out", tmp_path / "keys.gltf")
     assert r.returncode == 0, r.stderr
     g = db.load_recording(str(bvh), endpoint="all", origin="Hips", units="cm")
@@ -202,22 +202,22 @@ def strict_json(path):
     return json.loads(path.read_text(), parse_constant=refuse)
 
 
-@pytest.mark.parametrize("kind", ["bezier", "hermite"])
-def test_whole_posture_csv_and_json_columns_are_named_after_point_and_axis(kind, recording, tmp_path, capsys):
-    common = ["targets", recording, "--endpoint", "all", "--origin", "ac", "--rate", "0.95", "--kind", kind,
+@pytest.mark.parametrize("curve", ["bezier", "hermite"])
+def test_whole_posture_csv_and_json_columns_are_named_after_point_and_axis(curve, recording, tmp_path, capsys):
+    common = ["targets", recording, "--endpoint", "all", "--origin", "ac", "--rate", "0.95", "--curve", curve,
               "--frames", "0", "600"]
     assert run_main(capsys, *common, "--out", tmp_path / "k.csv")[0] == 0
     assert run_main(capsys, *common, "--out", tmp_path / "k.json")[0] == 0
     names = db.load_recording(str(recording), endpoint="all", origin="ac").meta["names"]
     xyz = [f"{nm}_{a}" for nm in names for a in "xyz"]
-    extra = ([f"p1_{c}" for c in xyz] + [f"p2_{c}" for c in xyz]) if kind == "bezier" else [f"v_{c}" for c in xyz]
+    extra = ([f"p1_{c}" for c in xyz] + [f"p2_{c}" for c in xyz]) if curve == "bezier" else [f"v_{c}" for c in xyz]
     meta, header, rows = read_csv(tmp_path / "k.csv")
     assert header == ["sample", "time_s", *xyz, *extra] and "EpL_x" in header and "x0" not in header
     doc = strict_json(tmp_path / "k.json")  # NaN or Infinity would raise
     assert doc["columns"] == header and len(doc["rows"]) == len(rows) == doc["n_targets"]
     assert doc["frame"] == meta["frame"] == "relative to ac (--origin)"
     last = doc["rows"][-1]
-    if kind == "bezier":  # the last key starts no segment: its handles are missing, null in JSON
+    if curve == "bezier":  # the last key starts no segment: its handles are missing, null in JSON
         assert last[2 + len(xyz):] == [None] * (2 * len(xyz)) and np.isnan(rows[-1, 2 + len(xyz):]).all()
         assert all(v is not None for r in doc["rows"][:-1] for v in r)
     else:
@@ -226,7 +226,7 @@ def test_whole_posture_csv_and_json_columns_are_named_after_point_and_axis(kind,
 
 
 def test_single_endpoint_columns_and_strict_json_on_stdout_and_file(recording, tmp_path, capsys):
-    code, out, _ = run_main(capsys, "targets", recording, *ARGS, "--rate", "0.9", "--kind", "bezier")
+    code, out, _ = run_main(capsys, "targets", recording, *ARGS, "--rate", "0.9", "--curve", "bezier")
     assert code == 0
     header = [ln for ln in out.splitlines() if not ln.startswith("#")][0].split(",")
     assert header[:5] == ["sample", "time_s", "centusrs_x", "centusrs_y", "centusrs_z"]
@@ -328,7 +328,7 @@ CASES = [  # (arguments, the option (or words) the message must name)
     (["targets", "{bad}/gap.trc", *ARGS, "--rate", "0.5"], "--max-gap"),
     (["targets", "{bad}/short.npy", "--rate", "0.5", "--max-gap", "-1"], "--max-gap"),
     (["targets", "{bad}/short.npy", "--rate", "0.5", "--max-gap", "inf"], "--max-gap"),
-    (["targets", "{bad}/short.npy", "--rate", "0.1", "--kind", "hermite"], "--kind"),
+    (["targets", "{bad}/short.npy", "--rate", "0.1", "--curve", "hermite"], "--curve"),
     (["targets", "{bad}/short.npy", "--rate", "0.5", "--fs", "1e7"], "--fs"),
     (["targets", "{bad}/short.npy", "--rate", "0.5", "--fs", "0"], "--fs"),
     (["targets", "{bad}/short.npy", "--rate", "0.5", "--fs", "nan"], "--fs"),
@@ -351,7 +351,7 @@ CASES = [  # (arguments, the option (or words) the message must name)
     (["targets", "{bad}/missing.c3d", *ARGS, "--rate", "0.5"], "no such file"),
     (["targets", REC, *ARGS], "--rate --max-error"),
     (["targets", REC, *ARGS, "--rate", "0.5", "--method", "magic"], "--method"),
-    (["targets", REC, *ARGS, "--rate", "0.5", "--kind", "spline"], "--kind"),
+    (["targets", REC, *ARGS, "--rate", "0.5", "--curve", "spline"], "--curve"),
     (["targets", REC, *ARGS, "--rate", "0.5", "--fs", "fast"], "--fs"),
     (["reconstruct", REC, *ARGS, "--rate", "0.5", "--c3d-frame", "world"], "--c3d-frame"),
     (["sheet", "{bad}/nowhere"], "nowhere"),
@@ -397,7 +397,7 @@ def test_library_errors_keep_the_api_words(data_dir):
 
 def test_fs_is_bounded_before_any_allocation(tmp_path):
     np.save(tmp_path / "a.npy", np.zeros((10, 3)))
-    r = cli("targets", tmp_path / "a.npy", "--rate", "0.5", "--fs", "1e7", "--kind", "hermite")
+    r = cli("targets", tmp_path / "a.npy", "--rate", "0.5", "--fs", "1e7", "--curve", "hermite")
     assert r.returncode == 2 and messages(r.stderr) == [
         "dppla-bench: error: --fs must be a rate in Hz above 0 and at most 10000; got 1e+07"]
 
@@ -487,8 +487,8 @@ np.save({str(tmp_path / 'a.npy')!r}, np.cumsum(np.ones((100, 3)), axis=0))
 runs = [["--help"], ["targets", "--help"], ["reconstruct", "--help"], ["sheet", "--help"],
         ["sheet", {str(data_dir)!r}, "--out", {str(tmp_path / 's.tsv')!r}],
         ["targets", {str(data_dir / TRC)!r}, "--endpoint", "all", "--origin", "ac", "--rate", "0.95",
-         "--kind", "hermite", "--out", {str(tmp_path / 'k.gltf')!r}],
-        ["targets", {str(tmp_path / 'a.npy')!r}, "--max-error", "0.01", "--kind", "bezier",
+         "--curve", "hermite", "--out", {str(tmp_path / 'k.gltf')!r}],
+        ["targets", {str(tmp_path / 'a.npy')!r}, "--max-error", "0.01", "--curve", "bezier",
          "--out", {str(tmp_path / 'k.json')!r}],
         ["reconstruct", {str(data_dir / TRC)!r}, "--endpoint", "centusrs", "--origin", "ac", "--rate", "0.9",
          "--frames", "0", "300", "--out", {str(tmp_path / 'r.c3d')!r}]]
@@ -526,15 +526,15 @@ def test_blend_without_bpy_is_one_line_saying_how_to_get_it(recording, tmp_path,
     assert not (tmp_path / "k.blend").exists()
 
 
-@pytest.mark.parametrize("kind", ["bezier", "hermite"])
-def test_targets_to_blend_is_the_reconstruction_in_blender(recording, tmp_path, kind):
+@pytest.mark.parametrize("curve", ["bezier", "hermite"])
+def test_targets_to_blend_is_the_reconstruction_in_blender(recording, tmp_path, curve):
     """--out keys.blend: reopened in a fresh Blender, each F-curve at every sample is reconstruct's."""
     from dppla_bench.keys.blend import bpy_available
 
     if not bpy_available():
         pytest.skip("bpy (Blender as a Python module: pip install \"dppla-bench[peers]\" or make) cannot be imported")
     out = tmp_path / "k.blend"
-    r = cli("targets", recording, *ARGS, "--rate", "0.9", "--kind", kind, "--out", out)
+    r = cli("targets", recording, *ARGS, "--rate", "0.9", "--curve", curve, "--out", out)
     assert r.returncode == 0, r.stderr
     X = db.load_recording(str(recording), endpoint="centusrs", origin="ac").X
     frames = tmp_path / "frames.npy"
@@ -546,8 +546,36 @@ def test_targets_to_blend_is_the_reconstruction_in_blender(recording, tmp_path, 
     with np.load(tmp_path / "s.npz") as z:
         names, curves, meta = list(z["names_0"]), z["curves_0"], json.loads(str(z["meta_0"]))
     t = np.array(meta["key_samples"])
-    assert names == ["centusrs"] and meta["kind"] == kind and len(t) == db.budget(len(X), 0.9)
-    Y = db.reconstruct(X, t, kind)
+    assert names == ["centusrs"] and meta["curve"] == curve and len(t) == db.budget(len(X), 0.9)
+    Y = db.reconstruct(X, t, curve)
     err = float(np.abs(curves[0] - Y).max())
-    print(f"dppla-bench targets --kind {kind} --out k.blend: {err:.3g} m")
+    print(f"dppla-bench targets --curve {curve} --out k.blend: {err:.3g} m")
     assert err < 1e-6
+
+
+# ---- #27: --curve and --error-norm; the old --kind and --max-error-kind still work ----------
+
+def test_the_old_flags_still_work_and_say_the_new_ones(tmp_path, capsys):
+    X = db.make_gesture("reach", n_samples=300, seed=2).X
+    np.save(tmp_path / "a.npy", X)
+    a = tmp_path / "a.npy"
+    code, new, err = run_main(capsys, "targets", a, "--max-error", "0.003", "--curve", "bezier", "--error-norm", "max")
+    assert code == 0 and err == []
+    code, old, err = run_main(capsys, "targets", a, "--max-error", "0.003", "--kind", "bezier",
+                              "--max-error-kind", "max")
+    assert code == 0 and old == new
+    assert err == ["dppla-bench: --kind is deprecated; use --curve",
+                   "dppla-bench: --max-error-kind is deprecated; use --error-norm"]
+    assert "# curve: \"bezier\"" in new and "# error_norm: \"max\"" in new
+    code, _, err = run_main(capsys, "reconstruct", a, "--rate", "0.9", "--kind", "hermite", "--curve", "hermite")
+    assert code == 2 and err == ["dppla-bench: error: give --curve only (--kind is its old name); got both"]
+
+
+def test_the_help_shows_the_new_flags_only(capsys):
+    from dppla_bench.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["targets", "--help"])
+    text = capsys.readouterr().out
+    assert "--curve C" in text and "--error-norm N" in text
+    assert "--kind" not in text and "--max-error-kind" not in text

@@ -48,11 +48,11 @@ def test_uniform_spline_and_budgets():
     times, Y = uniform_spline(X, 20)
     assert np.array_equal(times, uniform_times(200, 20)) and np.allclose(Y[times], X[times])
     assert np.abs(Y[:, 1] - X[:, 1]).max() < 1e-9  # a cubic is reproduced exactly
-    for kind in ("linear", "bezier", "hermite"):
-        assert keys_within(kind, 7, 10_000, 3) == 0  # not even the two end keys
+    for curve in ("linear", "bezier", "hermite"):
+        assert keys_within(curve, 7, 10_000, 3) == 0  # not even the two end keys
         for budget in (40, 333, 1001):
-            M = keys_within(kind, budget, 10_000, 3)
-            assert stored_floats(kind, M, 3) <= budget < stored_floats(kind, M + 1, 3)
+            M = keys_within(curve, budget, 10_000, 3)
+            assert stored_floats(curve, M, 3) <= budget < stored_floats(curve, M + 1, 3)
     assert keys_within("spline", 61, 1000, 3) == 20
 
 
@@ -63,8 +63,8 @@ def test_rate_distortion_counts_floats_honestly():
     assert set(df["scheme"]) == {"dppla_linear", "dppla_bezier", "dppla_hermite", "douglas_peucker",
                                  "curvature_extrema", "uniform_spline"}
     for _, r in df.iterrows():
-        kind = {"dppla_bezier": "bezier", "dppla_hermite": "hermite"}.get(r["scheme"], "linear")
-        expected = stored_floats(kind, r["n_keys"], d, uniform_times=r["scheme"] == "uniform_spline")
+        curve = {"dppla_bezier": "bezier", "dppla_hermite": "hermite"}.get(r["scheme"], "linear")
+        expected = stored_floats(curve, r["n_keys"], d, uniform_times=r["scheme"] == "uniform_spline")
         assert r["stored_floats"] == expected <= n * d and np.isclose(r["share"], expected / (n * d))
         assert np.isclose(r["rmse"], np.sqrt(r["sse"] / n))
     # the exact linear optimum beats Douglas-Peucker at the same budget

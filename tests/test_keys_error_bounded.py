@@ -5,7 +5,7 @@ import pytest
 
 import dppla_bench as db
 from dppla_bench.keys.error_bounded import fewest_targets, least_passing
-from dppla_bench.keys.selection import choose_keys
+from dppla_bench.keys.selection import choose_targets
 from naive import brute_force, direct_error
 
 
@@ -78,21 +78,21 @@ def test_mode_errors():
     assert len(db.select_targets(X, max_error=0.0)) == 2  # a straight line
 
 
-@pytest.mark.parametrize("kind,method", [("bezier", "dppla"), ("hermite", "dppla"), ("hermite", "dppla_nested")])
-def test_smooth_kinds_meet_the_bound_and_one_fewer_does_not(kind, method):
+@pytest.mark.parametrize("curve,method", [("bezier", "dppla"), ("hermite", "dppla"), ("hermite", "dppla_nested")])
+def test_smooth_kinds_meet_the_bound_and_one_fewer_does_not(curve, method):
     g = db.make_gesture("reach", n_samples=400, seed=5, noise_mm=0.5)
     n = len(g.X)
     e = 1e-3
-    t, info = choose_keys(g.X, max_error=e, kind=kind, method=method)
+    t, info = choose_targets(g.X, max_error=e, curve=curve, method=method)
     assert info["rms"] <= e and len(t) == info["n_targets"]
-    assert np.array_equal(db.select_targets(g.X, max_error=e, kind=kind, method=method), t)
+    assert np.array_equal(db.select_targets(g.X, max_error=e, curve=curve, method=method), t)
     M = len(t)
-    fewer = db.select_targets(g.X, M - 1, method, kind=kind)  # the method's own keys for the kind's cost
-    assert db.interpolation_error(g.X, fewer, kind) > e * e * n
+    fewer = db.select_targets(g.X, M - 1, method, curve=curve)  # the method's own keys for the curve's cost
+    assert db.interpolation_error(g.X, fewer, curve) > e * e * n
 
 
-def _largest(X, targets, kind="linear", **kw):
-    return float(np.sqrt(((X - db.reconstruct(X, targets, kind, **kw)) ** 2).sum(axis=1)).max())
+def _largest(X, targets, curve="linear", **kw):
+    return float(np.sqrt(((X - db.reconstruct(X, targets, curve, **kw)) ** 2).sum(axis=1)).max())
 
 
 def _brute_fewest_max(X, bound):
@@ -107,22 +107,22 @@ def _brute_fewest_max(X, bound):
 
 
 @pytest.mark.parametrize("seed", range(8))
-def test_max_kind_certified_count_is_the_global_fewest(seed):
+def test_max_curve_certified_count_is_the_global_fewest(seed):
     """Every key set of one fewer has a sample farther than the bound (brute force)."""
     rng = np.random.default_rng(seed)
     X = np.cumsum(rng.standard_normal((11, 2)), axis=0)
     for bound in (0.3, 1.0, 2.5):
-        t, info = fewest_targets(X, bound, max_error_kind="max")
+        t, info = fewest_targets(X, bound, error_norm="max")
         assert t[0] == 0 and t[-1] == len(X) - 1 and np.all(np.diff(t) > 0)
         assert info["certified"] and info["infeasible_up_to"] == len(t) - 1
         assert _largest(X, t) <= bound + 1e-12 and info["max_error"] == pytest.approx(_largest(X, t))
         assert len(t) == _brute_fewest_max(X, bound)
 
 
-def test_max_kind_prefers_the_least_squared_error_of_the_count():
+def test_max_curve_prefers_the_least_squared_error_of_the_count():
     """When the exact keys of the fewest count meet the bound they are returned (optimal for the count)."""
     g = db.make_gesture("draw", n_samples=600, seed=2, noise_mm=0.5)
-    t, info = choose_keys(g.X, max_error=2e-3, max_error_kind="max")
+    t, info = choose_targets(g.X, max_error=2e-3, error_norm="max")
     assert info["certified"] and info["max_error"] <= 2e-3
     exact = db.select_targets(g.X, len(t))
     if _largest(g.X, exact) <= 2e-3:
@@ -133,50 +133,50 @@ def test_max_kind_prefers_the_least_squared_error_of_the_count():
     assert len(db.select_targets(g.X, max_error=2e-3)) <= len(t)
 
 
-@pytest.mark.parametrize("kind,method", [("bezier", "dppla"), ("hermite", "dppla"), ("linear", "douglas_peucker")])
-def test_max_kind_search_meets_the_bound_and_one_fewer_does_not(kind, method):
+@pytest.mark.parametrize("curve,method", [("bezier", "dppla"), ("hermite", "dppla"), ("linear", "douglas_peucker")])
+def test_max_curve_search_meets_the_bound_and_one_fewer_does_not(curve, method):
     g = db.make_gesture("reach", n_samples=400, seed=5, noise_mm=0.5)
     e = 2e-3
-    t, info = fewest_targets(g.X, e, method, kind=kind, max_error_kind="max")
+    t, info = fewest_targets(g.X, e, method, curve=curve, error_norm="max")
     assert not info["certified"] and info["max_error"] <= e
-    assert _largest(g.X, t, kind) == pytest.approx(info["max_error"])
-    fewer = db.select_targets(g.X, len(t) - 1, method, kind=kind)
-    assert _largest(g.X, fewer, kind) > e
+    assert _largest(g.X, t, curve) == pytest.approx(info["max_error"])
+    fewer = db.select_targets(g.X, len(t) - 1, method, curve=curve)
+    assert _largest(g.X, fewer, curve) > e
 
 
-def test_max_kind_errors():
+def test_max_curve_errors():
     X = np.cumsum(np.ones((20, 2)), axis=0)
-    with pytest.raises(db.InputError, match="max_error_kind must be one of rms, max"):
-        db.select_targets(X, max_error=0.1, max_error_kind="mean")
-    assert len(db.select_targets(X, max_error=0.0, max_error_kind="max")) == 2  # a straight line
+    with pytest.raises(db.InputError, match="error_norm must be one of rms, max"):
+        db.select_targets(X, max_error=0.1, error_norm="mean")
+    assert len(db.select_targets(X, max_error=0.0, error_norm="max")) == 2  # a straight line
 
 
-def _brute_errors(X, kind, V=None):
-    """The least SSE of each count, by trying every key set (the kind's reconstruction)."""
+def _brute_errors(X, curve, V=None):
+    """The least SSE of each count, by trying every key set (the curve's reconstruction)."""
     import itertools
 
     n = len(X)
-    return {M: min(db.interpolation_error(X, (0, *inner, n - 1), kind, V=V, fs=1.0)
+    return {M: min(db.interpolation_error(X, (0, *inner, n - 1), curve, V=V, fs=1.0)
                    for inner in itertools.combinations(range(1, n - 1), M - 2))
             for M in range(2, n + 1)}
 
 
-@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+@pytest.mark.parametrize("curve", ["bezier", "hermite"])
 @pytest.mark.parametrize("seed", range(4))
-def test_smooth_kinds_certified_count_is_the_global_fewest(kind, seed):
-    """The exact method decides every count at once for the smooth kinds too (brute force)."""
+def test_smooth_kinds_certified_count_is_the_global_fewest(curve, seed):
+    """The exact method decides every count at once for the smooth curves too (brute force)."""
     rng = np.random.default_rng(seed)
     n = int(rng.integers(7, 10))
     X = np.cumsum(rng.normal(size=(n, 2)), axis=0)
-    V = rng.normal(size=(n, 2)) if kind == "hermite" else None
-    errors = _brute_errors(X, kind, V)
+    V = rng.normal(size=(n, 2)) if curve == "hermite" else None
+    errors = _brute_errors(X, curve, V)
     for level in rng.uniform(0, max(errors.values()), size=4):
         e = np.sqrt(level / n)
-        t, info = fewest_targets(X, e, kind=kind, V=V, fs=1.0)
+        t, info = fewest_targets(X, e, curve=curve, V=V, fs=1.0)
         fewest = min(M for M, v in errors.items() if v <= level * (1 + 1e-12))
         assert info["n_targets"] == fewest == len(t) and info["certified"]
         assert info["infeasible_up_to"] == fewest - 1
-        assert db.interpolation_error(X, t, kind, V=V, fs=1.0) <= level * (1 + 1e-9) + 1e-12
+        assert db.interpolation_error(X, t, curve, V=V, fs=1.0) <= level * (1 + 1e-9) + 1e-12
 
 
 @pytest.mark.parametrize("gesture,e", [("reach", 1e-3), ("draw", 5e-4)])

@@ -28,7 +28,7 @@ from dppla_bench.keys.reconstruct import Keys, make_keys, reconstruct
 HERE = Path(__file__).resolve().parent
 FS = 120.0
 TOL_M = 1e-6  # the issue's bound
-KINDS = ("linear", "hermite", "bezier")
+CURVES = ("linear", "hermite", "bezier")
 NAMES = ["shoulder", "elbow", "wrist"]
 # irregular keys, with segments of 1 and 2 samples (the edge cases of the handle fit)
 TARGETS = np.array([0, 1, 3, 20, 41, 60, 95, 130, 131, 170, 200, 240])
@@ -43,19 +43,19 @@ def X():
 
 @pytest.fixture(scope="module")
 def files(X, tmp_path_factory):
-    """One .gltf and one .glb per kind, and a sampled .glb."""
+    """One .gltf and one .glb per curve, and a sampled .glb."""
     d = tmp_path_factory.mktemp("gltf")
     out = {}
-    for kind in KINDS:
-        keys = make_keys(X, TARGETS, kind, fs=FS)
-        out[kind] = {ext: export.write_gltf(d / f"{kind}{ext}", keys, NAMES) for ext in (".gltf", ".glb")}
-        out[kind]["sampled"] = export.write_gltf(d / f"{kind}_sampled.glb", keys, NAMES, sampled=True)
+    for curve in CURVES:
+        keys = make_keys(X, TARGETS, curve, fs=FS)
+        out[curve] = {ext: export.write_gltf(d / f"{curve}{ext}", keys, NAMES) for ext in (".gltf", ".glb")}
+        out[curve]["sampled"] = export.write_gltf(d / f"{curve}_sampled.glb", keys, NAMES, sampled=True)
     return out
 
 
-def expected(X, kind):
+def expected(X, curve):
     """``reconstruct`` per point: (p, n, 3)."""
-    Y = reconstruct(X, TARGETS, kind, fs=FS)
+    Y = reconstruct(X, TARGETS, curve, fs=FS)
     return Y.reshape(len(Y), -1, 3).transpose(1, 0, 2)
 
 
@@ -191,16 +191,16 @@ def spec_problems(doc, blob):
     return bad
 
 
-@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("curve", CURVES)
 @pytest.mark.parametrize("ext", [".gltf", ".glb", "sampled"])
-def test_gltf_passes_pygltflib_and_the_specification_rules(files, kind, ext):
+def test_gltf_passes_pygltflib_and_the_specification_rules(files, curve, ext):
     from pygltflib import validator
 
-    g, _, _ = load_pygltflib(files[kind][ext])
+    g, _, _ = load_pygltflib(files[curve][ext])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # "provisional function"
         assert validator.validate(g, warning=True) == []
-    doc, blob = _doc_and_blob(files[kind][ext])
+    doc, blob = _doc_and_blob(files[curve][ext])
     assert spec_problems(doc, blob) == []
     # and the checks have teeth: a broken document fails them
     doc["asset"]["version"] = "1.0"
@@ -212,14 +212,14 @@ def test_gltf_passes_pygltflib_and_the_specification_rules(files, kind, ext):
         assert any(m.startswith(what) for m in found), (what, found)
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_gltf_nodes_channels_and_tangents(files, kind):
-    g, channels, _ = load_pygltflib(files[kind][".gltf"])
+@pytest.mark.parametrize("curve", CURVES)
+def test_gltf_nodes_channels_and_tangents(files, curve):
+    g, channels, _ = load_pygltflib(files[curve][".gltf"])
     assert g.asset.version == "2.0" and g.scene == 0
     assert [g.nodes[i].name for i in g.scenes[0].nodes] == NAMES
     assert all(n.mesh is None for n in g.nodes)  # empties
     for _, ipo, times, out in channels:
-        assert ipo == ("LINEAR" if kind == "linear" else "CUBICSPLINE")
+        assert ipo == ("LINEAR" if curve == "linear" else "CUBICSPLINE")
         np.testing.assert_array_equal(times, (TARGETS / FS).astype(np.float32))
         if ipo == "CUBICSPLINE":  # first in-tangent and last out-tangent SHOULD be zero
             assert not out[0].any() and not out[-1].any()
@@ -230,27 +230,27 @@ def test_gltf_nodes_channels_and_tangents(files, kind):
 
 # ---- round trip: the file's curves are the reconstruction ---------------------------------
 
-@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("curve", CURVES)
 @pytest.mark.parametrize("ext", [".gltf", ".glb"])
-def test_gltf_round_trip_is_the_reconstruction(files, X, kind, ext):
-    _, channels, _ = load_pygltflib(files[kind][ext])
-    Y = expected(X, kind)
+def test_gltf_round_trip_is_the_reconstruction(files, X, curve, ext):
+    _, channels, _ = load_pygltflib(files[curve][ext])
+    Y = expected(X, curve)
     tc = np.arange(len(X)) / FS  # every sample's time, as a player asks for it
     for j, (name, ipo, times, out) in enumerate(channels):
         assert name == NAMES[j]
         err = np.abs(spec_sample(ipo, times, out, tc) - Y[j]).max()
-        assert err < TOL_M, (kind, name, err)
+        assert err < TOL_M, (curve, name, err)
     # the module's own reader sees the same
-    for tr, (name, ipo, times, out) in zip(export.read_gltf_tracks(files[kind][ext]), channels):
+    for tr, (name, ipo, times, out) in zip(export.read_gltf_tracks(files[curve][ext]), channels):
         assert (tr.name, tr.interpolation) == (name, ipo)
         np.testing.assert_array_equal(tr.times, times)
         np.testing.assert_array_equal(tr.values, out[1::3] if ipo == "CUBICSPLINE" else out)
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_sampled_gltf_is_the_reconstruction_at_every_sample(files, X, kind):
-    _, channels, _ = load_pygltflib(files[kind]["sampled"])
-    Y = expected(X, kind)
+@pytest.mark.parametrize("curve", CURVES)
+def test_sampled_gltf_is_the_reconstruction_at_every_sample(files, X, curve):
+    _, channels, _ = load_pygltflib(files[curve]["sampled"])
+    Y = expected(X, curve)
     for j, (name, ipo, times, out) in enumerate(channels):
         assert ipo == "LINEAR" and len(times) == len(X)
         assert np.abs(spec_sample(ipo, times, out, np.arange(len(X)) / FS) - Y[j]).max() < TOL_M
@@ -284,7 +284,7 @@ def test_units_are_converted_to_metres(X, tmp_path):
 def blender(files, X, tmp_path_factory):
     """Every file imported into headless Blender (one process), sampled at every frame."""
     out = tmp_path_factory.mktemp("blender") / "sampled.npz"
-    order = [(k, e) for k in KINDS for e in (".gltf", ".glb", "sampled")]
+    order = [(k, e) for k in CURVES for e in (".gltf", ".glb", "sampled")]
     paths = [str(files[k][e]) for k, e in order]
     cmd = [sys.executable, str(HERE / "blender_gltf_worker.py"), str(out), str(FS), str(len(X)), *paths]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
@@ -296,19 +296,19 @@ def blender(files, X, tmp_path_factory):
                 for i, ke in enumerate(order)} | {"version": str(z["version"])}
 
 
-@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("curve", CURVES)
 @pytest.mark.parametrize("ext", [".gltf", ".glb", "sampled"])
-def test_blender_import_is_the_reconstruction(blender, X, kind, ext):
-    got = blender[kind, ext]
-    Y = expected(X, kind)
+def test_blender_import_is_the_reconstruction(blender, X, curve, ext):
+    got = blender[curve, ext]
+    Y = expected(X, curve)
     assert all(" EMPTY " in s for s in got["info"]), got["info"]  # nodes come in as empties
     raw = float(np.abs(got["raw"] - Y).max())
     fixed = float(np.abs(got["fixed"] - Y).max())
     world = float(np.abs(got["world"] - Y).max())
-    print(f"Blender {blender['version']} {kind} {ext}: importer alone {raw:.3g} m, "
+    print(f"Blender {blender['version']} {curve} {ext}: importer alone {raw:.3g} m, "
           f"with apply_gltf_tangents_in_blender {fixed:.3g} m (scene {world:.3g} m)")
     assert fixed < TOL_M and world < TOL_M
-    if kind == "linear" or ext == "sampled":
+    if curve == "linear" or ext == "sampled":
         assert raw < TOL_M and int(got["n_fixed"]) == 0  # LINEAR samplers come in exact
     else:
         assert int(got["n_fixed"]) == 3 * len(NAMES)
@@ -338,26 +338,26 @@ def bezier_2d(curve, frames):
     return sum(w * p[:, 1] for w, p in zip(((1 - u) ** 3, 3 * (1 - u) ** 2 * u, 3 * (1 - u) * u**2, u**3), P))
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_blend_curves_are_the_reconstruction_and_carry_dpplas_handles(X, kind):
+@pytest.mark.parametrize("curve", CURVES)
+def test_blend_curves_are_the_reconstruction_and_carry_dpplas_handles(X, curve):
     """Without Blender: the F-curves' keys and handles, evaluated as Blender's 2-D Beziers."""
     from dppla_bench.keys.blend import blend_curves
 
-    keys = make_keys(X, TARGETS, kind, fs=FS)
+    keys = make_keys(X, TARGETS, curve, fs=FS)
     curves = blend_curves(keys, NAMES)
     assert [(c.name, c.index) for c in curves] == [(nm, i) for nm in NAMES for i in range(3)]
-    Y, frames = expected(X, kind), np.arange(len(X), dtype=float)
+    Y, frames = expected(X, curve), np.arange(len(X), dtype=float)
     L = np.diff(TARGETS)
     for c in curves:
         j = NAMES.index(c.name)
-        assert c.interpolation == ("LINEAR" if kind == "linear" else "BEZIER")
+        assert c.interpolation == ("LINEAR" if curve == "linear" else "BEZIER")
         assert np.array_equal(c.co[:, 0], TARGETS) and np.array_equal(c.co[:, 1], keys.values[:, 3 * j + c.index])
         assert np.allclose(c.handle_right[:-1, 0] - TARGETS[:-1], L / 3) and np.allclose(
             TARGETS[1:] - c.handle_left[1:, 0], L / 3)  # time linear in the Bezier parameter
-        if kind == "bezier":  # the handles DPPLA chose, as they are
+        if curve == "bezier":  # the handles DPPLA chose, as they are
             assert np.array_equal(c.handle_right[:-1, 1], keys.handles[:, 0, 3 * j + c.index])
             assert np.array_equal(c.handle_left[1:, 1], keys.handles[:, 1, 3 * j + c.index])
-        if kind == "hermite":  # the one-third rule
+        if curve == "hermite":  # the one-third rule
             v = keys.tangents[:, 3 * j + c.index]
             assert np.allclose(c.handle_right[:-1, 1], c.co[:-1, 1] + L * v[:-1] / (3 * FS), rtol=0, atol=1e-15)
             assert np.allclose(c.handle_left[1:, 1], c.co[1:, 1] - L * v[1:] / (3 * FS), rtol=0, atol=1e-15)
@@ -366,7 +366,7 @@ def test_blend_curves_are_the_reconstruction_and_carry_dpplas_handles(X, kind):
 
 @pytest.fixture(scope="module")
 def blends(X, files, tmp_path_factory):
-    """.blend files of every kind (write_blend at 120 Hz, Hermite and Bezier at 29.97 Hz too) and
+    """.blend files of every curve (write_blend at 120 Hz, Hermite and Bezier at 29.97 Hz too) and
     the glTF files through ``python -m dppla_bench.keys.blender_import``, reopened in a fresh
     Blender (one process) and evaluated at every sample's frame."""
     from dppla_bench.keys.blend import bpy_available, write_blend
@@ -376,17 +376,17 @@ def blends(X, files, tmp_path_factory):
                     "or make) cannot be imported")
     d = tmp_path_factory.mktemp("blend")
     made = {}
-    for kind in KINDS:
-        made[kind, FS] = write_blend(d / f"{kind}.blend", make_keys(X, TARGETS, kind, fs=FS), NAMES)
-    for kind in ("bezier", "hermite"):
-        made[kind, RATE_29] = write_blend(d / f"{kind}_29.blend", make_keys(X, TARGETS, kind, fs=RATE_29), NAMES)
+    for curve in CURVES:
+        made[curve, FS] = write_blend(d / f"{curve}.blend", make_keys(X, TARGETS, curve, fs=FS), NAMES)
+    for curve in ("bezier", "hermite"):
+        made[curve, RATE_29] = write_blend(d / f"{curve}_29.blend", make_keys(X, TARGETS, curve, fs=RATE_29), NAMES)
     imports = {}
-    for kind, ext in [(k, ".glb") for k in KINDS] + [("bezier", ".gltf")]:
-        out = d / f"{kind}_from{ext}.blend"
-        proc = subprocess.run([sys.executable, "-m", "dppla_bench.keys.blender_import", str(files[kind][ext]),
+    for curve, ext in [(k, ".glb") for k in CURVES] + [("bezier", ".gltf")]:
+        out = d / f"{curve}_from{ext}.blend"
+        proc = subprocess.run([sys.executable, "-m", "dppla_bench.keys.blender_import", str(files[curve][ext]),
                                str(out)], capture_output=True, text=True, timeout=600)
         assert proc.returncode == 0, proc.stderr[-2000:]
-        imports[kind, ext] = (out, proc.stdout.strip().splitlines()[-1])
+        imports[curve, ext] = (out, proc.stdout.strip().splitlines()[-1])
     order = list(made) + list(imports)
     paths = [str(made[o]) for o in made] + [str(imports[o][0]) for o in imports]
     frames = d / "frames.npy"
@@ -409,53 +409,53 @@ def by_name(got):
     return got["curves"][[names.index(nm) for nm in NAMES]], got["world"][[names.index(nm) for nm in NAMES]]
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_blend_reopened_in_blender_is_the_reconstruction(blends, X, kind):
-    got = blends[kind, FS]
+@pytest.mark.parametrize("curve", CURVES)
+def test_blend_reopened_in_blender_is_the_reconstruction(blends, X, curve):
+    got = blends[curve, FS]
     curves, world = by_name(got)
-    Y = expected(X, kind)
+    Y = expected(X, curve)
     err, err_world = float(np.abs(curves - Y).max()), float(np.abs(world - Y).max())
-    print(f"Blender {blends['version']} .blend {kind}: F-curves {err:.3g} m, scene {err_world:.3g} m")
+    print(f"Blender {blends['version']} .blend {curve}: F-curves {err:.3g} m, scene {err_world:.3g} m")
     assert err < TOL_M and err_world < TOL_M
     assert sorted(got["names"]) == sorted(NAMES)
-    assert list(got["types"]) == [f"{'LINEAR' if kind == 'linear' else 'BEZIER'} FREE FREE"]
+    assert list(got["types"]) == [f"{'LINEAR' if curve == 'linear' else 'BEZIER'} FREE FREE"]
     assert int(got["fps"]) == 120 and float(got["fps_base"]) == 1.0 and float(got["scale_length"]) == 1.0
     assert list(got["frame_range"]) == [TARGETS[0], TARGETS[-1]]
     meta = json.loads(str(got["meta"]))
-    assert meta["kind"] == kind and meta["key_samples"] == TARGETS.tolist() and meta["units"] == "m"
+    assert meta["curve"] == curve and meta["key_samples"] == TARGETS.tolist() and meta["units"] == "m"
     # the stored keyframes and handles are blend_curves' to float32
     from dppla_bench.keys.blend import blend_curves
 
     want = {(c.name, c.index): np.c_[c.co, c.handle_left, c.handle_right]
-            for c in blend_curves(make_keys(X, TARGETS, kind, fs=FS), NAMES)}
+            for c in blend_curves(make_keys(X, TARGETS, curve, fs=FS), NAMES)}
     stored = got["keyframes"].reshape(len(NAMES), 3, len(TARGETS), 6)
     for j, nm in enumerate(sorted(NAMES)):
         for i in range(3):
             assert np.array_equal(stored[j, i], want[nm, i].astype(np.float32).astype(np.float64))
 
 
-@pytest.mark.parametrize("kind", ["bezier", "hermite"])
-def test_blend_at_a_non_integer_rate(blends, X, kind):
+@pytest.mark.parametrize("curve", ["bezier", "hermite"])
+def test_blend_at_a_non_integer_rate(blends, X, curve):
     """29.97 Hz: fps 30 and fps_base 30 / 29.97 (Blender's rate fps / fps_base); frame = sample."""
-    got = blends[kind, RATE_29]
-    Y = reconstruct(X, TARGETS, kind, fs=RATE_29)
+    got = blends[curve, RATE_29]
+    Y = reconstruct(X, TARGETS, curve, fs=RATE_29)
     Y = Y.reshape(len(Y), -1, 3).transpose(1, 0, 2)
     curves, _ = by_name(got)
     err = float(np.abs(curves - Y).max())
-    print(f"Blender {blends['version']} .blend {kind} at {RATE_29} Hz: {err:.3g} m")
+    print(f"Blender {blends['version']} .blend {curve} at {RATE_29} Hz: {err:.3g} m")
     assert err < TOL_M
     assert int(got["fps"]) == 30 and abs(30 / float(got["fps_base"]) - RATE_29) < 1e-5
 
 
-@pytest.mark.parametrize("kind, ext", [(k, ".glb") for k in KINDS] + [("bezier", ".gltf")])
-def test_gltf_through_blender_import_is_the_reconstruction(blends, X, kind, ext):
+@pytest.mark.parametrize("curve, ext", [(k, ".glb") for k in CURVES] + [("bezier", ".gltf")])
+def test_gltf_through_blender_import_is_the_reconstruction(blends, X, curve, ext):
     """``python -m dppla_bench.keys.blender_import keys.gltf keys.blend``: the tangents applied."""
-    got = blends[kind, ext]
+    got = blends[curve, ext]
     curves, _ = by_name(got)
-    err = float(np.abs(curves @ export.GLTF_TO_BLENDER - expected(X, kind)).max())  # Z-up back to Y-up
-    print(f"Blender {blends['version']} glTF {kind} {ext} via blender_import: {err:.3g} m ({got['said']})")
+    err = float(np.abs(curves @ export.GLTF_TO_BLENDER - expected(X, curve)).max())  # Z-up back to Y-up
+    print(f"Blender {blends['version']} glTF {curve} {ext} via blender_import: {err:.3g} m ({got['said']})")
     assert err < TOL_M
-    n = 0 if kind == "linear" else 3 * len(NAMES)
+    n = 0 if curve == "linear" else 3 * len(NAMES)
     assert got["said"].endswith(f"{len(NAMES)} objects, {n} F-curves given the file's CUBICSPLINE tangents")
 
 
@@ -585,7 +585,7 @@ def test_bad_input_names_the_argument(X, tmp_path):
         (lambda: export.write_gltf(gl, keys, ["a", "a", "b"]), r"names must be unique"),
         (lambda: export.write_c3d(str(tmp_path / "a.c3d"), X, ["a"], fs=FS), r"names .*3 points .*got 1"),
         (lambda: export.write_gltf(gl, Keys("spline", keys.times, keys.values, None, None, FS)),
-         r"keys.kind must be one of linear, bezier, hermite; got 'spline'"),
+         r"keys.curve must be one of linear, bezier, hermite; got 'spline'"),
         (lambda: export.write_gltf(gl, Keys("linear", keys.times, np.where(keys.values > 0.1, np.nan,
                                                                            keys.values), None, None, FS)),
          r"keys.values has \d+ non-finite"),

@@ -92,7 +92,7 @@ def test_reconstruct_equals_per_segment_least_squares(seed):
     H = reconstruct(X, t, "hermite", V=V, fs=50.0)
     direct = total(lambda a, b: hermite_segment(X, V / 50.0, a, b), t)
     assert np.isclose(((X - H) ** 2).sum(), direct, rtol=1e-9)
-    assert np.isclose(db.interpolation_error(X, t, kind="hermite", V=V, fs=50.0), direct, rtol=1e-9)
+    assert np.isclose(db.interpolation_error(X, t, curve="hermite", V=V, fs=50.0), direct, rtol=1e-9)
     linear = np.column_stack([np.interp(np.arange(n), t, X[t, k]) for k in range(d)])
     assert np.allclose(reconstruct(X, t), linear, rtol=1e-12)
 
@@ -105,25 +105,25 @@ def test_bezier_error_at_most_linear_for_any_keys(seed):
     M = int(rng.integers(2, n + 1))
     t = np.unique(np.r_[0, rng.choice(n, M), n - 1])
     lin = db.interpolation_error(X, t)
-    bez = db.interpolation_error(X, t, kind="bezier")
+    bez = db.interpolation_error(X, t, curve="bezier")
     assert bez <= lin * (1 + 1e-9) + 1e-9
 
 
-@pytest.mark.parametrize("kind", ["bezier", "hermite"])
+@pytest.mark.parametrize("curve", ["bezier", "hermite"])
 @pytest.mark.parametrize("seed", range(5))
-def test_smooth_keys_are_optimal_brute_force(kind, seed):
+def test_smooth_keys_are_optimal_brute_force(curve, seed):
     rng = np.random.default_rng(seed)
     n = int(rng.integers(6, 13))
     X = np.cumsum(rng.normal(size=(n, 2)), axis=0)
     V = rng.normal(size=X.shape)
-    if kind == "bezier":
+    if curve == "bezier":
         cost = lambda a, b: bezier_segment(X, a, b)[0] if b - a > 1 else 0.0  # noqa: E731
     else:
         cost = lambda a, b: hermite_segment(X, V / 120.0, a, b)  # noqa: E731
     for M in range(3, n):
         best, _ = cost_brute_force(cost, n, M)
         assert np.isclose(cost_dp(cost, n, M), best, rtol=1e-9, atol=1e-12)
-        t = db.select_targets(X, M, kind=kind, V=V)
+        t = db.select_targets(X, M, curve=curve, V=V)
         assert len(t) == M and t[0] == 0 and t[-1] == n - 1
         assert np.isclose(total(cost, t), best, rtol=1e-9, atol=1e-10)
 
@@ -132,7 +132,7 @@ def test_smooth_keys_equal_naive_dp_on_a_longer_gesture():
     g = db.make_gesture("reach", n_samples=90, seed=3, noise_mm=0.5)
     cost = lambda a, b: bezier_segment(g.X, a, b)[0] if b - a > 1 else 0.0  # noqa: E731
     for M in (5, 12, 30):
-        t = db.select_targets(g.X, M, kind="bezier")
+        t = db.select_targets(g.X, M, curve="bezier")
         assert np.isclose(total(cost, t), cost_dp(cost, 90, M), rtol=1e-9, atol=1e-16)
 
 
@@ -144,7 +144,7 @@ def test_stored_floats_and_keys():
     X = np.cumsum(np.ones((20, 2)), axis=0)
     k = make_keys(X, [0, 5, 19], "hermite", V=np.ones((20, 2)), fs=2.0)
     assert k.tangents.shape == (3, 2) and k.handles is None
-    with pytest.raises(db.DpplaError, match="kind"):
+    with pytest.raises(db.DpplaError, match="curve"):
         reconstruct(X, [0, 19], "spline")
     with pytest.raises(db.DpplaError, match="V must have the shape"):
         reconstruct(X, [0, 19], "hermite", V=np.ones((3, 2)))

@@ -260,7 +260,7 @@ def test_per_channel_keys_give_the_busy_channel_more_keys():
     Ms = [int(v) for v in fit.setting[3:-1].split(",")]
     assert fit.stored_floats == sum(2 * M for M in Ms) + 2 <= 90
     assert Ms[1] < Ms[2]  # the nearly straight channel gets fewer keys
-    assert al.per_channel_keys(X, 120, kind="bezier").stored_floats <= 120
+    assert al.per_channel_keys(X, 120, curve="bezier").stored_floats <= 120
     with pytest.raises(db.InputError, match="budget=10"):
         al.per_channel_keys(X, 10)
 

@@ -39,7 +39,7 @@ def test_every_method_module_is_registered_once_under_its_own_name():
     assert sorted(REGISTRY) == modules and len(set(REGISTRY)) == len(REGISTRY)
     assert list(SPECS) == list(REGISTRY) == list(db.METHODS)
     assert all(db.METHODS[m] is SPECS[m].select for m in SPECS)
-    assert [s.kind for s in SPECS.values()].count("exact") == 1 and SPECS["dppla"].kind == "exact"
+    assert [s.role for s in SPECS.values()].count("exact") == 1 and SPECS["dppla"].role == "exact"
 
 
 @pytest.mark.parametrize("name", list(SPECS))
@@ -53,7 +53,7 @@ def test_options_are_typed_bounded_documented_and_the_select_defaults(name):
         assert f"    {f.name} : {hints[f.name].__name__}" in spec.options.__doc__, f.name  # numpydoc Attributes
         assert sig[f.name].default == spec.defaults()[f.name], f.name  # the select's own default
         assert type(spec.defaults()[f.name]) is hints[f.name], f.name
-    assert spec.summary and spec.kind in ("exact", "relaxed", "baseline")
+    assert spec.summary and spec.role in ("exact", "relaxed", "baseline")
 
 
 @pytest.mark.parametrize("name", list(SPECS))
@@ -81,10 +81,10 @@ def test_traits_say_what_the_select_takes(name):
     X = _walk()
     base = db.select_targets(X, 20, name, **method_options(name, {}, fs=120.0, differentiation=DIFF))
     params = inspect.signature(spec.select).parameters
-    assert ({"kind", "V"} <= set(params)) == spec.smooth  # a smooth method takes a segment-cost kind
-    if spec.smooth:  # the linear kind is the default
+    assert ({"curve", "V"} <= set(params)) == spec.smooth  # a smooth method takes a curve
+    if spec.smooth:  # the linear curve is the default
         Xc = np.ascontiguousarray(X - X.mean(axis=0))
-        assert np.array_equal(spec.select(Xc, 20, kind="linear", **spec.defaults()), base)
+        assert np.array_equal(spec.select(Xc, 20, curve="linear", **spec.defaults()), base)
     opts = method_options(name, {}, fs=100.0, differentiation=DIFF)
     assert set(opts) == set(spec.study_inputs)  # the study passes exactly what the spec asks for
     if "fs" in spec.study_inputs:
@@ -122,12 +122,12 @@ def test_the_shipped_configs_set_only_spec_options(config):
 def test_the_docs_methods_table_is_generated_from_the_specs():
     table = readme.methods_table()
     for name, spec in SPECS.items():
-        assert f"| `{name}` | {spec.kind} |" in table and spec.summary in table
+        assert f"| `{name}` | {spec.role} |" in table and spec.summary in table
 
 
-def test_names_filter_by_kind_and_scaling(monkeypatch):
-    for kind in ("exact", "relaxed", "baseline"):  # in registry order, each of its kind
-        assert methods.names(kind) == [m for m in REGISTRY if SPECS[m].kind == kind]
+def test_names_filter_by_role_and_scaling(monkeypatch):
+    for role in ("exact", "relaxed", "baseline"):  # in registry order, each of its role
+        assert methods.names(role) == [m for m in REGISTRY if SPECS[m].role == role]
     assert sorted(methods.names("exact") + methods.names("relaxed") + methods.names("baseline")) == sorted(SPECS)
     toy = dataclasses.replace(SPECS["uniform"], name="toy", scales_to_100k=False)
     monkeypatch.setitem(SPECS, "toy", toy)
@@ -136,7 +136,7 @@ def test_names_filter_by_kind_and_scaling(monkeypatch):
 
 
 def test_the_exact_method_is_named_by_its_spec(monkeypatch):
-    assert SPECS[methods.exact_method()].kind == "exact"
+    assert SPECS[methods.exact_method()].role == "exact"
     monkeypatch.setitem(SPECS, "toy", dataclasses.replace(SPECS[methods.exact_method()], name="toy"))
     with pytest.raises(RuntimeError, match="exactly one exact method"):
         methods.exact_method()
@@ -184,7 +184,7 @@ def select(Xc, n_targets, *, k=Options.k):
     return pool[np.round(np.linspace(0, len(pool) - 1, n_targets)).astype(np.int64)]
 
 
-SPEC = MethodSpec(name="every_kth", select=select, kind="baseline", options=Options, scales_to_100k=False,
+SPEC = MethodSpec(name="every_kth", select=select, role="baseline", options=Options, scales_to_100k=False,
                   summary="every k-th sample, trimmed evenly to the budget (a toy)")
 '''
 

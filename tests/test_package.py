@@ -226,7 +226,7 @@ def _exact_literals(module):
 
 @pytest.mark.parametrize("module", [m for m in MODULES if m != f"{NAME}.methods.dppla"])
 def test_the_exact_method_is_never_named_literally(module):
-    """The exact method is the spec whose kind is "exact" (``methods.exact_method()``)."""
+    """The exact method is the spec whose role is "exact" (``methods.exact_method()``)."""
     assert not _exact_literals(module), f"{module}: 'dppla' at lines {_exact_literals(module)}"
 
 

@@ -75,7 +75,7 @@ def test_the_cli_page_is_every_subcommands_help(site):
     text = _text(_page(site, "reference/cli.html"))
     for sub in ("targets", "reconstruct", "sheet"):
         assert f"usage: dppla-bench {sub}" in text, sub
-    for option in ("--max-error-kind", "--endpoint", "--no-recursive", "--c3d-frame"):
+    for option in ("--error-norm", "--curve", "--endpoint", "--no-recursive", "--c3d-frame"):
         assert option in text, option
 
 

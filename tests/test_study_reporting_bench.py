@@ -108,10 +108,10 @@ def test_extra_runs_rows_are_right():
     df = bench.extra_runs(cfg, log=open("/dev/null", "w")).set_index("method")
     assert list(df.index) == ["dppla_fewest_rms", "dppla_fewest_max", "dppla_fewest_rms_bezier", "dppla_walk"]
     X = bench.gesture(300, 3)
-    for label, kind in (("dppla_fewest_rms", "rms"), ("dppla_fewest_max", "max")):
+    for label, norm in (("dppla_fewest_rms", "rms"), ("dppla_fewest_max", "max")):
         r = df.loc[label]
-        t = db.select_targets(X, max_error=0.001, max_error_kind=kind)
-        assert r["n_targets"] == len(t) and np.isnan(r["rate"]) and r["max_error_kind"] == kind
+        t = db.select_targets(X, max_error=0.001, error_norm=norm)
+        assert r["n_targets"] == len(t) and np.isnan(r["rate"]) and r["max_error_kind"] == norm
         assert np.isclose(r["error"], db.interpolation_error(X, t))
     assert df.loc["dppla_fewest_rms", "error"] <= 0.001**2 * 300 * (1 + 1e-9)
     assert np.isclose(df.loc["dppla_fewest_rms", "error_ratio"], 1.0) and df.loc["dppla_fewest_max", "error_ratio"] >= 1 - 1e-9

@@ -2,7 +2,7 @@
 
 Public API
 ----------
-Selection: ``budget``, ``select_targets`` (by count or error bound, for every reconstruction kind),
+Selection: ``budget``, ``select_targets`` (by count or error bound, for every curve),
 ``interpolation_error``, ``lower_bound``, ``METHODS``.
 Reconstruction: ``reconstruct`` (linear, Bezier, Hermite), ``stored_floats``.
 Kinematics: ``kinematics``, ``target_kinematics``.

@@ -21,13 +21,13 @@ from .errors import DpplaError, InputError
 
 EXAMPLES = """examples:
   dppla-bench targets "my serve.c3d" --endpoint RWRA --origin RSHO --rate 0.9 --out keys.csv
-  dppla-bench targets reach.npy --max-error 0.002 --kind bezier --out keys.json
-  dppla-bench targets reach.npy --max-error 0.005 --max-error-kind max --out keys.csv
-  dppla-bench targets walk.bvh --endpoint all --origin hip --units cm --rate 0.95 --kind hermite --out keys.gltf
-  dppla-bench targets walk.bvh --endpoint all --origin hip --units cm --rate 0.95 --kind bezier --out keys.blend
+  dppla-bench targets reach.npy --max-error 0.002 --curve bezier --out keys.json
+  dppla-bench targets reach.npy --max-error 0.005 --error-norm max --out keys.csv
+  dppla-bench targets walk.bvh --endpoint all --origin hip --units cm --rate 0.95 --curve hermite --out keys.gltf
+  dppla-bench targets walk.bvh --endpoint all --origin hip --units cm --rate 0.95 --curve bezier --out keys.blend
   dppla-bench targets trial.tsv --endpoint hand_right --origin right_shoulder --rate 0.9 --out keys.csv
   dppla-bench reconstruct walk.bvh --endpoint rHand --origin rShldr --units cm --rate 0.95 \\
-      --kind hermite --frames 100 900 --out recon.csv
+      --curve hermite --frames 100 900 --out recon.csv
   dppla-bench reconstruct "my serve.c3d" --endpoint all --origin RSHO --rate 0.9 --out recon.c3d
 
 Lengths are in metres (recordings are converted; arrays are scaled by --units).
@@ -62,8 +62,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser():
-    from .keys.error_bounded import MAX_ERROR_KINDS
-    from .keys.reconstruct import KINDS
+    from .keys.error_bounded import ERROR_NORMS
+    from .keys.reconstruct import CURVES
     from .keys.selection import METHODS
     from .methods import exact_method
 
@@ -86,14 +86,16 @@ def _parser():
                           help="compression rate in [0, 1): keep max(3, round((1 - R) n)) keys")
         mode.add_argument("--max-error", metavar="E", type=float,
                           help="error allowed (metres): the fewest keys within it (RMS per sample, or "
-                          "the largest error of a sample with --max-error-kind max)")
-        s.add_argument("--max-error-kind", metavar="K", default="rms", choices=list(MAX_ERROR_KINDS),
+                          "the largest error of a sample with --error-norm max)")
+        s.add_argument("--error-norm", metavar="N", choices=list(ERROR_NORMS),
                        help="the error --max-error bounds: rms (per sample, default) or max (the largest "
                        "Euclidean error of a sample; certified the fewest keys for exact linear keys)")
+        s.add_argument("--max-error-kind", choices=list(ERROR_NORMS), help=argparse.SUPPRESS)  # old --error-norm
         s.add_argument("--method", metavar="M", default=exact_method(), choices=list(METHODS),
                        help=f"selection method, default {exact_method()} (exact); one of {', '.join(METHODS)}")
-        s.add_argument("--kind", metavar="K", default="linear", choices=list(KINDS),
-                       help=f"reconstruction between keys, default linear; one of {', '.join(KINDS)}")
+        s.add_argument("--curve", metavar="C", choices=list(CURVES),
+                       help=f"the curve between keys, default linear; one of {', '.join(CURVES)}")
+        s.add_argument("--kind", choices=list(CURVES), help=argparse.SUPPRESS)  # the old name of --curve
         s.add_argument("--units", metavar="U", choices=list(UNIT_M),
                        help="length unit of the file when it declares none (BVH) or declares it wrongly, "
                        f"or of an array's values (default m); one of {', '.join(UNIT_M)}")
@@ -133,6 +135,24 @@ def _parser():
     return p
 
 
+#: the old flags still accepted: (old, new, its attribute now, the default)
+_RENAMED_FLAGS = (("--kind", "--curve", "curve", "linear"),
+                  ("--max-error-kind", "--error-norm", "error_norm", "rms"))
+
+
+def _renamed_flags(args):
+    """An old flag's value under its new name (one line on stderr says so); both given is an error."""
+    for old, new, dest, default in _RENAMED_FLAGS:
+        was = getattr(args, old[2:].replace("-", "_"))
+        if was is not None:
+            if getattr(args, dest) is not None:
+                raise InputError(f"give {new} only ({old} is its old name); got both")
+            print(f"dppla-bench: {old} is deprecated; use {new}", file=sys.stderr)
+            setattr(args, dest, was)
+        elif getattr(args, dest) is None:
+            setattr(args, dest, default)
+
+
 def _check_args(args):
     """Every numeric option within its bounds, before anything is read or allocated."""
     def number(flag, v, lo, hi, lo_open=False, what=None):
@@ -145,6 +165,7 @@ def _check_args(args):
     number("--max-gap", args.max_gap, 0.0, MAX_GAP_MAX, what=f"a number of seconds from 0 to {MAX_GAP_MAX:g}")
     if args.command == "sheet":
         return
+    _renamed_flags(args)
     number("--fs", args.fs, 0.0, FS_MAX, lo_open=True, what=f"a rate in Hz above 0 and at most {FS_MAX:g}")
     if args.rate is not None and not (math.isfinite(args.rate) and 0 <= args.rate < 1):
         raise InputError(f"--rate must be a finite number in [0, 1) (the share of samples dropped); "
@@ -169,8 +190,8 @@ _CLI_WORDS = [
      r"longer than --max-gap \1 s; choose a usable stretch with --frames A B or raise --max-gap"),
     (re.compile(r"^X has (\d+) samples: the Hermite derivative estimate at fs=([^ ]+) Hz \(([^)]*)\) "
                 r"needs at least (\d+); give V, the derivative$"),
-     r"\1 samples: --kind hermite estimates the derivative at --fs \2 Hz (\3) and needs at least \4; "
-     r"use --kind linear or bezier, a longer stretch (--frames) or a lower --fs"),
+     r"\1 samples: --curve hermite estimates the derivative at --fs \2 Hz (\3) and needs at least \4; "
+     r"use --curve linear or bezier, a longer stretch (--frames) or a lower --fs"),
     (re.compile(r"The format is not standard\. If you want to ignore this error, set ignoreBadFormatting to "
                 r"true:"), "The format is not standard C3D:"),
     (re.compile(r"\s*If you want to ignore this error, set ignoreBadFormatting to true:?"), ":"),
@@ -400,7 +421,7 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
         If ``--max-error`` is negative or the input cannot be used.
     """
     from .keys.reconstruct import make_keys, reconstruct
-    from .keys.selection import budget, choose_keys
+    from .keys.selection import budget, choose_targets
     from .methods import kernels_cached
 
     progress(f"reading {args.file}")
@@ -414,14 +435,14 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     if kernels_cached() is False:  # a first run: numba compiles the kernels, once
         print("dppla-bench: compiling the selection kernels, once (up to a minute or two; cached for later "
               "runs) ...", file=sys.stderr, flush=True)
-    progress(f"choosing keys ({args.method}, {args.kind}, {n} samples)")
-    targets, info = choose_keys(X, n_targets=M, max_error=args.max_error, method=args.method,
-                                kind=args.kind, fs=args.fs, max_error_kind=args.max_error_kind)
+    progress(f"choosing keys ({args.method}, {args.curve}, {n} samples)")
+    targets, info = choose_targets(X, n_targets=M, max_error=args.max_error, method=args.method,
+                                   curve=args.curve, fs=args.fs, error_norm=args.error_norm)
     c3d = args.command == "reconstruct" and ext == ".c3d"
     progress("reconstructing" if c3d else f"writing {args.out} (Blender)" if ext in BLEND else "writing")
-    meta = {k: info[k] for k in ("kind", "method", "n_targets", "sse", "rms", "max_error", "optimal",
+    meta = {k: info[k] for k in ("curve", "method", "n_targets", "sse", "rms", "max_error", "optimal",
                                  "certified_gap")}
-    meta.update({k: info[k] for k in ("max_error_kind", "certified", "infeasible_up_to") if k in info})
+    meta.update({k: info[k] for k in ("error_norm", "certified", "infeasible_up_to") if k in info})
     meta.update(n_samples=n, fs=args.fs, units="m")
     if source is not None:
         meta["frame"] = f"relative to {'+'.join(source[1])} (--origin)"
@@ -431,17 +452,17 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
     if args.command == "targets" and ext in GLTF:
         from .keys.export import write_gltf
 
-        write_gltf(args.out, make_keys(X, targets, args.kind, fs=args.fs), points)
+        write_gltf(args.out, make_keys(X, targets, args.curve, fs=args.fs), points)
         return
     if args.command == "targets" and ext in BLEND:
         from .keys.blend import write_blend
 
-        write_blend(args.out, make_keys(X, targets, args.kind, fs=args.fs), points)
+        write_blend(args.out, make_keys(X, targets, args.curve, fs=args.fs), points)
         return
     if c3d:
         from .keys.export import write_c3d
 
-        Y = reconstruct(X, targets, args.kind, fs=args.fs)
+        Y = reconstruct(X, targets, args.curve, fs=args.fs)
         if source is None:  # an array: its own samples and frame
             write_c3d(args.out, Y, points, fs=source_rate, units="mm", frame="the array's own")
             return
@@ -458,7 +479,7 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
         write_c3d(args.out, Y, points, fs=source_rate, units="mm", frame=frame, first_frame=start)
         return
     if args.command == "targets":
-        keys = make_keys(X, targets, args.kind, fs=args.fs)
+        keys = make_keys(X, targets, args.curve, fs=args.fs)
         cols, header = [targets, targets / args.fs, keys.values], ["sample", "time_s", *names]
         if keys.handles is not None:  # a segment's handles on the row of its first key (last row: missing: nan in CSV, null in JSON)
             pad = np.full((1, 2, d), np.nan)
@@ -470,7 +491,7 @@ def run(args: argparse.Namespace, progress: Callable[[str], None]) -> None:
             header += [f"v_{n}" for n in names]
         rows = np.column_stack(cols)
     else:
-        Y = reconstruct(X, targets, args.kind, fs=args.fs)
+        Y = reconstruct(X, targets, args.curve, fs=args.fs)
         rows = np.column_stack([np.arange(n), np.arange(n) / args.fs, Y])
         header = ["sample", "time_s", *names]
         meta["targets"] = targets.tolist()

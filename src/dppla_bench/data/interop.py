@@ -338,7 +338,7 @@ def _points(data: Any, names: Any, fs: Any, times: Any, caller: str):
             raise InputError(f"{caller}: the gesture has no meta['names']; pass names= (one per 3 columns)")
         fs = data.fs
         X = data.X
-    elif hasattr(data, "values") and hasattr(data, "times") and hasattr(data, "kind") and hasattr(data, "fs"):
+    elif hasattr(data, "values") and hasattr(data, "times") and hasattr(data, "curve") and hasattr(data, "fs"):
         # dppla_bench.keys.reconstruct.Keys: the key postures at their times
         if fs is not None or times is not None:
             raise InputError(f"{caller}: Keys carry their times; fs= and times= are not taken")

@@ -26,6 +26,7 @@ import numpy.typing as npt
 from ..errors import InputError
 from ..methods import exact_method
 from ..signals.validation import check_choice, check_integer, check_number, check_trajectory
+from ..utils import renamed_keywords
 from .reconstruct import reconstruct, stored_floats
 from .selection import select_targets
 from .splines import Fit
@@ -215,12 +216,13 @@ def key_counts(n: int, top: int, n_options: int = 24, around: int | None = None)
     return np.unique(np.clip(np.round(c), 2, top).astype(np.int64))
 
 
-def per_channel_keys(X: npt.ArrayLike, budget: float, *, kind: str = "linear", n_options: int = 24,
+@renamed_keywords(kind="curve")
+def per_channel_keys(X: npt.ArrayLike, budget: float, *, curve: str = "linear", n_options: int = 24,
                      fs: float = 120.0) -> Fit:
     """Exact 1-D DPPLA keys per channel, the budget split between channels by :func:`allocate_exact`.
 
-    Each channel's curve is exact DPPLA for the ``kind`` at a ladder of key counts
-    (:func:`key_counts`); a channel's keys cost ``stored_floats(kind, M, 1)`` (linear:
+    Each channel's curve is exact DPPLA for the ``curve`` at a ladder of key counts
+    (:func:`key_counts`); a channel's keys cost ``stored_floats(curve, M, 1)`` (linear:
     a time and a value per key; Bezier: plus two handle values per segment). The
     ``d - 1`` per-channel key counts are stored too.
 
@@ -229,7 +231,7 @@ def per_channel_keys(X: npt.ArrayLike, budget: float, *, kind: str = "linear", n
     X : array (n, d)
     budget : float
         Stored floats allowed.
-    kind : {"linear", "bezier"}
+    curve : {"linear", "bezier"}
         The reconstruction between each channel's keys.
     n_options : int
         Key counts tried per channel (twice that near the equal split).
@@ -244,26 +246,26 @@ def per_channel_keys(X: npt.ArrayLike, budget: float, *, kind: str = "linear", n
     Raises
     ------
     InputError
-        If the kind is not linear or Bezier, or the budget cannot hold two keys per channel.
+        If the curve is not linear or Bezier, or the budget cannot hold two keys per channel.
     """
     X = check_trajectory(X, min_samples=3)
     n, d = X.shape
-    check_choice(kind, "kind", ("linear", "bezier"))
+    check_choice(curve, "curve", ("linear", "bezier"))
     n_options = check_integer(n_options, "n_options", minimum=2)
-    minimum = d * stored_floats(kind, 2, 1) + d - 1
+    minimum = d * stored_floats(curve, 2, 1) + d - 1
     if not check_number(budget, "budget") >= minimum:
         raise InputError(f"budget={budget!r} is below the smallest per-channel allocation ({minimum} floats)")
     room = float(budget) - (d - 1)
-    per = 2 if kind == "linear" else 4
+    per = 2 if curve == "linear" else 4
     options = []
     for c in range(d):
         xc = X[:, [c]]
         f, e, recs = [], [], []
         for M in key_counts(n, int(room // per), n_options, around=int(room // (per * d))):
-            fl = stored_floats(kind, int(M), 1)
+            fl = stored_floats(curve, int(M), 1)
             if fl > room:
                 continue
-            Y = reconstruct(xc, select_targets(xc, int(M), exact_method(), kind=kind, fs=fs), kind, fs=fs)
+            Y = reconstruct(xc, select_targets(xc, int(M), exact_method(), curve=curve, fs=fs), curve, fs=fs)
             f.append(fl)
             e.append(float(((Y - xc) ** 2).sum()))
             recs.append((int(M), Y[:, 0]))

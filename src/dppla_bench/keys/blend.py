@@ -127,10 +127,10 @@ def blend_curves(keys: Keys, names: Sequence[str] | None = None, *, units_m: flo
     f = t.astype(np.float64)
     L = np.diff(f)[:, None]
     Y = np.asarray(keys.values, dtype=np.float64) * u
-    if keys.kind == "bezier":
+    if keys.curve == "bezier":
         H = np.asarray(keys.handles, dtype=np.float64) * u
         P1, P2 = H[:, 0], H[:, 1]
-    elif keys.kind == "hermite":
+    elif keys.curve == "hermite":
         V = np.asarray(keys.tangents, dtype=np.float64) * u
         P1 = Y[:-1] + L * V[:-1] / (3.0 * fs)
         P2 = Y[1:] - L * V[1:] / (3.0 * fs)
@@ -141,7 +141,7 @@ def blend_curves(keys: Keys, names: Sequence[str] | None = None, *, units_m: flo
     fr = np.r_[f[:-1] + L[:, 0] / 3.0, f[-1] + L[-1, 0] / 3.0]  # right handles' frames
     yl = np.vstack([Y[:1], P2])  # the first key's left handle: flat
     yr = np.vstack([P1, Y[-1:]])  # the last key's right handle: flat
-    ipo = "LINEAR" if keys.kind == "linear" else "BEZIER"
+    ipo = "LINEAR" if keys.curve == "linear" else "BEZIER"
     out = []
     for j, nm in enumerate(names):
         for i in range(3):
@@ -204,7 +204,7 @@ def write_blend(path: str | os.PathLike, keys: Keys, names: Sequence[str] | None
     One empty per point (named from ``names``, in a collection ``name``), each with an
     action of ``location`` F-curves whose keyframes are the keys (frame = sample index,
     scene rate ``fs``) and whose handles are the ones DPPLA chose (see the module
-    docstring). The scene's custom property ``dppla_bench`` (JSON) records the kind,
+    docstring). The scene's custom property ``dppla_bench`` (JSON) records the curve,
     rate, units and key samples.
 
     Parameters
@@ -249,7 +249,7 @@ def write_blend(path: str | os.PathLike, keys: Keys, names: Sequence[str] | None
     if not bpy_available(python):
         raise BlenderUnavailable(f"writing .blend needs bpy, which cannot be imported here: {GET_BPY}")
     fps, fps_base = scene_rate(keys.fs)
-    meta = {"name": str(name), "kind": keys.kind, "fs": float(keys.fs), "units": "m",
+    meta = {"name": str(name), "curve": keys.curve, "fs": float(keys.fs), "units": "m",
             "axes": "the keys' own x, y, z (unconverted)", "frame": "sample index",
             "key_samples": [int(v) for v in keys.times], "fps": fps, "fps_base": fps_base}
     target = os.path.abspath(path)

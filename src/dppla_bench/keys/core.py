@@ -1,14 +1,14 @@
-"""The primitive of key selection: exactly ``M`` keys of one method for one reconstruction kind.
+"""The primitive of selection: exactly ``M`` targets of one method for one curve.
 
 The facade (:mod:`.selection`) and the error-bounded search (:mod:`.error_bounded`)
-are built on it: :func:`prepare` checks the trajectory, the kind, the method and
-its options once; :func:`exact_count` then gives the keys of one count and
+are built on it: :func:`prepare` checks the trajectory, the curve, the method and
+its options once; :func:`targets_for_count` then gives the targets of one count and
 :func:`error` their reconstruction error, as often as a search needs.
 
-A DPPLA method (spec ``smooth=True``) minimises the kind's own segment cost
+A DPPLA method (spec ``smooth=True``) minimises the curve's own segment cost
 (:mod:`dppla_bench.methods.costs`): the exact method gives the optimum of that
 objective, the relaxed ones a near-optimum. Any other method picks its targets
-as it always does, whatever the kind.
+as it always does, whatever the curve.
 """
 
 from collections.abc import Mapping
@@ -22,12 +22,12 @@ from ..methods import SPECS
 from ..methods.base import MethodSpec
 from ..methods.costs import cost_args, total_error
 from ..signals.validation import check_choice, check_n_targets, check_positive, check_trajectory
-from .reconstruct import KINDS, derivative, reconstruct
+from .reconstruct import CURVES, derivative, reconstruct
 
 
 @dataclass(frozen=True)
 class Problem:
-    """A trajectory checked once for selection under one reconstruction kind.
+    """A trajectory checked once for selection under one curve.
 
     Attributes
     ----------
@@ -35,20 +35,20 @@ class Problem:
         The samples, float64, C-contiguous.
     Xc : ndarray (n, d)
         ``X`` minus its mean, C-contiguous: what the methods take.
-    kind : {"linear", "bezier", "hermite"}
+    curve : {"linear", "bezier", "hermite"}
         The reconstruction between the keys.
     fs : float
         Sampling rate (Hz).
     V : ndarray (n, d) or None
         For ``"hermite"``: the derivative of ``X`` in units per second (given, or
-        the study's estimate); None for the other kinds.
+        the study's estimate); None for the other curves.
     V_per_sample : ndarray (n, d) or None
         ``V / fs``, C-contiguous: the derivative the Hermite cost takes.
     """
 
     X: npt.NDArray[np.float64]
     Xc: npt.NDArray[np.float64]
-    kind: str
+    curve: str
     fs: float
     V: npt.NDArray[np.float64] | None
     V_per_sample: npt.NDArray[np.float64] | None
@@ -59,19 +59,19 @@ class Problem:
         return self.X.shape[0]
 
 
-def problem(X: npt.ArrayLike, kind: str = "linear", *, V: npt.ArrayLike | None = None,
+def problem(X: npt.ArrayLike, curve: str = "linear", *, V: npt.ArrayLike | None = None,
             fs: float = 120.0) -> Problem:
-    """Check a trajectory for one kind: centred copy and, for Hermite, the derivative.
+    """Check a trajectory for one curve: centred copy and, for Hermite, the derivative.
 
     Parameters
     ----------
     X : array (n_samples, n_dims)
         Uniformly sampled trajectory, finite values.
-    kind : {"linear", "bezier", "hermite"}
+    curve : {"linear", "bezier", "hermite"}
         The reconstruction.
     V : array (n_samples, n_dims), optional
         Hermite derivative (units of X per second); default the study's estimate
-        (:func:`dppla_bench.keys.reconstruct.derivative`). Ignored by the other kinds.
+        (:func:`dppla_bench.keys.reconstruct.derivative`). Ignored by the other curves.
     fs : float
         Sampling rate in Hz.
 
@@ -82,16 +82,16 @@ def problem(X: npt.ArrayLike, kind: str = "linear", *, V: npt.ArrayLike | None =
     Raises
     ------
     InputError
-        If ``X``, ``kind``, ``fs`` or ``V`` cannot be used, or ``X`` is too short
+        If ``X``, ``curve``, ``fs`` or ``V`` cannot be used, or ``X`` is too short
         for the derivative estimate (Hermite, no ``V``).
     """
-    check_choice(kind, "kind", KINDS)
+    check_choice(curve, "curve", CURVES)
     X = check_trajectory(X)
     fs = check_positive(fs, "fs")
     Xc = np.ascontiguousarray(X - X.mean(axis=0))
-    Vt = derivative(X, V, fs) if kind == "hermite" else None
+    Vt = derivative(X, V, fs) if curve == "hermite" else None
     Vs = np.ascontiguousarray(Vt / fs) if Vt is not None else None
-    return Problem(X, Xc, kind, fs, Vt, Vs)
+    return Problem(X, Xc, curve, fs, Vt, Vs)
 
 
 def method_spec(method: str) -> MethodSpec:
@@ -114,13 +114,13 @@ def method_spec(method: str) -> MethodSpec:
     return SPECS[check_choice(method, "method", tuple(SPECS))]
 
 
-def prepare(X: npt.ArrayLike, method: str, options: Mapping[str, Any], *, kind: str = "linear",
+def prepare(X: npt.ArrayLike, method: str, options: Mapping[str, Any], *, curve: str = "linear",
             V: npt.ArrayLike | None = None, fs: float = 120.0) -> tuple[Problem, MethodSpec, dict[str, Any]]:
     """Everything a selection checks once: the method, its options and the trajectory.
 
     Parameters
     ----------
-    X, kind, V, fs
+    X, curve, V, fs
         As in :func:`problem`.
     method : str
         A registered method.
@@ -133,19 +133,19 @@ def prepare(X: npt.ArrayLike, method: str, options: Mapping[str, Any], *, kind: 
     problem : Problem
     spec : MethodSpec
     options : dict
-        The checked options, ready for :func:`exact_count`.
+        The checked options, ready for :func:`targets_for_count`.
     """
     spec = method_spec(method)
     opts = spec.check(options)
-    p = problem(X, kind, V=V, fs=fs)
+    p = problem(X, curve, V=V, fs=fs)
     if "fs" in spec.study_inputs:
         opts["fs"] = p.fs
     return p, spec, opts
 
 
-def exact_count(p: Problem, n_targets: int, spec: MethodSpec,
-                options: Mapping[str, Any]) -> npt.NDArray[np.int64]:
-    """Exactly ``n_targets`` keys of one method for the problem's kind.
+def targets_for_count(p: Problem, n_targets: int, spec: MethodSpec,
+                      options: Mapping[str, Any]) -> npt.NDArray[np.int64]:
+    """Exactly ``n_targets`` targets of one method for the problem's curve.
 
     Parameters
     ----------
@@ -166,7 +166,7 @@ def exact_count(p: Problem, n_targets: int, spec: MethodSpec,
     Raises
     ------
     RuntimeError
-        If the method returns an invalid key set (a bug).
+        If the method returns an invalid target set (a bug).
     """
     n = p.n
     M = check_n_targets(n_targets, n)
@@ -175,7 +175,7 @@ def exact_count(p: Problem, n_targets: int, spec: MethodSpec,
     if M == 2:
         return np.array([0, n - 1], dtype=np.int64)
     if spec.smooth:
-        targets = spec.select(p.Xc, M, kind=p.kind, V=p.V_per_sample, **options)
+        targets = spec.select(p.Xc, M, curve=p.curve, V=p.V_per_sample, **options)
     else:
         targets = spec.select(p.Xc, M, **options)
     targets = np.asarray(targets, dtype=np.int64)
@@ -190,7 +190,7 @@ def error(p: Problem, targets: npt.ArrayLike) -> float:
     Parameters
     ----------
     p : Problem
-        The trajectory and kind.
+        The trajectory and curve.
     targets : int array
         Sorted indices, first 0 and last ``n - 1``.
 
@@ -200,9 +200,9 @@ def error(p: Problem, targets: npt.ArrayLike) -> float:
         The SSE over all samples and dimensions (linear: from the segment costs of
         the centred samples; Bezier and Hermite: of the reconstruction itself).
     """
-    if p.kind == "linear":
+    if p.curve == "linear":
         return total_error(cost_args(p.Xc), targets)
-    return float(((p.X - reconstruct(p.X, targets, p.kind, V=p.V, fs=p.fs)) ** 2).sum())
+    return float(((p.X - reconstruct(p.X, targets, p.curve, V=p.V, fs=p.fs)) ** 2).sum())
 
 
 def largest_error(p: Problem, targets: npt.ArrayLike) -> float:
@@ -211,7 +211,7 @@ def largest_error(p: Problem, targets: npt.ArrayLike) -> float:
     Parameters
     ----------
     p : Problem
-        The trajectory and kind.
+        The trajectory and curve.
     targets : int array
         Sorted indices, first 0 and last ``n - 1``.
 
@@ -220,5 +220,5 @@ def largest_error(p: Problem, targets: npt.ArrayLike) -> float:
     float
         ``max_t |X_t - Y_t|`` in the units of X.
     """
-    Y = reconstruct(p.X, targets, p.kind, V=p.V, fs=p.fs)
+    Y = reconstruct(p.X, targets, p.curve, V=p.V, fs=p.fs)
     return float(np.sqrt(((p.X - Y) ** 2).sum(axis=1)).max())

@@ -1,7 +1,7 @@
 """Error-bounded mode: the fewest keys whose error is within a bound, RMS or largest.
 
-Two errors can be bounded (``max_error_kind``), both in the units of X, for any
-reconstruction kind:
+Two errors can be bounded (``error_norm``), both in the units of X, for any
+curve:
 
 - ``"rms"``: the RMS error per sample ``sqrt(E / n)`` (``E`` the sum of squared
   errors of the reconstruction over all samples and dimensions);
@@ -11,12 +11,12 @@ Neither least error is monotone in the number of keys ``M`` (every segment end i
 reproduced exactly, so one more key can force a worse segment), hence two levels of
 guarantee:
 
-- **search** (any method, any kind, either error): a doubling search on ``M`` then a
+- **search** (any method, any curve, either error): a doubling search on ``M`` then a
   bisection returns an ``M`` whose error is within the bound while ``M - 1`` keys
-  (same method, same kind) are not. A smaller ``M`` that passes may exist below a
+  (same method, same curve) are not. A smaller ``M`` that passes may exist below a
   failing one: not certified.
-- **certified** (the exact method, the one of spec kind ``"exact"``): for ``"rms"``,
-  any kind, every count is decided in one search
+- **certified** (the exact method, the one of spec role ``"exact"``): for ``"rms"``,
+  any curve, every count is decided in one search
   (:func:`dppla_bench.methods.fewest_within`): over the segments whose fit
   is within the limit (no solution within it uses another), the penalised DPs find
   the two vertices of the lower convex hull of the least error per count around the
@@ -25,18 +25,18 @@ guarantee:
   solution within the limit gives the least error of every count still open, the
   first within the limit being the global fewest (its keys are optimal for their
   count). Where that segment set would be too large (a handful of keys on a long
-  rough signal), the linear kind falls back to the search then the certificate:
+  rough signal), the linear curve falls back to the search then the certificate:
   every ``M`` at or below ``M_c`` is proved infeasible for *any* target set by the
   Lagrangian bound (:func:`dppla_bench.methods.costs.dual_bound`, which only grows
   as ``M`` falls), and the ``M`` between ``M_c`` and the search's answer are solved
-  exactly, in increasing order; the smooth kinds then fall back to the search. For
-  ``"max"`` (linear kind), the
+  exactly, in increasing order; the smooth curves then fall back to the search. For
+  ``"max"`` (linear curve), the
   fewest keys are found directly by a shortest path over the feasible segments
   (:func:`dppla_bench.methods.costs.fewest_within_max`), the global minimum; the
   exact DPPLA keys of that count are returned when they are within the bound (the
   least squared error of the count), else the shortest path's. The exact method's
   options (``prune``) do not change its optimum, so they keep the certificate. The
-  other methods, and the smooth kinds under ``"max"``, are searched, not certified.
+  other methods, and the smooth curves under ``"max"``, are searched, not certified.
 
 Built on the primitive (:mod:`.core`), not on the facade.
 """
@@ -50,10 +50,13 @@ import numpy.typing as npt
 from ..methods import TooLarge, exact_method, fewest_within
 from ..methods.costs import cost_args, dual_bound, fewest_within_max
 from ..signals.validation import check_choice, check_number
-from .core import error, exact_count, largest_error, prepare
+from ..utils import renamed_keywords
+from .core import error, largest_error, prepare, targets_for_count
 
 #: the errors an error bound can be on
-MAX_ERROR_KINDS: tuple[str, ...] = ("rms", "max")
+ERROR_NORMS: tuple[str, ...] = ("rms", "max")
+#: the old name of :data:`ERROR_NORMS`
+MAX_ERROR_KINDS = ERROR_NORMS
 
 
 def least_passing(passes: Callable[[int], bool], lo: int, hi: int) -> tuple[int, list[int]]:
@@ -94,9 +97,10 @@ def least_passing(passes: Callable[[int], bool], lo: int, hi: int) -> tuple[int,
     return hi, fails
 
 
-def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = exact_method(), *, kind: str = "linear",
+@renamed_keywords(kind="curve", max_error_kind="error_norm")
+def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = exact_method(), *, curve: str = "linear",
                    V: npt.ArrayLike | None = None, fs: float = 120.0, certify: bool = True,
-                   max_error_kind: str = "rms", **options: Any) -> tuple[npt.NDArray[np.int64], dict[str, Any]]:
+                   error_norm: str = "rms", **options: Any) -> tuple[npt.NDArray[np.int64], dict[str, Any]]:
     """The fewest keys whose reconstruction's error is at most ``max_error`` (RMS or largest).
 
     Parameters
@@ -105,20 +109,20 @@ def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = exact_metho
         The trajectory.
     max_error : float
         The bound, in the units of X (``>= 0``): on the RMS error per sample, or on
-        the largest Euclidean error of a sample (``max_error_kind``).
+        the largest Euclidean error of a sample (``error_norm``).
     method : str
         A selection method (:data:`dppla_bench.METHODS`); default the exact one.
-    kind : {"linear", "bezier", "hermite"}
+    curve : {"linear", "bezier", "hermite"}
         The reconstruction whose error is bounded (and, for a DPPLA method, whose
         own cost the keys minimise: see :func:`dppla_bench.select_targets`).
     V, fs
         Hermite derivative (units per second, default the study's estimate) and
         sampling rate (Hz), as in :func:`dppla_bench.select_targets`.
     certify : bool
-        For the exact method (any kind under ``"rms"``, the linear kind under
+        For the exact method (any curve under ``"rms"``, the linear curve under
         ``"max"``): prove the answer is the global fewest (see the module).
-    max_error_kind : {"rms", "max"}
-        The error bounded (:data:`MAX_ERROR_KINDS`).
+    error_norm : {"rms", "max"}
+        The error bounded (:data:`ERROR_NORMS`).
     **options
         Options of the method, checked by its spec.
 
@@ -127,7 +131,7 @@ def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = exact_metho
     targets : int64 array
     info : dict
         ``n_targets``, ``rms``, ``max_error`` (the largest Euclidean error of a
-        sample), ``max_error_kind``, ``certified`` (the answer is proved the global
+        sample), ``error_norm``, ``certified`` (the answer is proved the global
         fewest), ``infeasible_up_to`` (every ``M`` at or below it is proved
         infeasible; 1 when nothing is proved), ``method_keys`` (the keys are the
         method's own for their count; False when the certified ``"max"`` search
@@ -136,22 +140,22 @@ def fewest_targets(X: npt.ArrayLike, max_error: float, method: str = exact_metho
     Raises
     ------
     InputError
-        If ``max_error`` is not a finite number ``>= 0``, ``max_error_kind`` is
-        unknown (or ``X``, the kind, the method or its options are bad).
+        If ``max_error`` is not a finite number ``>= 0``, ``error_norm`` is
+        unknown (or ``X``, the curve, the method or its options are bad).
     """
-    p, spec, opts = prepare(X, method, options, kind=kind, V=V, fs=fs)
+    p, spec, opts = prepare(X, method, options, curve=curve, V=V, fs=fs)
     e = check_number(max_error, "max_error", minimum=0)
-    check_choice(max_error_kind, "max_error_kind", MAX_ERROR_KINDS)
+    check_choice(error_norm, "error_norm", ERROR_NORMS)
     n = p.n
-    certifiable = certify and spec.kind == "exact"
+    certifiable = certify and spec.role == "exact"
     own = True
-    if max_error_kind == "max":
-        targets, proved, own = _fewest_max(p, e, spec, opts, certifiable and p.kind == "linear")
+    if error_norm == "max":
+        targets, proved, own = _fewest_max(p, e, spec, opts, certifiable and p.curve == "linear")
     else:
         targets, proved = _fewest_rms(p, e, spec, opts, certifiable)
     M = len(targets)
     info = {"n_targets": int(M), "rms": float(np.sqrt(error(p, targets) / n)),
-            "max_error": largest_error(p, targets), "max_error_kind": max_error_kind,
+            "max_error": largest_error(p, targets), "error_norm": error_norm,
             "certified": proved == M - 1, "infeasible_up_to": int(proved), "method_keys": own}
     return targets, info
 
@@ -162,7 +166,7 @@ def _fewest_max(p, e, spec, opts, certifiable):
         keys = fewest_within_max(p.Xc, e)
         M = len(keys)
         if M > 2:
-            t = exact_count(p, M, spec, opts)
+            t = targets_for_count(p, M, spec, opts)
             if largest_error(p, t) <= e:
                 return t, M - 1, True
         return keys, M - 1, M <= 2
@@ -170,11 +174,11 @@ def _fewest_max(p, e, spec, opts, certifiable):
 
     def passes(M):
         if M not in cache:
-            cache[M] = exact_count(p, M, spec, opts)
+            cache[M] = targets_for_count(p, M, spec, opts)
         return largest_error(p, cache[M]) <= e
 
     M = 2 if passes(2) else least_passing(passes, 2, p.n)[0]
-    return (cache[M] if M in cache else exact_count(p, M, spec, opts)), 1, True
+    return (cache[M] if M in cache else targets_for_count(p, M, spec, opts)), 1, True
 
 
 def _fewest_rms(p, e, spec, opts, certifiable):
@@ -190,7 +194,7 @@ def _fewest_rms(p, e, spec, opts, certifiable):
 
     def sse(M):
         if M not in cache:
-            t = exact_count(p, M, spec, opts)
+            t = targets_for_count(p, M, spec, opts)
             cache[M] = (error(p, t), t)
         return cache[M][0]
 
@@ -199,7 +203,7 @@ def _fewest_rms(p, e, spec, opts, certifiable):
 
     M = 2 if passes(2) else least_passing(passes, 2, n)[0]
     proved = 1
-    if certifiable and p.kind == "linear" and M > 2:
+    if certifiable and p.curve == "linear" and M > 2:
         args = cost_args(p.Xc)
         lb = {}
 
@@ -227,14 +231,14 @@ def _fewest_rms(p, e, spec, opts, certifiable):
 
 def _fewest_all_counts(p, limit):
     """The exact method's fewest keys within the SSE ``limit``, every count decided in
-    one search (:func:`dppla_bench.methods.fewest_within`), any kind:
+    one search (:func:`dppla_bench.methods.fewest_within`), any curve:
     ``(targets, proved)``, or None where its segment set would be too large or the
     reconstruction's own error disagrees with the cost (rounding; never seen)."""
-    args = cost_args(p.Xc, p.kind, p.V_per_sample)
+    args = cost_args(p.Xc, p.curve, p.V_per_sample)
     try:
         targets, _, proved = fewest_within(args, limit)
     except TooLarge:
         return None
-    if p.kind != "linear" and error(p, targets) > limit:
+    if p.curve != "linear" and error(p, targets) > limit:
         return None
     return np.asarray(targets, dtype=np.int64), int(proved)

@@ -63,7 +63,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import InputError
-from .reconstruct import KINDS, Keys, evaluate
+from .reconstruct import CURVES, Keys, evaluate
 
 #: metres per unit, for C3D files
 C3D_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
@@ -109,8 +109,8 @@ class Track:
 def _check_keys(keys: Keys, units_m: float) -> tuple[Keys, float]:
     if not isinstance(keys, Keys):
         _fail(f"keys must be a dppla_bench.keys.reconstruct.Keys (from make_keys); got {type(keys).__name__}")
-    if keys.kind not in KINDS:
-        _fail(f"keys.kind must be one of {', '.join(KINDS)}; got {keys.kind!r}")
+    if keys.curve not in CURVES:
+        _fail(f"keys.curve must be one of {', '.join(CURVES)}; got {keys.curve!r}")
     fs = float(keys.fs)
     if not (math.isfinite(fs) and fs > 0):
         _fail(f"keys.fs must be a positive finite rate in Hz; got {keys.fs!r}")
@@ -129,12 +129,12 @@ def _check_keys(keys: Keys, units_m: float) -> tuple[Keys, float]:
     if V.shape[1] == 0 or V.shape[1] % 3:
         _fail(f"keys.values must have d = 3 p columns (p points of x, y, z); got d = {V.shape[1]}")
     named = [("keys.values", V)]
-    if keys.kind == "bezier":
+    if keys.curve == "bezier":
         if keys.handles is None or np.shape(keys.handles) != (M - 1, 2, V.shape[1]):
             _fail(f"keys.handles must have shape ({M - 1}, 2, {V.shape[1]}) for Bezier keys; "
                   f"got {None if keys.handles is None else np.shape(keys.handles)}")
         named.append(("keys.handles", np.asarray(keys.handles, dtype=np.float64)))
-    if keys.kind == "hermite":
+    if keys.curve == "hermite":
         if keys.tangents is None or np.shape(keys.tangents) != V.shape:
             _fail(f"keys.tangents must have shape {V.shape} for Hermite keys; "
                   f"got {None if keys.tangents is None else np.shape(keys.tangents)}")
@@ -196,9 +196,9 @@ def gltf_tracks(keys: Keys, names: Sequence[str] | None = None, *, units_m: floa
     times = (t / fs).astype(np.float32).astype(np.float64)
     Y = np.asarray(keys.values, dtype=np.float64) * u
     a = b = None
-    if keys.kind != "linear":
+    if keys.curve != "linear":
         td = np.diff(times)[:, None]  # the interval the spec formula will use (stored times)
-        if keys.kind == "bezier":
+        if keys.curve == "bezier":
             H = np.asarray(keys.handles, dtype=np.float64) * u
             out_d, in_d = 3.0 * (H[:, 0] - Y[:-1]), 3.0 * (Y[1:] - H[:, 1])  # per unit parameter
         else:
@@ -207,9 +207,9 @@ def gltf_tracks(keys: Keys, names: Sequence[str] | None = None, *, units_m: floa
             out_d, in_d = 3.0 * L * V[:-1], 3.0 * L * V[1:]  # 3 (P1 - X_a), 3 (X_b - P2)
         a, b = np.zeros((M, d)), np.zeros((M, d))  # a_1 and b_M stay 0 (the spec's SHOULD)
         b[:-1], a[1:] = out_d / td, in_d / td
-    kind = "LINEAR" if keys.kind == "linear" else "CUBICSPLINE"
+    interpolation = "LINEAR" if keys.curve == "linear" else "CUBICSPLINE"
     cols = [slice(3 * j, 3 * j + 3) for j in range(d // 3)]
-    return [Track(nm, kind, times, Y[:, c], None if a is None else a[:, c], None if b is None else b[:, c])
+    return [Track(nm, interpolation, times, Y[:, c], None if a is None else a[:, c], None if b is None else b[:, c])
             for nm, c in zip(names, cols)]
 
 
@@ -217,13 +217,13 @@ def _gltf_document(tracks: list[Track], meta: dict) -> tuple[dict, bytes]:
     """The glTF JSON (without the buffer's uri) and its binary buffer."""
     blob, views, accessors = bytearray(), [], []
 
-    def add(A: np.ndarray, kind: str) -> int:
+    def add(A: np.ndarray, element: str) -> int:
         A32 = np.ascontiguousarray(A, dtype="<f4")
         views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": A32.nbytes})
         blob.extend(A32.tobytes())  # float32 only: every offset stays 4-byte aligned
         rows = A32.reshape(len(A32), -1)
         accessors.append({"bufferView": len(views) - 1, "componentType": FLOAT, "count": len(rows),
-                          "type": kind, "min": [float(v) for v in rows.min(axis=0)],
+                          "type": element, "min": [float(v) for v in rows.min(axis=0)],
                           "max": [float(v) for v in rows.max(axis=0)]})  # exact: float32 values
         return len(accessors) - 1
 
@@ -304,7 +304,7 @@ def write_gltf(path: str | os.PathLike, keys: Keys, names: Sequence[str] | None 
     if not isinstance(sampled, bool):
         _fail(f"sampled must be True or False; got {sampled!r}")
     tracks = gltf_tracks(keys, names, units_m=units_m)  # checks everything
-    meta = {"name": str(name), "kind": keys.kind, "fs": float(keys.fs), "units": "m",
+    meta = {"name": str(name), "curve": keys.curve, "fs": float(keys.fs), "units": "m",
             "key_samples": [int(v) for v in keys.times], "sampled": sampled}
     if sampled:
         if keys.times[0] != 0:

@@ -21,18 +21,22 @@ from ..errors import InputError
 from ..methods import costs
 from ..signals.kinematics import DEFAULT_DIFFERENTIATION, DIFFERENTIATORS, derivatives
 from ..signals.validation import check_choice, check_positive, check_targets, check_trajectory
+from ..utils import renamed_keywords, warn_renamed
 
-#: reconstruction kinds: one per segment-cost kind of the methods (whose error it is)
-KINDS: tuple[str, ...] = costs.KINDS
+#: the curves between keys: one per segment cost of the methods (whose error it is)
+CURVES: tuple[str, ...] = costs.CURVES
+#: the old name of :data:`CURVES`
+KINDS = CURVES
 
 
 @dataclass
 class Keys:
-    """What a reconstruction stores.
+    """What a reconstruction stores: its keys, the targets and what the curve keeps at them.
 
     Attributes
     ----------
-    kind : str
+    curve : {"linear", "bezier", "hermite"}
+        The curve between the keys (:data:`CURVES`).
     times : int array (M,)
         Key sample indices.
     values : array (M, d)
@@ -45,20 +49,27 @@ class Keys:
         Sampling rate (Hz): sample ``t`` is at time ``t / fs``.
     """
 
-    kind: str
+    curve: str
     times: np.ndarray
     values: np.ndarray
     handles: np.ndarray | None
     tangents: np.ndarray | None
     fs: float
 
+    @property
+    def kind(self) -> str:
+        """The old name of :attr:`curve` (deprecated)."""
+        warn_renamed("Keys.kind", "Keys.curve")
+        return self.curve
 
-def stored_floats(kind: str, n_targets: int, n_dims: int, uniform_times: bool = False) -> int:
+
+@renamed_keywords(kind="curve")
+def stored_floats(curve: str, n_targets: int, n_dims: int, uniform_times: bool = False) -> int:
     """How many numbers a reconstruction stores.
 
     Parameters
     ----------
-    kind : {"linear", "bezier", "hermite"}
+    curve : {"linear", "bezier", "hermite"}
     n_targets, n_dims : int
         ``M >= 2`` and ``d >= 1``.
     uniform_times : bool
@@ -72,14 +83,14 @@ def stored_floats(kind: str, n_targets: int, n_dims: int, uniform_times: bool = 
     Raises
     ------
     InputError
-        If ``kind`` is unknown, ``n_targets < 2`` or ``n_dims < 1``.
+        If ``curve`` is unknown, ``n_targets < 2`` or ``n_dims < 1``.
     """
-    check_choice(kind, "kind", KINDS)
+    check_choice(curve, "curve", CURVES)
     M, d = int(n_targets), int(n_dims)
     if M < 2 or d < 1:
         raise InputError(f"n_targets must be >= 2 and n_dims >= 1; got {n_targets!r}, {n_dims!r}")
-    per_key = {"linear": 1 + d, "bezier": 1 + d, "hermite": 1 + 2 * d}[kind]
-    total = M * per_key + (2 * d * (M - 1) if kind == "bezier" else 0)
+    per_key = {"linear": 1 + d, "bezier": 1 + d, "hermite": 1 + 2 * d}[curve]
+    total = M * per_key + (2 * d * (M - 1) if curve == "bezier" else 0)
     return total - (M if uniform_times else 0)
 
 
@@ -122,7 +133,8 @@ def _fit_handles(X, times):
     return np.stack([P1, P2], axis=1)
 
 
-def make_keys(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
+@renamed_keywords(kind="curve")
+def make_keys(X: npt.ArrayLike, targets: npt.ArrayLike, curve: str = "linear", *,
               V: npt.ArrayLike | None = None, fs: float = 120.0) -> Keys:
     """The stored keys of a reconstruction (see :class:`Keys`).
 
@@ -131,7 +143,7 @@ def make_keys(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
     X : array (n_samples, n_dims)
     targets : int array
         Sorted key indices, first 0 and last ``n_samples - 1``.
-    kind : {"linear", "bezier", "hermite"}
+    curve : {"linear", "bezier", "hermite"}
     V : array (n_samples, n_dims), optional
         Derivative of ``X`` (units per second) for Hermite; default: the study's
         estimate (:func:`dppla_bench.signals.kinematics.derivatives`, Savitzky-Golay).
@@ -144,14 +156,14 @@ def make_keys(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
     """
     X = check_trajectory(X)
     t = check_targets(targets, X.shape[0])
-    check_choice(kind, "kind", KINDS)
+    check_choice(curve, "curve", CURVES)
     fs = check_positive(fs, "fs")
     handles = tangents = None
-    if kind == "bezier":
+    if curve == "bezier":
         handles = _fit_handles(X, t)
-    elif kind == "hermite":
+    elif curve == "hermite":
         tangents = derivative(X, V, fs)[t]
-    return Keys(kind, t, X[t].copy(), handles, tangents, fs)
+    return Keys(curve, t, X[t].copy(), handles, tangents, fs)
 
 
 def derivative_min_samples(fs: float) -> int:
@@ -225,10 +237,10 @@ def evaluate(keys: Keys) -> npt.NDArray[np.float64]:
     t = keys.times
     Y = keys.values
     seg, s = _segments(t)
-    if keys.kind == "linear":
+    if keys.curve == "linear":
         out = Y[seg] + s[:, None] * (Y[seg + 1] - Y[seg])
     else:
-        if keys.kind == "bezier":
+        if keys.curve == "bezier":
             P1, P2 = keys.handles[:, 0], keys.handles[:, 1]
         else:
             L = (np.diff(t) / (3.0 * keys.fs))[:, None]
@@ -241,14 +253,15 @@ def evaluate(keys: Keys) -> npt.NDArray[np.float64]:
     return out
 
 
-def reconstruct(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
+@renamed_keywords(kind="curve")
+def reconstruct(X: npt.ArrayLike, targets: npt.ArrayLike, curve: str = "linear", *,
                 V: npt.ArrayLike | None = None, fs: float = 120.0,
                 return_keys: bool = False) -> npt.NDArray[np.float64] | tuple[npt.NDArray[np.float64], Keys]:
     """The reconstruction of ``X`` from its keys at ``targets``, at every sample.
 
     Parameters
     ----------
-    X, targets, kind, V, fs
+    X, targets, curve, V, fs
         As in :func:`make_keys`.
     return_keys : bool
         Also return the :class:`Keys`.
@@ -271,7 +284,7 @@ def reconstruct(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", 
     >>> reconstruct(X, [0, 4], "hermite", V=V, fs=1.0).ravel().round(6).tolist()
     [0.0, 1.0, 4.0, 9.0, 16.0]
     """
-    keys = make_keys(X, targets, kind, V=V, fs=fs)
+    keys = make_keys(X, targets, curve, V=V, fs=fs)
     out = evaluate(keys)
     return (out, keys) if return_keys else out
 

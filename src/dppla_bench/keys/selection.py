@@ -1,8 +1,8 @@
-"""The selection facade: one entry point for the keys of every method and reconstruction kind.
+"""The selection facade: one entry point for the keys of every method and curve.
 
 :func:`select_targets` picks the mode (a count, or an error bound) and hands the
 work to the primitive (:mod:`.core`) or the error-bounded search
-(:mod:`.error_bounded`); :func:`choose_keys` adds what is known of the answer.
+(:mod:`.error_bounded`); :func:`choose_targets` adds what is known of the answer.
 """
 
 from typing import Any
@@ -14,7 +14,8 @@ from ..errors import InputError
 from ..methods import SPECS, exact_method
 from ..methods.costs import cost_args, dual_bound
 from ..signals.validation import check_integer, check_rate
-from .core import error, exact_count, largest_error, prepare, problem
+from ..utils import renamed_keywords
+from .core import error, largest_error, prepare, problem, targets_for_count
 from .error_bounded import fewest_targets
 
 #: registry: method name -> ``select(Xc, n_targets, **options)`` (from :data:`dppla_bench.methods.SPECS`)
@@ -63,17 +64,18 @@ def check_mode(n_targets: int | None, max_error: float | None) -> None:
         )
 
 
+@renamed_keywords(kind="curve", max_error_kind="error_norm")
 def select_targets(X: npt.ArrayLike, n_targets: int | None = None, method: str = exact_method(), *,
-                   max_error: float | None = None, kind: str = "linear", V: npt.ArrayLike | None = None,
-                   fs: float = 120.0, max_error_kind: str = "rms", **options: Any) -> npt.NDArray[np.int64]:
-    """Select key samples ("targets") of a trajectory for a reconstruction: a given
-    number, or the fewest within an error bound.
+                   max_error: float | None = None, curve: str = "linear", V: npt.ArrayLike | None = None,
+                   fs: float = 120.0, error_norm: str = "rms", **options: Any) -> npt.NDArray[np.int64]:
+    """Select the targets of a trajectory (the sample indices its keys are at) for a
+    curve: a given number, or the fewest within an error bound.
 
     With a DPPLA method (spec ``smooth=True``: the exact method and its relaxed
-    variants) the keys minimise the error of the ``kind``'s own reconstruction:
+    variants) the targets minimise the error of the ``curve``'s own reconstruction:
     the exact method gives the least error for the count, Bezier and Hermite
     included. A baseline (``curvature_extrema``, ``douglas_peucker``, ``uniform``)
-    picks the same targets whatever the ``kind``: only the reconstruction
+    picks the same targets whatever the ``curve``: only the reconstruction
     between them, and so the error, differs.
 
     Parameters
@@ -87,13 +89,13 @@ def select_targets(X: npt.ArrayLike, n_targets: int | None = None, method: str =
         (:func:`dppla_bench.methods.exact_method`).
     max_error : float, optional
         Instead of ``n_targets``: the fewest targets whose error (units of X, of the
-        ``kind``'s reconstruction) is at most this: the RMS error per sample
-        (``sqrt(E / n_samples)``), or with ``max_error_kind="max"`` the largest
+        ``curve``'s reconstruction) is at most this: the RMS error per sample
+        (``sqrt(E / n_samples)``), or with ``error_norm="max"`` the largest
         Euclidean error of a sample. With the exact method the count is certified
-        the global fewest (the RMS error: any kind; the largest: the linear kind); otherwise it is the
-        least found by a search, one fewer (same method and kind) being above the
+        the global fewest (the RMS error: any curve; the largest: the linear curve); otherwise it is the
+        least found by a search, one fewer (same method and curve) being above the
         bound (see :func:`dppla_bench.keys.error_bounded.fewest_targets`).
-    kind : {"linear", "bezier", "hermite"}
+    curve : {"linear", "bezier", "hermite"}
         The reconstruction between the keys (:func:`dppla_bench.reconstruct`).
     V : array (n_samples, n_dims), optional
         Hermite only: the derivative of ``X`` (units per second); default the
@@ -102,7 +104,7 @@ def select_targets(X: npt.ArrayLike, n_targets: int | None = None, method: str =
     fs : float
         Sampling rate in Hz: for the Hermite derivative, and for the methods that
         take it (``curvature_extrema``).
-    max_error_kind : {"rms", "max"}
+    error_norm : {"rms", "max"}
         With ``max_error``: the error bounded (RMS per sample, or the largest).
     **options
         Keyword options of the method (see its module), checked by its spec.
@@ -124,24 +126,25 @@ def select_targets(X: npt.ArrayLike, n_targets: int | None = None, method: str =
     >>> X = np.c_[np.sin(4 * t), t ** 2]  # a 2-D curve of 40 samples
     >>> select_targets(X, 5).tolist()  # the exact method, linear reconstruction
     [0, 9, 16, 23, 39]
-    >>> select_targets(X, 5, kind="hermite").tolist()  # the least Hermite error
+    >>> select_targets(X, 5, curve="hermite").tolist()  # the least Hermite error
     [0, 3, 14, 19, 39]
-    >>> select_targets(X, 5, "uniform", kind="hermite").tolist()  # a baseline: the kind changes nothing
+    >>> select_targets(X, 5, "uniform", curve="hermite").tolist()  # a baseline: the curve changes nothing
     [0, 10, 20, 29, 39]
-    >>> [len(select_targets(X, max_error=0.01, kind=k)) for k in ("linear", "bezier", "hermite")]
+    >>> [len(select_targets(X, max_error=0.01, curve=k)) for k in ("linear", "bezier", "hermite")]
     [10, 3, 3]
-    >>> len(select_targets(X, max_error=0.01, max_error_kind="max"))  # every sample within 0.01
+    >>> len(select_targets(X, max_error=0.01, error_norm="max"))  # every sample within 0.01
     14
     """
     check_mode(n_targets, max_error)
     if max_error is not None:
-        return fewest_targets(X, max_error, method, kind=kind, V=V, fs=fs, max_error_kind=max_error_kind,
+        return fewest_targets(X, max_error, method, curve=curve, V=V, fs=fs, error_norm=error_norm,
                               **options)[0]
-    p, spec, opts = prepare(X, method, options, kind=kind, V=V, fs=fs)
-    return exact_count(p, n_targets, spec, opts)
+    p, spec, opts = prepare(X, method, options, curve=curve, V=V, fs=fs)
+    return targets_for_count(p, n_targets, spec, opts)
 
 
-def interpolation_error(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "linear", *,
+@renamed_keywords(kind="curve")
+def interpolation_error(X: npt.ArrayLike, targets: npt.ArrayLike, curve: str = "linear", *,
                         V: npt.ArrayLike | None = None, fs: float = 120.0) -> float:
     """Sum of squared errors of the reconstruction from ``targets``.
 
@@ -151,7 +154,7 @@ def interpolation_error(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "l
         The trajectory.
     targets : int array
         Sorted indices, first 0 and last ``n_samples - 1``.
-    kind : {"linear", "bezier", "hermite"}
+    curve : {"linear", "bezier", "hermite"}
         ``"linear"`` is the DPPLA objective (time-linear interpolation); the others
         are the smooth reconstructions of :func:`dppla_bench.keys.reconstruct.reconstruct`.
     V : array (n_samples, n_dims), optional
@@ -164,7 +167,7 @@ def interpolation_error(X: npt.ArrayLike, targets: npt.ArrayLike, kind: str = "l
     float
         The SSE over all samples and dimensions, in squared units of X.
     """
-    return error(problem(X, kind, V=V, fs=fs), targets)
+    return error(problem(X, curve, V=V, fs=fs), targets)
 
 
 def lower_bound(X: npt.ArrayLike, n_targets: int) -> float:
@@ -203,23 +206,24 @@ def lower_bound(X: npt.ArrayLike, n_targets: int) -> float:
     return dual_bound(cost_args(problem(X).Xc), n_targets)
 
 
-def choose_keys(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: float | None = None,
-                method: str = exact_method(), kind: str = "linear", V: npt.ArrayLike | None = None,
-                fs: float = 120.0, max_error_kind: str = "rms") -> tuple[npt.NDArray[np.int64], dict[str, Any]]:
-    """The keys of :func:`select_targets`, and what is known of them (the command line's output).
+@renamed_keywords(kind="curve", max_error_kind="error_norm")
+def choose_targets(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: float | None = None,
+                   method: str = exact_method(), curve: str = "linear", V: npt.ArrayLike | None = None,
+                   fs: float = 120.0, error_norm: str = "rms") -> tuple[npt.NDArray[np.int64], dict[str, Any]]:
+    """The targets of :func:`select_targets`, and what is known of them (the command line's output).
 
     Parameters
     ----------
-    X, n_targets, max_error, method, kind, V, fs, max_error_kind
+    X, n_targets, max_error, method, curve, V, fs, error_norm
         As in :func:`select_targets` (exactly one of ``n_targets`` and ``max_error``).
 
     Returns
     -------
     targets : ndarray of int64
-        The keys, sorted.
+        The targets, sorted.
     info : dict
         ``sse``, ``rms``, ``max_error`` (the largest Euclidean error of a sample),
-        ``n_targets``, ``kind``, ``method``, ``optimal`` (the keys
+        ``n_targets``, ``curve``, ``method``, ``optimal`` (the targets
         are exactly optimal for their count: the exact method), ``certified_gap``
         (0 when optimal, else ``E / bound - 1`` from :func:`lower_bound` for linear,
         None when unknown); with ``max_error``, also the fields of
@@ -228,16 +232,16 @@ def choose_keys(X: npt.ArrayLike, *, n_targets: int | None = None, max_error: fl
     check_mode(n_targets, max_error)
     info = {}
     if max_error is not None:
-        targets, info = fewest_targets(X, max_error, method, kind=kind, V=V, fs=fs, max_error_kind=max_error_kind)
+        targets, info = fewest_targets(X, max_error, method, curve=curve, V=V, fs=fs, error_norm=error_norm)
     else:
-        targets = select_targets(X, n_targets, method, kind=kind, V=V, fs=fs)
-    p = problem(X, kind, V=V, fs=fs)
+        targets = select_targets(X, n_targets, method, curve=curve, V=V, fs=fs)
+    p = problem(X, curve, V=V, fs=fs)
     sse = error(p, targets)
     info.update(sse=sse, rms=float(np.sqrt(sse / p.n)), max_error=largest_error(p, targets),
-                n_targets=len(targets), kind=kind, method=method)
-    info["optimal"] = SPECS[method].kind == "exact" and info.get("method_keys", True)
+                n_targets=len(targets), curve=curve, method=method)
+    info["optimal"] = SPECS[method].role == "exact" and info.get("method_keys", True)
     gap = 0.0 if info["optimal"] or sse == 0 else None
-    if gap is None and kind == "linear":
+    if gap is None and curve == "linear":
         bound = lower_bound(p.X, len(targets))
         gap = float(sse / bound - 1.0) if bound > 0 else None
     info["certified_gap"] = gap

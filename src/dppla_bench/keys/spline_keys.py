@@ -31,7 +31,7 @@ channel's curve is cut where the error per float is the same), each channel its 
 knots and one coefficient per knot; the ``d - 1`` per-channel coefficient counts are
 stored too.
 
-:func:`dppla_knot_spline` is the other scheme of the kind: the exact DPPLA keys as
+:func:`dppla_knot_spline` is the other spline scheme of DPPLA: the exact DPPLA keys as
 the knots of a least-squares spline (their times stored), moved by free-knot least
 squares (:func:`dppla_bench.keys.splines.refine_knots`).
 

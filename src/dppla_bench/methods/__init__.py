@@ -7,7 +7,7 @@ what the method is. Adding a method is one module and one line of
 :data:`REGISTRY`: every table, figure, schema block and benchmark that compares
 methods is derived from :data:`SPECS`.
 
-Besides the methods: :mod:`.costs` (the segment costs by kind name, the dual
+Besides the methods: :mod:`.costs` (the segment costs by curve name, the dual
 bound), :func:`exact_method` and :func:`warm_up`.
 """
 
@@ -17,6 +17,7 @@ from importlib import import_module
 
 import numpy as np
 
+from ..utils import renamed_keywords
 from . import _engine
 from ._engine import TooLarge, fewest_within
 from .base import MethodSpec
@@ -48,13 +49,14 @@ def _load(names: tuple[str, ...]) -> dict[str, MethodSpec]:
 SPECS: dict[str, MethodSpec] = _load(REGISTRY)
 
 
-def names(kind: str | None = None, *, scales_to_100k: bool | None = None) -> list[str]:
-    """Registered method names, in registry order, optionally of one kind or scaling trait.
+@renamed_keywords(kind="role")
+def names(role: str | None = None, *, scales_to_100k: bool | None = None) -> list[str]:
+    """Registered method names, in registry order, optionally of one role or scaling trait.
 
     Parameters
     ----------
-    kind : {"exact", "relaxed", "baseline"}, optional
-        Only the methods of this :attr:`~.base.MethodSpec.kind`.
+    role : {"exact", "relaxed", "baseline"}, optional
+        Only the methods of this :attr:`~.base.MethodSpec.role`.
     scales_to_100k : bool, optional
         Only the methods with (True) or without (False) this trait.
 
@@ -63,7 +65,7 @@ def names(kind: str | None = None, *, scales_to_100k: bool | None = None) -> lis
     list of str
         The names, in the order of :data:`REGISTRY`.
     """
-    return [name for name, s in SPECS.items() if (kind is None or s.kind == kind)
+    return [name for name, s in SPECS.items() if (role is None or s.role == role)
             and (scales_to_100k is None or s.scales_to_100k == scales_to_100k)]
 
 
@@ -79,7 +81,7 @@ def schema() -> dict[str, dict]:
 
 
 def exact_method() -> str:
-    """The name of the registered exact method: the one spec of kind ``"exact"``.
+    """The name of the registered exact method: the one spec of role ``"exact"``.
 
     What "the exact method" means everywhere (the default method, the certified
     error bound, the study's reference), so that no layer names it literally.
@@ -106,8 +108,8 @@ def warm_up() -> None:
     Each registered method runs once on a small random walk with its defaults and
     once more with each boolean option switched (the exact method unpruned: the
     plain DP); then the pruned engine and the dual bound run directly (the exact
-    method takes the plain DP on a problem this small). The kernels take the cost
-    kind as a value, so this compiles the Bezier and Hermite costs too. Call it
+    method takes the plain DP on a problem this small). The kernels take the curve's
+    code as a value, so this compiles the Bezier and Hermite costs too. Call it
     before timing anything, so that no compile is timed.
     """
     X = np.cumsum(np.random.default_rng(0).normal(size=(300, 3)), axis=0)

@@ -19,8 +19,9 @@ import numpy as np
 
 from ..errors import InputError
 from ..signals.validation import check_choice, check_integer, check_number, check_type
+from ..utils import warn_renamed
 
-Kind = Literal["exact", "relaxed", "baseline"]
+Role = Literal["exact", "relaxed", "baseline"]
 _JSON = {int: "integer", float: "number", bool: "boolean", str: "string", dict: "object"}
 
 
@@ -69,8 +70,9 @@ class MethodSpec:
         mean-centred ``(n, d)`` array.
     summary : str
         One line for the README's table and the config schema.
-    kind : {"exact", "relaxed", "baseline"}
-        Exact optimum, a faster near-optimal DPPLA, or a comparison method.
+    role : {"exact", "relaxed", "baseline"}
+        Its role in the study: the exact optimum, a faster near-optimal DPPLA, or a
+        comparison method.
     options : type
         A frozen dataclass of the options the config may set (see :func:`option`).
     study_inputs : tuple of str
@@ -78,20 +80,26 @@ class MethodSpec:
     scales_to_100k : bool
         Fast enough to run at n = 100000 in the engine benchmark.
     smooth : bool
-        Its ``select`` also takes a segment-cost ``kind`` (a name of
-        :data:`dppla_bench.methods.costs.KINDS`) and derivatives ``V``, and minimises
-        that kind's cost: it can choose keys for a smooth (Bezier or Hermite)
-        reconstruction. ``kind`` and ``V`` are inputs, not options.
+        Its ``select`` also takes a ``curve`` (a name of
+        :data:`dppla_bench.methods.costs.CURVES`) and derivatives ``V``, and minimises
+        that curve's segment cost: it can choose targets for a smooth (Bezier or Hermite)
+        curve. ``curve`` and ``V`` are inputs, not options.
     """
 
     name: str
     select: Callable[..., np.ndarray]
     summary: str
-    kind: Kind
+    role: Role
     options: type = NoOptions
     study_inputs: tuple[str, ...] = ()
     scales_to_100k: bool = True
     smooth: bool = False
+
+    @property
+    def kind(self) -> str:
+        """The old name of :attr:`role` (deprecated)."""
+        warn_renamed("MethodSpec.kind", "MethodSpec.role")
+        return self.role
 
     def defaults(self) -> dict[str, Any]:
         """The options' defaults."""
@@ -136,12 +144,12 @@ def _checked(method: str, f: dataclasses.Field, value: Any) -> Any:
     """One option's value checked against its field (type, bounds, choices)."""
     m = f.metadata
     default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
-    kind = type(default)
+    typ = type(default)
     name = f"{method}: {f.name}"
-    if kind is int:
+    if typ is int:
         return check_integer(value, name, minimum=m["minimum"], maximum=m["maximum"])
-    if kind is float:
+    if typ is float:
         return check_number(value, name, minimum=m["minimum"], exclusive_minimum=m["exclusive_minimum"],
                             maximum=m["maximum"])
-    check_type(value, name, kind)
+    check_type(value, name, typ)
     return check_choice(value, name, m["choices"]) if m["choices"] else value

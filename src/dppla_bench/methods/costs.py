@@ -1,11 +1,11 @@
-"""The segment costs of the methods, by kind name: what the layers above use.
+"""The segment costs of the methods, by curve name: what the layers above use.
 
-A segment-cost *kind* is the reconstruction between two consecutive keys whose
+A segment cost is that of a *curve*: the reconstruction between two consecutive keys whose
 squared error a segment costs: ``"linear"`` (time-linear interpolation, the
 paper's cost), ``"bezier"`` (a cubic Bezier, inner control points fitted by least
 squares) or ``"hermite"`` (a cubic Hermite with the derivatives ``V`` at the keys),
-see ``docs/design.md`` section 7. Every DPPLA method's ``select`` takes the kind's
-name; the kernels' integer codes stay inside :mod:`dppla_bench.methods`.
+see ``docs/design.md`` section 7. Every DPPLA method's ``select`` takes the curve's
+name; the kernels' integer codes (their ``kind``) stay inside :mod:`dppla_bench.methods`.
 
 This module is not a selection method (it has no ``SPEC``): it is the public
 surface of the costs for :mod:`dppla_bench.keys` and the study. It also holds the
@@ -21,27 +21,31 @@ import numpy as np
 import numpy.typing as npt
 
 from ..signals.validation import check_choice, check_n_targets, check_targets
+from ..utils import renamed_keywords
 from . import _common, _engine
 from ._kernels import costs as _kernel
 from ._kernels import density as _density
 
-#: the segment-cost kinds, by name
-KINDS: tuple[str, ...] = ("linear", "bezier", "hermite")
+#: the curves whose segment costs the methods minimise, by name
+CURVES: tuple[str, ...] = ("linear", "bezier", "hermite")
+#: the old name of :data:`CURVES`
+KINDS = CURVES
 _CODES = {"linear": _kernel.LINEAR, "bezier": _kernel.BEZIER, "hermite": _kernel.HERMITE}
 
 #: the ``(code, Xc, S, V)`` arguments of every cost kernel (built by :func:`cost_args`)
 CostArgs = tuple[int, npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]
 
 
-def cost_args(Xc: npt.NDArray[np.float64], kind: str = "linear", V: npt.ArrayLike | None = None) -> CostArgs:
-    """The arguments every cost kernel takes, for one trajectory and one kind.
+@renamed_keywords(kind="curve")
+def cost_args(Xc: npt.NDArray[np.float64], curve: str = "linear", V: npt.ArrayLike | None = None) -> CostArgs:
+    """The arguments every cost kernel takes, for one trajectory and one curve.
 
     Parameters
     ----------
     Xc : ndarray (n, d)
         Mean-centred float64 samples, C-contiguous (the selection's checked input).
-    kind : {"linear", "bezier", "hermite"}
-        The segment cost (:data:`KINDS`).
+    curve : {"linear", "bezier", "hermite"}
+        The segment cost (:data:`CURVES`).
     V : array (n, d), optional
         Derivatives at every sample in units of X per *sample* (per second divided
         by the sampling rate); required by ``"hermite"``, ignored by the others.
@@ -49,22 +53,22 @@ def cost_args(Xc: npt.NDArray[np.float64], kind: str = "linear", V: npt.ArrayLik
     Returns
     -------
     tuple
-        ``(code, Xc, S, V)``: the kernel's kind code, the samples, the kind's prefix
-        array and the derivatives (an empty ``(0, d)`` array for the kinds without).
+        ``(code, Xc, S, V)``: the kernel's code of the curve, the samples, the curve's prefix
+        array and the derivatives (an empty ``(0, d)`` array for the curves without).
 
     Raises
     ------
     InputError
-        If ``kind`` is unknown, or ``V`` is missing or not a finite ``(n, d)`` array
+        If ``curve`` is unknown, or ``V`` is missing or not a finite ``(n, d)`` array
         for ``"hermite"``.
     """
-    return _common.cost_args(Xc, _CODES[check_choice(kind, "kind", KINDS)], V)
+    return _common.cost_args(Xc, _CODES[check_choice(curve, "curve", CURVES)], V)
 
 
 def total_error(args: CostArgs, targets: npt.ArrayLike) -> float:
     """The sum of the segment costs between consecutive targets.
 
-    For every kind it is the squared error of that reconstruction over all samples
+    For every curve it is the squared error of that reconstruction over all samples
     and dimensions (the keys are reproduced exactly, so only inner samples count).
 
     Parameters

@@ -74,6 +74,6 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, fs: float = 120.0,
     return np.flatnonzero(chosen).astype(np.int64)
 
 
-SPEC = MethodSpec(name="curvature_extrema", select=select, kind="baseline", options=Options,
+SPEC = MethodSpec(name="curvature_extrema", select=select, role="baseline", options=Options,
                   study_inputs=("fs", "differentiation"),
                   summary="the M - 2 largest local maxima of the instantaneous curvature (the paper's ref. [1])")

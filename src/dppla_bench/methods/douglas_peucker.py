@@ -32,5 +32,5 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int) -> npt.NDArray[np.int64]
     return np.sort(order[:n_targets]).astype(np.int64)
 
 
-SPEC = MethodSpec(name="douglas_peucker", select=select, kind="baseline",
+SPEC = MethodSpec(name="douglas_peucker", select=select, role="baseline",
                   summary="Douglas-Peucker in n dimensions, tolerance bisected exactly to M points")

@@ -9,6 +9,7 @@ import numpy.typing as npt
 from ._kernels.exact import layered_dp
 from . import _engine
 from .costs import CostArgs, cost_args
+from ..utils import renamed_keywords
 from .base import MethodSpec, option
 
 #: rows per cache block of the plain layered DP (measured best on this machine)
@@ -21,7 +22,7 @@ def plain(args: CostArgs, n_targets: int, max_len: int) -> npt.NDArray[np.int64]
     Parameters
     ----------
     args : tuple
-        The cost arguments ``(kind, Xc, S, V)`` (:func:`dppla_bench.methods.costs.cost_args`).
+        The cost arguments ``(code, Xc, S, V)`` (:func:`dppla_bench.methods.costs.cost_args`).
     n_targets : int
         The budget ``M``.
     max_len : int
@@ -80,7 +81,8 @@ class Options:
                                "false runs the plain banded DP.")
 
 
-def select(Xc: npt.NDArray[np.float64], n_targets: int, *, prune: bool = Options.prune, kind: str = "linear",
+@renamed_keywords(kind="curve")
+def select(Xc: npt.NDArray[np.float64], n_targets: int, *, prune: bool = Options.prune, curve: str = "linear",
            V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Globally optimal targets.
 
@@ -90,8 +92,8 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, prune: bool = Options
         The centred samples and the budget ``M`` (see :mod:`dppla_bench.methods`).
     prune : bool
         The option (see :class:`Options`).
-    kind : {"linear", "bezier", "hermite"}
-        The segment cost minimised (:data:`dppla_bench.methods.costs.KINDS`).
+    curve : {"linear", "bezier", "hermite"}
+        The segment cost minimised (:data:`dppla_bench.methods.costs.CURVES`).
     V : array (n, d), optional
         Derivatives at every sample (units of X per sample), required by ``"hermite"``.
 
@@ -100,10 +102,10 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, prune: bool = Options
     ndarray of int64
         The ``M`` targets of least error (the same whether pruned or not).
     """
-    args = cost_args(Xc, kind, V)
+    args = cost_args(Xc, curve, V)
     n = Xc.shape[0]
     return solve(args, n_targets, n) if prune else plain(args, n_targets, n)
 
 
-SPEC = MethodSpec(name="dppla", select=select, kind="exact", options=Options, smooth=True,
+SPEC = MethodSpec(name="dppla", select=select, role="exact", options=Options, smooth=True,
                   summary="exact DPPLA: the least interpolation error for exactly M targets")

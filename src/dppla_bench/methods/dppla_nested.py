@@ -16,7 +16,7 @@ the levels alone are 10-17% above the optimum, and the polish brings them within
 
 Exact DPPLA is faster than this variant at equal or better quality on the benchmark
 gesture at every size measured (n = 100000: 0.17-1.0 s exact against 0.3-1.2 s
-nested, `results/benchmarks/engine.csv`), and 4-13x faster for the smooth kinds
+nested, `results/benchmarks/engine.csv`), and 4-13x faster for the smooth curves
 (`benchmarks/smooth_keys.py`): prefer ``dppla``; this variant is kept for comparison.
 """
 
@@ -28,6 +28,7 @@ import numpy.typing as npt
 
 from . import _engine
 from .costs import cost_args
+from ..utils import renamed_keywords
 from .base import MethodSpec, option
 from .dppla_reduced import corridor_refine
 
@@ -80,9 +81,10 @@ def level_sizes(n: int, n_targets: int, ratio: float) -> list[int]:
     return [int(round(n_targets * r ** (L - k))) for k in range(1, L)] + [n_targets]
 
 
+@renamed_keywords(kind="curve")
 def select(Xc: npt.NDArray[np.float64], n_targets: int, *, ratio: float = Options.ratio, w: float = Options.w,
            width: int = Options.width, max_iter: int = Options.max_iter, tol: float = Options.tol,
-           kind: str = "linear", V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
+           curve: str = "linear", V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Near-optimal targets in O(n) (plus the polish).
 
     Exact DPPLA is about as fast on the benchmark gestures (and optimal): this
@@ -90,7 +92,7 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, ratio: float = Option
 
     Parameters
     ----------
-    Xc, n_targets, kind, V
+    Xc, n_targets, curve, V
         As in :func:`dppla_bench.methods.dppla.select`.
     ratio, w, width, max_iter, tol
         The options (see :class:`Options`).
@@ -100,7 +102,7 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, ratio: float = Option
     ndarray of int64
         The last level's ``M`` targets, polished, sorted.
     """
-    args = cost_args(Xc, kind, V)
+    args = cost_args(Xc, curve, V)
     n = Xc.shape[0]
     cand = np.arange(n, dtype=np.int64)
     sizes = level_sizes(n, n_targets, ratio)
@@ -116,5 +118,5 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, ratio: float = Option
     return cand
 
 
-SPEC = MethodSpec(name="dppla_nested", select=select, kind="relaxed", options=Options, smooth=True,
+SPEC = MethodSpec(name="dppla_nested", select=select, role="relaxed", options=Options, smooth=True,
                   summary="nested-approximation DPPLA: levels of kept points, O(n) (Marteau & Menier)")

@@ -10,6 +10,7 @@ from ._kernels.costs import total_error
 from ._kernels.relaxed import corridor_dp
 from ._common import Closest, search, start_penalty, to_exact_count, window_set
 from .costs import CostArgs, cost_args
+from ..utils import renamed_keywords
 from .base import MethodSpec, option
 
 
@@ -48,7 +49,7 @@ def corridor_refine(args: CostArgs, targets: npt.NDArray[np.int64], width: int, 
     Parameters
     ----------
     args : tuple
-        The cost arguments ``(kind, Xc, S, V)`` (:func:`dppla_bench.methods.costs.cost_args`).
+        The cost arguments ``(code, Xc, S, V)`` (:func:`dppla_bench.methods.costs.cost_args`).
     targets : ndarray of int64
         The starting targets, sorted, both end-points included.
     width, max_iter, tol
@@ -104,9 +105,10 @@ def reference(args: CostArgs, n_targets: int, w: float) -> npt.NDArray[np.int64]
     return to_exact_count(args, keep.chain, n_targets)
 
 
+@renamed_keywords(kind="curve")
 def select(Xc: npt.NDArray[np.float64], n_targets: int, *, width: int = Options.width,
            max_iter: int = Options.max_iter, tol: float = Options.tol, w: float = Options.w,
-           kind: str = "linear", V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
+           curve: str = "linear", V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Targets from reduced-search DP around a reference solution.
 
     Exact DPPLA is faster than this variant on the benchmark gestures at every
@@ -114,7 +116,7 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, width: int = Options.
 
     Parameters
     ----------
-    Xc, n_targets, kind, V
+    Xc, n_targets, curve, V
         As in :func:`dppla_bench.methods.dppla.select`.
     width, max_iter, tol, w
         The options (see :class:`Options`).
@@ -124,10 +126,10 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, width: int = Options.
     ndarray of int64
         The refined reference's ``M`` targets, sorted.
     """
-    args = cost_args(Xc, kind, V)
+    args = cost_args(Xc, curve, V)
     return corridor_refine(args, reference(args, n_targets, w), width, max_iter, tol)
 
 
-SPEC = MethodSpec(name="dppla_reduced", select=select, kind="relaxed", options=Options, smooth=True,
+SPEC = MethodSpec(name="dppla_reduced", select=select, role="relaxed", options=Options, smooth=True,
                   summary="reduced-search DPPLA: a DP in a corridor around a reference, iterated "
                           "(Kolesnikov & Franti)")

@@ -7,6 +7,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .costs import cost_args
+from ..utils import renamed_keywords
 from .base import MethodSpec, option
 from .dppla import solve
 
@@ -27,7 +28,8 @@ class Options:
     w: float = option(16.0, "Window factor: segments at most ceil(w n / M) samples long.", exclusive_minimum=1)
 
 
-def select(Xc: npt.NDArray[np.float64], n_targets: int, *, w: float = Options.w, kind: str = "linear",
+@renamed_keywords(kind="curve")
+def select(Xc: npt.NDArray[np.float64], n_targets: int, *, w: float = Options.w, curve: str = "linear",
            V: npt.ArrayLike | None = None) -> npt.NDArray[np.int64]:
     """Optimal targets among those whose segments are at most ``w * n / M`` long.
 
@@ -37,7 +39,7 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, w: float = Options.w,
 
     Parameters
     ----------
-    Xc, n_targets, kind, V
+    Xc, n_targets, curve, V
         As in :func:`dppla_bench.methods.dppla.select`.
     w : float
         The window factor (see :class:`Options`).
@@ -50,8 +52,8 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int, *, w: float = Options.w,
     n = Xc.shape[0]
     feasible = math.ceil((n - 1) / (n_targets - 1))
     cap = max(feasible, math.ceil(w * n / n_targets))
-    return solve(cost_args(Xc, kind, V), n_targets, min(cap, n))
+    return solve(cost_args(Xc, curve, V), n_targets, min(cap, n))
 
 
-SPEC = MethodSpec(name="dppla_window", select=select, kind="relaxed", options=Options, smooth=True,
+SPEC = MethodSpec(name="dppla_window", select=select, role="relaxed", options=Options, smooth=True,
                   summary="DPPLA with segments capped at w n / M samples (Perez & Vidal's window)")

@@ -25,5 +25,5 @@ def select(Xc: npt.NDArray[np.float64], n_targets: int) -> npt.NDArray[np.int64]
     return np.round(np.linspace(0, n - 1, n_targets)).astype(np.int64)
 
 
-SPEC = MethodSpec(name="uniform", select=select, kind="baseline",
+SPEC = MethodSpec(name="uniform", select=select, role="baseline",
                   summary="evenly spaced samples (the control)")

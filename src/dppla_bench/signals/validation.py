@@ -3,7 +3,7 @@
 Every check of an array, a number, an integer, a choice or a rate raises
 :class:`~dppla_bench.errors.InputError` with a message that names the argument
 and says what it must be; the other layers call these instead of checking
-on their own (the method specs' options, the budget, the reconstruction kind).
+on their own (the method specs' options, the budget, the curve).
 """
 
 from collections.abc import Sequence
@@ -232,7 +232,7 @@ def check_choice(value: Any, name: str, choices: Sequence[Any]) -> Any:
     Raises
     ------
     InputError
-        If ``value`` is not one of ``choices`` (``kind must be one of linear,
+        If ``value`` is not one of ``choices`` (``curve must be one of linear,
         bezier, hermite; got 'spline'``).
     """
     try:

@@ -89,8 +89,8 @@ def gesture(n: int, d: int, seed: int = 0) -> npt.NDArray[np.float64]:
     """
     if d not in (3, 6) and d % 3 == 0:
         return np.ascontiguousarray(np.hstack([gesture(n, 3, seed + j) for j in range(d // 3)]))
-    kind = {3: "reach", 6: "pose6d"}[d]
-    g = make_gesture(kind, n_samples=n, seed=seed, noise_mm=0.5)
+    generator = {3: "reach", 6: "pose6d"}[d]
+    g = make_gesture(generator, n_samples=n, seed=seed, noise_mm=0.5)
     return lowpass(g.X, g.fs)
 
 
@@ -252,7 +252,7 @@ def run(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame:
 #: the runs beyond the rates (keys of the config's ``benchmark`` section; the workflow
 #: takes these defaults for the keys the config leaves out, :func:`with_extra_runs`):
 #: the error-bounded mode of the exact method (the fewest keys within ``bounded_error``,
-#: RMS and largest error, linear keys; RMS for the smooth kinds at their own sizes), and
+#: RMS and largest error, linear keys; RMS for the smooth curves at their own sizes), and
 #: the exact method on a rough signal (a random walk) at ``walk_rates``
 EXTRA_RUNS: dict[str, Any] = {"bounded_sizes": [10000, 30000, 100000], "bounded_error": 0.001,
                               "bounded_kinds": ["rms", "max"], "smooth_bounded_sizes": [30000],
@@ -264,7 +264,7 @@ def with_extra_runs(cfg: Mapping[str, Any]) -> dict[str, Any]:
     those of :data:`EXTRA_RUNS` for a full benchmark (its ``large_sizes`` reach 100000),
     else sizes of the section's own (a small config: the CI's), the largest regular size
     and the large ones for the error-bounded runs, the largest regular size for the
-    smooth kinds, the large sizes for the random walk.
+    smooth curves, the large sizes for the random walk.
 
     Parameters
     ----------
@@ -303,10 +303,10 @@ def extra_runs(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame
     """The error-bounded and random-walk rows (:data:`EXTRA_RUNS`; none where the section
     has none of its keys), in the columns of :func:`run`.
 
-    Error-bounded rows (``method`` ``dppla_fewest_<error>[_<kind>]``) have no rate (NaN:
-    the count is the answer, ``n_targets``) and give the bound (``max_error``,
-    ``max_error_kind``); their error ratio is to the exact optimum of their count for
-    their kind. The random walk's rows are ``dppla_walk`` (their own optimum: ratio 1).
+    Error-bounded rows (``method`` ``dppla_fewest_<error norm>[_<curve>]``) have no rate (NaN:
+    the count is the answer, ``n_targets``) and give the bound (``max_error``, and its
+    error norm in the column ``max_error_kind``, the column's name kept); their error ratio
+    is to the exact optimum of their count for their curve. The random walk's rows are ``dppla_walk`` (their own optimum: ratio 1).
 
     Parameters
     ----------
@@ -322,15 +322,15 @@ def extra_runs(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame
     rows = []
     e = cfg.get("bounded_error", 0.001)
     cases = [(n, k, "linear") for n in cfg.get("bounded_sizes", []) for k in cfg.get("bounded_kinds", [])]
-    cases += [(n, "rms", kind) for n in cfg.get("smooth_bounded_sizes", []) for kind in cfg.get("smooth_kinds", [])]
-    for n, bound_kind, kind in cases:
+    cases += [(n, "rms", c) for n in cfg.get("smooth_bounded_sizes", []) for c in cfg.get("smooth_kinds", [])]
+    for n, norm, curve in cases:
         X = gesture(n, 3)
-        t, sec, mb = timed_call(partial(select_targets, X, max_error=e, max_error_kind=bound_kind, kind=kind), 1)
+        t, sec, mb = timed_call(partial(select_targets, X, max_error=e, error_norm=norm, curve=curve), 1)
         M = len(t)
-        err = interpolation_error(X, t, kind)
-        ref = interpolation_error(X, select_targets(X, M, kind=kind), kind)
-        label = f"{REFERENCE}_fewest_{bound_kind}" + ("" if kind == "linear" else f"_{kind}")
-        rows.append({**_row(label, n, 3, np.nan, M, sec, mb, err, ref), "max_error": e, "max_error_kind": bound_kind})
+        err = interpolation_error(X, t, curve)
+        ref = interpolation_error(X, select_targets(X, M, curve=curve), curve)
+        label = f"{REFERENCE}_fewest_{norm}" + ("" if curve == "linear" else f"_{curve}")
+        rows.append({**_row(label, n, 3, np.nan, M, sec, mb, err, ref), "max_error": e, "max_error_kind": norm})
         print(f"{label} n={n}: {M} keys, {sec:.3g} s", file=log, flush=True)
     for n in cfg.get("walk_sizes", []):
         X = walk(n)

@@ -6,7 +6,8 @@ a git worktree of its own, then times the same cases on both with this Python, e
 tree's own package first on ``PYTHONPATH`` (and, for the study, its own workflow):
 
 - ``engine``: exact DPPLA (``select_targets``) on the benchmark's 3-D reach;
-- ``smooth``: the optimal Bezier keys (``select_targets(..., kind="bezier")``);
+- ``smooth``: the optimal Bezier keys (``select_targets(..., curve="bezier")``, or ``kind=``
+  on a tree older than the keyword);
 - ``tiny study``: ``snakemake --cores 2`` on ``config/test.yaml`` up to its tables
   (``results/tables/correlations.csv``), from an empty folder.
 
@@ -71,7 +72,12 @@ def engine():
 
 def smooth():
     X = gesture(2000)
-    return lambda: db.select_targets(X, db.budget(len(X), 0.9), kind="bezier")
+    M = db.budget(len(X), 0.9)
+    try:  # the keyword curve=; a tree before #27 has kind= only
+        db.select_targets(X[:50], 5, curve="bezier")
+    except Exception:
+        return lambda: db.select_targets(X, M, kind="bezier")
+    return lambda: db.select_targets(X, M, curve="bezier")
 
 cases = {"engine": engine, "smooth": smooth}
 for name in sys.argv[1:]:

@@ -51,7 +51,7 @@ def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | No
                 references: tuple[str, ...] = ("estimated", "exact")) -> Judgement:
     """Judge every claim on the study's tables, as the plan reads them.
 
-    The method judged is the registered exact method (its spec's kind).
+    The method judged is the registered exact method (its spec's role).
 
     Parameters
     ----------

@@ -244,11 +244,11 @@ def methods_table() -> str:
         A Markdown table.
     """
     yes = {True: "yes", False: "no"}
-    rows = ["| method | kind | options (default) | needs `fs` | n = 100000 | smooth keys "
+    rows = ["| method | role | options (default) | needs `fs` | n = 100000 | smooth keys "
             "| what it is |", "|---|---|---|---|---|---|---|"]
     for name, s in methods.SPECS.items():
         opts = ", ".join(f"`{k}={v!r}`" for k, v in s.defaults().items()) or "none"
-        rows.append(f"| `{name}` | {s.kind} | {opts} | {yes['fs' in s.study_inputs]} | {yes[s.scales_to_100k]} "
+        rows.append(f"| `{name}` | {s.role} | {opts} | {yes['fs' in s.study_inputs]} | {yes[s.scales_to_100k]} "
                     f"| {yes[s.smooth]} | {s.summary} |")
     return "\n".join(rows)
 
