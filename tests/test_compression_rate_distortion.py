@@ -62,7 +62,7 @@ def test_every_row_counts_its_floats_and_its_errors(table):
 
 
 def SCHEMES_KIND(df):
-    return df["scheme"].map(lambda s: SCHEMES[s].kind)
+    return df["scheme"].map(lambda s: SCHEMES[s].form)
 
 
 def _rows(*rows):

@@ -38,6 +38,7 @@ from ..keys.selection import select_targets
 from ..keys.spline_keys import density_spline, density_table, dppla_knot_spline, knots_of
 from ..keys.splines import Fit, evaluate_spline, lp_refit
 from ..methods import exact_method
+from ..utils import warn_renamed
 
 
 #: the family of the schemes whose keys or knot density the DPPLA dynamic program chooses
@@ -76,10 +77,12 @@ class Scheme:
     Attributes
     ----------
     family : {"DPPLA", "peer"}
-    kind : str
-        Keyed schemes: the reconstruction (``"linear"``, ``"bezier"``, ``"hermite"``,
-        ``"spline"``: uniform keys and a cubic spline); ``"budget"`` for a scheme run at a
-        float budget (``run``); ``"blender"`` for Blender's Decimate.
+        Whose scheme it is: DPPLA's own, or a peer it is compared with.
+    form : str
+        What the scheme fits and stores. Keyed schemes: their curve (``"linear"``,
+        ``"bezier"``, ``"hermite"``), or ``"spline"`` (uniform keys and a cubic spline);
+        ``"budget"`` for a scheme run at a float budget (``run``); ``"blender"`` for
+        Blender's Decimate.
     method : str or None
         The keyed schemes' selection method.
     run : callable or None
@@ -95,13 +98,19 @@ class Scheme:
     """
 
     family: str
-    kind: str
+    form: str
     method: str | None = None
     run: Callable[[Context, float], Fit] | None = None
     label: str = ""
     about: str = ""
     style: tuple[int, str, str] | None = None
     needs: tuple[str, ...] = ()
+
+    @property
+    def kind(self) -> str:
+        """The old name of :attr:`form` (deprecated)."""
+        warn_renamed("Scheme.kind", "Scheme.form")
+        return self.form
 
     def title(self, name: str) -> str:
         """The scheme's label, or its code's words where it has none.
@@ -178,11 +187,12 @@ def _spline_schemes() -> dict[str, Scheme]:
     dp["dppla_knots3"] = Scheme(
         DPPLA, "budget", run=lambda c, b: dppla_knot_spline(c.X, b), label="DPPLA knots, cubic",
         about="a least-squares cubic spline on knots placed at DPPLA's optimal targets")
-    for kind in ("linear", "bezier"):
-        dp[f"dppla_{kind}_pc"] = Scheme(
-            DPPLA, "budget", run=partial(lambda c, b, kind: per_channel_keys(c.X, b, kind=kind, fs=c.fs), kind=kind),
-            label=f"DPPLA {kind} keys, per channel",
-            about=f"DPPLA's {kind} keys chosen for each channel alone, the float budget split between the channels")
+    for curve in ("linear", "bezier"):
+        dp[f"dppla_{curve}_pc"] = Scheme(
+            DPPLA, "budget",
+            run=partial(lambda c, b, curve: per_channel_keys(c.X, b, curve=curve, fs=c.fs), curve=curve),
+            label=f"DPPLA {curve} keys, per channel",
+            about=f"DPPLA's {curve} keys chosen for each channel alone, the float budget split between the channels")
     peers = {f"uniform_lsq{k}": Scheme(
         "peer", "budget", run=partial(lambda c, b, k: uniform_lsq(c.X, b, k=k), k=k),
         label=f"uniform knots, {'cubic' if k == 3 else 'quintic'} LSQ",
@@ -261,12 +271,13 @@ COLUMNS = ["gesture", "scheme", "setting", "n_keys", "stored_floats", "share", "
 WHOLE = ":all"
 
 
-def keys_within(kind: str, budget: float, n: int, d: int) -> int:
+def keys_within(form: str, budget: float, n: int, d: int) -> int:
     """The most keys whose stored floats fit in ``budget``.
 
     Parameters
     ----------
-    kind : {"linear", "bezier", "hermite", "spline"}
+    form : {"linear", "bezier", "hermite", "spline"}
+        A keyed scheme's :attr:`Scheme.form`.
     budget : float
         Stored floats allowed.
     n, d : int
@@ -277,30 +288,30 @@ def keys_within(kind: str, budget: float, n: int, d: int) -> int:
     int
         The key count, 0 if fewer than 2 fit.
     """
-    per = {"linear": 1 + d, "bezier": 1 + 3 * d, "hermite": 1 + 2 * d, "spline": d}[kind]
-    M = int((budget + (2 * d if kind == "bezier" else 0)) // per)
+    per = {"linear": 1 + d, "bezier": 1 + 3 * d, "hermite": 1 + 2 * d, "spline": d}[form]
+    M = int((budget + (2 * d if form == "bezier" else 0)) // per)
     M = min(M, n)
-    while M >= 2 and _floats(kind, M, d) > budget:
+    while M >= 2 and _floats(form, M, d) > budget:
         M -= 1
     return M if M >= 2 else 0
 
 
-def _floats(kind, M, d):
-    if kind == "spline":
+def _floats(form, M, d):
+    if form == "spline":
         return stored_floats("linear", M, d, uniform_times=True)
-    return stored_floats(kind, M, d)
+    return stored_floats(form, M, d)
 
 
 def _keyed(X, V, fs, scheme, M):
     s = SCHEMES[scheme]
-    if s.kind == "spline":
+    if s.form == "spline":
         t, Y = uniform_spline(X, M)
         return len(t), Y
-    if s.kind == "linear":  # the methods at their default rate (curvature_extrema: 120 Hz), as before
+    if s.form == "linear":  # the methods at their default rate (curvature_extrema: 120 Hz), as before
         t = select_targets(X, M, s.method)
     else:
-        t = select_targets(X, M, s.method, kind=s.kind, V=V, fs=fs)
-    return M, reconstruct(X, t, s.kind, V=V, fs=fs)
+        t = select_targets(X, M, s.method, curve=s.form, V=V, fs=fs)
+    return M, reconstruct(X, t, s.form, V=V, fs=fs)
 
 
 def _row(gesture, scheme, setting, n_keys, floats, X, Y, status="ok", family="peer", even=False):
@@ -327,7 +338,7 @@ def _blender_rows(X, gesture, ratios, errors, python):
 
 def rate_distortion(X: npt.ArrayLike, fs: float = 120.0, *, gesture: str = "",
                     shares: Sequence[float] = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5),
-                    schemes: Sequence[str] = tuple(s for s, v in SCHEMES.items() if v.kind != "budget"),
+                    schemes: Sequence[str] = tuple(s for s, v in SCHEMES.items() if v.form != "budget"),
                     blender_ratios: Sequence[float] = (0.9, 0.95, 0.98, 0.99, 0.995),
                     blender_errors: Sequence[float] = (), blender: bool = True,
                     blender_python: str | None = None, V: npt.ArrayLike | None = None,
@@ -377,23 +388,23 @@ def rate_distortion(X: npt.ArrayLike, fs: float = 120.0, *, gesture: str = "",
     # budgets above the raw n d are not compression: keyed schemes are not run there
     wanted = {float(s) * n * d for s in shares} | {float(r[4]) for r in rows} | {float(b) for b in budgets}
     budgets = sorted(b for b in wanted if 0 < b <= n * d)
-    if any(SCHEMES[s].kind == "hermite" for s in schemes):
+    if any(SCHEMES[s].form == "hermite" for s in schemes):
         V = derivative(X, V, fs)
     ctx = Context(X, V, fs)
     for scheme in schemes:
         s = SCHEMES[scheme]
-        if s.kind == "budget":
+        if s.form == "budget":
             rows += _budget_rows(ctx, gesture, scheme, [b for b in budgets if b <= max_share * n * d])
             continue
         done = set()
         for budget in budgets:
-            M = keys_within(s.kind, budget, n, d)
+            M = keys_within(s.form, budget, n, d)
             if M == 0 or M in done:
                 continue
             done.add(M)
             m, Y = _keyed(X, V, fs, scheme, M)
-            rows.append(_row(gesture, scheme, f"M={m}", m, _floats(s.kind, m, d), X, Y, family=s.family,
-                             even=s.kind == "spline"))
+            rows.append(_row(gesture, scheme, f"M={m}", m, _floats(s.form, m, d), X, Y, family=s.family,
+                             even=s.form == "spline"))
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
@@ -447,7 +458,7 @@ def blender_comparison(X: npt.ArrayLike, fs: float = 120.0, *, ratios: Sequence[
                "blender_sse": float(((X - res.reconstruction) ** 2).sum()),
                "linear_equal_keys_sse": float(((X - _keyed(X, V, fs, "dppla_linear", k)[1]) ** 2).sum())}
         for scheme in ("dppla_linear", "dppla_bezier", "dppla_hermite"):
-            M = keys_within(SCHEMES[scheme].kind, res.stored_floats, n, d) if res.stored_floats <= n * d else 0
+            M = keys_within(SCHEMES[scheme].form, res.stored_floats, n, d) if res.stored_floats <= n * d else 0
             sse = float(((X - _keyed(X, V, fs, scheme, M)[1]) ** 2).sum()) if M else np.nan
             row[f"{scheme}_keys"], row[f"{scheme}_sse"] = M, sse
         row["status"] = res.message
