@@ -9,12 +9,12 @@ from dppla_bench.data.gestures import synthetic
 from dppla_bench.signals.kinematics import kinematic_measures
 
 
-@pytest.mark.parametrize("kind", ["reach", "draw", "pose6d", "joints"])
-def test_exact_derivatives_match_the_generator(kind):
+@pytest.mark.parametrize("generator", ["reach", "draw", "pose6d", "joints"])
+def test_exact_derivatives_match_the_generator(generator):
     """Derivatives agree with a fine finite difference of the generator itself:
     the same seeded gesture sampled 10 times faster over the same duration."""
-    slow = make_gesture(kind, n_samples=1201, seed=3, fs=120.0)
-    fast = make_gesture(kind, n_samples=12001, seed=3, fs=1200.0)
+    slow = make_gesture(generator, n_samples=1201, seed=3, fs=120.0)
+    fast = make_gesture(generator, n_samples=12001, seed=3, fs=1200.0)
     assert np.allclose(fast.X[::10], slow.X, atol=1e-12)
     h = 1 / 1200.0
     d1 = (fast.X[2:] - fast.X[:-2]) / (2 * h)
@@ -102,7 +102,7 @@ def test_save_load_round_trip(tmp_path):
 
 
 def test_bad_generator_arguments():
-    with pytest.raises(ValueError, match="unknown gesture kind"):
+    with pytest.raises(ValueError, match="unknown gesture generator"):
         make_gesture("wave")
     with pytest.raises(ValueError, match="noise_mm"):
         make_gesture("reach", noise_mm=-1)
@@ -123,18 +123,18 @@ CONTROLS = [("reach", {"timing": "constant_speed"}), ("draw", {"timing": "consta
             ("draw_varied", {"beta": 0.25})]
 
 
-@pytest.mark.parametrize("kind,params", CONTROLS)
-def test_exact_derivatives_of_controls_and_the_varied_drawing(kind, params):
+@pytest.mark.parametrize("generator,params", CONTROLS)
+def test_exact_derivatives_of_controls_and_the_varied_drawing(generator, params):
     """As above, against the same seeded gesture sampled 10 times faster; samples
     next to a stroke boundary are left out where the speed steps (constant speed)."""
-    slow = make_gesture(kind, n_samples=1201, seed=3, fs=120.0, **params)
-    fast = make_gesture(kind, n_samples=12001, seed=3, fs=1200.0, **params)
+    slow = make_gesture(generator, n_samples=1201, seed=3, fs=120.0, **params)
+    fast = make_gesture(generator, n_samples=12001, seed=3, fs=1200.0, **params)
     assert np.allclose(fast.X[::10], slow.X, atol=1e-12)
     assert np.allclose(slow.dX, fast.dX[::10], atol=1e-12)
     assert np.allclose(slow.ddX, fast.ddX[::10], atol=1e-9)
     h = 1 / 1200.0
     keep = np.ones(len(fast.X) - 2, bool)
-    if kind == "reach":
+    if generator == "reach":
         for b in fast.boundaries:
             keep[max(0, b - 3): b + 2] = False
     d1 = (fast.X[2:] - fast.X[:-2]) / (2 * h)
@@ -167,37 +167,37 @@ def _to_segments(P, path, j):
     return best
 
 
-@pytest.mark.parametrize("kind", ["reach", "draw_varied"])
-def test_constant_speed_control_keeps_the_path_and_flattens_the_speed(kind):
-    natural = make_gesture(kind, n_samples=2401, seed=5)
+@pytest.mark.parametrize("generator", ["reach", "draw_varied"])
+def test_constant_speed_control_keeps_the_path_and_flattens_the_speed(generator):
+    natural = make_gesture(generator, n_samples=2401, seed=5)
     # the natural path 20x denser; for the drawing also longer, as the control may get
     # further along it (its strokes are drawn one by one, so a longer one starts alike)
-    fine = make_gesture(kind, n_samples=48001 if kind == "reach" else 72001, seed=5, fs=2400.0)
-    const = make_gesture(kind, n_samples=2401, seed=5, timing="constant_speed")
+    fine = make_gesture(generator, n_samples=48001 if generator == "reach" else 72001, seed=5, fs=2400.0)
+    const = make_gesture(generator, n_samples=2401, seed=5, timing="constant_speed")
     # the same path: every sample lies on the natural one (the control's samples as
     # closely as the natural samples themselves), and far from a shuffled path
     # (the reach control runs its reaches back to back, so by the end it is further
     # along them than the natural timing: its samples before its last junction)
-    upto = const.boundaries[-1] if kind == "reach" else len(const.X)
+    upto = const.boundaries[-1] if generator == "reach" else len(const.X)
     assert _distance_to_path(const.X[:upto], fine.X).max() < 2e-5
     assert _distance_to_path(natural.X, fine.X).max() < 2e-5
-    other = make_gesture(kind, n_samples=2401, seed=6, timing="constant_speed")
+    other = make_gesture(generator, n_samples=2401, seed=6, timing="constant_speed")
     assert _distance_to_path(other.X, fine.X).max() > 1e-2
     def spreads(g):  # coefficient of variation of the speed within each stroke
         speed = np.linalg.norm(g.dX, axis=1)
         edges = np.concatenate([[0], g.boundaries, [len(speed)]])
         out = []
         for a, b in zip(edges[:-1], edges[1:]):
-            s = speed[a + 12: b - 12] if kind == "draw_varied" else speed[a + 1: b - 1]
-            if g is const and kind == "reach":  # the ramps at the junctions left out
+            s = speed[a + 12: b - 12] if generator == "draw_varied" else speed[a + 1: b - 1]
+            if g is const and generator == "reach":  # the ramps at the junctions left out
                 s = speed[a + 19: b - 19]
             s = s[s > 0]
             if len(s) > 10:
                 out.append(s.std() / s.mean())
         return np.array(out)
 
-    assert np.median(spreads(natural)) > (0.2 if kind == "reach" else 0.1)
-    if kind == "reach":  # every stroke at one speed, exactly, between the ramps; no pauses
+    assert np.median(spreads(natural)) > (0.2 if generator == "reach" else 0.1)
+    if generator == "reach":  # every stroke at one speed, exactly, between the ramps; no pauses
         assert spreads(const).max() < 1e-9
         speed = np.linalg.norm(const.dX, axis=1)
         assert (np.linalg.norm(natural.dX, axis=1) == 0).mean() > 0.2 and np.mean(speed == 0) < 0.01
@@ -292,3 +292,13 @@ def test_control_and_family_arguments():
         make_gesture("draw_varied", n_samples=100, size=(0.1, 0.05))
     with pytest.raises(ValueError, match="blend"):
         make_gesture("draw_varied", n_samples=100, blend=0.9)
+
+
+def test_the_old_keyword_kind_still_makes_the_gesture():
+    """#27: ``make_gesture(kind=...)`` still works, warns, and names ``generator=``; the meta says ``generator``."""
+    with pytest.warns(DeprecationWarning, match="make_gesture: the keyword kind= is deprecated; use generator="):
+        old = make_gesture(kind="reach", n_samples=200, seed=1)
+    new = make_gesture(generator="reach", n_samples=200, seed=1)
+    assert np.array_equal(old.X, new.X) and new.meta["generator"] == "reach" and "kind" not in new.meta
+    with pytest.raises(db.InputError, match=r"give generator= only \(kind= is its old name\)"):
+        make_gesture("reach", kind="reach")

@@ -16,7 +16,7 @@ from scipy.stats import spearmanr
 from dppla_bench.data.gestures import make_gesture
 from dppla_bench.signals.kinematics import kinematic_measures
 
-#: every family: the kinds of the config schema, each shape of ``draw`` and each timing
+#: every family: the generators of the config schema, each shape of ``draw`` and each timing
 FAMILIES = {
     "reach": ("reach", {}),
     "reach_cs": ("reach", {"timing": "constant_speed"}),
@@ -57,8 +57,8 @@ def test_exact_derivatives_are_the_derivatives_of_the_positions(name):
     shrink with ``h`` (by 3x from 1200 Hz: ``O(h^2)``) unless it is already at the
     floor of 5e-3 set by the jerk steps and the clocks' rounding.
     """
-    kind, params = FAMILIES[name]
-    coarse, fine = (make_gesture(kind, n_samples=int(3 * fs) + 1, seed=2, fs=fs, **params)
+    generator, params = FAMILIES[name]
+    coarse, fine = (make_gesture(generator, n_samples=int(3 * fs) + 1, seed=2, fs=fs, **params)
                     for fs in (1200.0, 2400.0))
     assert np.allclose(fine.X[::2], coarse.X, atol=1e-9)  # the same trajectory
     e_coarse, e_fine = fd_errors(coarse), fd_errors(fine)
@@ -81,8 +81,8 @@ def test_resolved_at_the_study_rate_without_spikes(name, seed):
     percentile, and a central difference of ``X'`` matches ``X''`` to 0.3 of it.
     Before the fix ``draw_varied`` reached 10-40x (e.g. 348 against 8.8 m/s^2)
     with discrepancies of 10-40x."""
-    kind, params = FAMILIES[name]
-    g = make_gesture(kind, n_samples=3000, seed=seed, **params)
+    generator, params = FAMILIES[name]
+    g = make_gesture(generator, n_samples=3000, seed=seed, **params)
     a = np.linalg.norm(g.ddX, axis=1)
     p99 = np.quantile(a, 0.99)
     assert a.max() < 3 * p99
@@ -110,18 +110,18 @@ def speed_geometry(g):
     return np.mean(v < 0.05 * med), np.abs(np.diff(v)).max() / med, spearmanr(v[moving], k[moving])[0]
 
 
-@pytest.mark.parametrize("kind", ["reach", "draw_varied"])
+@pytest.mark.parametrize("generator", ["reach", "draw_varied"])
 @pytest.mark.parametrize("seed", [1, 2, 3])
-def test_controls_speed_carries_no_geometry(kind, seed):
+def test_controls_speed_carries_no_geometry(generator, seed):
     """The constant-speed controls (reach_cs, draw_varied_cs): almost no rest,
     speed changes smoothly (no step from rest to the cruise speed) and is not
     coupled to curvature; the natural timing fails all of it for the reach."""
-    const = make_gesture(kind, n_samples=3000, seed=seed, timing="constant_speed")
+    const = make_gesture(generator, n_samples=3000, seed=seed, timing="constant_speed")
     rest, jump, coupling = speed_geometry(const)
     assert rest < 0.06 and jump < 0.3 and abs(coupling) < 0.45, (rest, jump, coupling)
-    n_rest, _, n_coupling = speed_geometry(make_gesture(kind, n_samples=3000, seed=seed))
+    n_rest, _, n_coupling = speed_geometry(make_gesture(generator, n_samples=3000, seed=seed))
     assert n_coupling < -0.55  # the measure sees the natural timing's coupling
-    if kind == "reach":
+    if generator == "reach":
         assert n_rest > 0.2  # and its pauses
 
 

@@ -80,6 +80,9 @@ def test_interpolation_and_bad_options():
     assert np.allclose(out[:, 0], [0, 0.5, 1, 2, 3])
     mj = interpolate(v, np.array([0, 2, 4]), 5, "minjerk")
     assert np.allclose(mj[[0, 2, 4], 0], [0, 1, 3]) and np.isclose(mj[1, 0], 0.5)
+    assert np.array_equal(interpolate(v, np.array([0, 2, 4]), 5, interpolation="minjerk"), mj)
+    with pytest.warns(DeprecationWarning, match="use interpolation="):  # #27: the old keyword
+        assert np.array_equal(interpolate(v, np.array([0, 2, 4]), 5, kind="minjerk"), mj)
     with pytest.raises(ValueError, match="interpolation"):
         interpolate(v, np.array([0, 2, 4]), 5, "cubic")
     with pytest.raises(ValueError, match="3-D positions or 6-D poses"):

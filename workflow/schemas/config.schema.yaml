@@ -135,7 +135,7 @@ properties:
         kind:
           type: string
           enum: [reach, draw, draw_varied, pose6d, joints]
-          description: Generator.
+          description: The gesture's generator (make_gesture's generator; the key keeps its name kind).
           default: reach
         n_samples:
           type: integer

@@ -25,7 +25,7 @@ class Gesture:
     boundaries : int array or None
         Sample indices of the true stroke boundaries, where known.
     meta : dict
-        Provenance: kind, seed, parameters, source file, units, ...
+        Provenance: generator, seed, parameters, source file, units, ...
     """
 
     X: np.ndarray

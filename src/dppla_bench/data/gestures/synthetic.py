@@ -15,6 +15,7 @@ import numpy as np
 from ...signals.validation import check_positive
 from ..synthesis.arm import Arm
 from ...errors import InputError
+from ...utils import renamed_keywords
 from ._clock import invert_cumulative, panel_edges, smooth_step
 from ._drawing import draw
 from ._minjerk import _boundaries, _reach_parts, _superpose, _timeline
@@ -246,13 +247,15 @@ def joints(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5,
 GENERATORS = {"reach": reach, "draw": draw, "draw_varied": draw_varied, "pose6d": pose6d, "joints": joints}
 
 
-def make_gesture(kind: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: float = 0.0,
+@renamed_keywords(kind="generator")
+def make_gesture(generator: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: float = 0.0,
                  fs: float = 120.0, **params: Any) -> Gesture:
     """A seeded synthetic gesture with its exact ground truth.
 
     Parameters
     ----------
-    kind : {"reach", "draw", "draw_varied", "pose6d", "joints"}
+    generator : {"reach", "draw", "draw_varied", "pose6d", "joints"}
+        The generator's name in :data:`GENERATORS` (it is ``meta["generator"]``).
     n_samples : int
         Number of samples (default 10000, the paper's scale).
     seed : int
@@ -272,11 +275,11 @@ def make_gesture(kind: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: 
     Raises
     ------
     InputError
-        If ``kind`` is unknown, ``n_samples < 16``, ``fs <= 0``, ``noise_mm < 0`` or
+        If ``generator`` is unknown, ``n_samples < 16``, ``fs <= 0``, ``noise_mm < 0`` or
         ``params`` does not fit the generator.
     """
-    if kind not in GENERATORS:
-        raise InputError(f"unknown gesture kind {kind!r}; known: {sorted(GENERATORS)}")
+    if generator not in GENERATORS:
+        raise InputError(f"unknown gesture generator {generator!r}; known: {sorted(GENERATORS)}")
     if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)) or n_samples < 16:
         raise InputError(f"n_samples must be an integer >= 16; got {n_samples!r}")
     fs = check_positive(fs, "fs")
@@ -285,10 +288,10 @@ def make_gesture(kind: str, *, n_samples: int = 10000, seed: int = 0, noise_mm: 
         raise InputError(f"noise_mm must be >= 0; got {noise_mm!r}")
     rng = np.random.default_rng(seed)
     try:
-        X, dX, ddX, bounds = GENERATORS[kind](int(n_samples), fs, rng, **params)
+        X, dX, ddX, bounds = GENERATORS[generator](int(n_samples), fs, rng, **params)
     except TypeError as exc:
-        raise InputError(f"gesture {kind!r}: {exc}") from None
+        raise InputError(f"gesture {generator!r}: {exc}") from None
     X = X + rng.normal(scale=noise / 1000.0, size=X.shape)
-    meta = {"kind": kind, "seed": int(seed), "noise_mm": noise, "params": {k: params[k] for k in sorted(params)},
+    meta = {"generator": generator, "seed": int(seed), "noise_mm": noise, "params": {k: params[k] for k in sorted(params)},
             "units": "m", "source": "synthetic"}
     return Gesture(X=X, fs=fs, dX=dX, ddX=ddX, boundaries=bounds, meta=meta)

@@ -43,6 +43,7 @@ import numpy.typing as npt
 
 from ...signals.validation import check_targets, check_trajectory
 from ...errors import InputError
+from ...utils import renamed_keywords
 from ._ik import forward_sequence, solve_anchored, solve_sequence
 from .arm import Arm
 from ..geometry import rotation_between
@@ -230,9 +231,11 @@ def align_rotation(P: npt.ArrayLike, solver: IKSolver) -> tuple[np.ndarray, floa
     return rotation_between(u, solver.forward(START[None, :4])[0])
 
 
-def interpolate(values: npt.ArrayLike, targets: npt.ArrayLike, n: int, kind: str = "linear") -> np.ndarray:
+@renamed_keywords(kind="interpolation")
+def interpolate(values: npt.ArrayLike, targets: npt.ArrayLike, n: int,
+                interpolation: str = "linear") -> np.ndarray:
     """Values at the targets interpolated to every sample: linearly, or by a
-    minimum-jerk profile on each segment (``kind="minjerk"``).
+    minimum-jerk profile on each segment (``interpolation="minjerk"``).
 
     Parameters
     ----------
@@ -241,7 +244,7 @@ def interpolate(values: npt.ArrayLike, targets: npt.ArrayLike, n: int, kind: str
     targets : int array (M,)
     n : int
         Number of samples.
-    kind : {"linear", "minjerk"}
+    interpolation : {"linear", "minjerk"}
 
     Returns
     -------
@@ -251,17 +254,17 @@ def interpolate(values: npt.ArrayLike, targets: npt.ArrayLike, n: int, kind: str
     Raises
     ------
     InputError
-        If ``kind`` is unknown.
+        If ``interpolation`` is unknown.
     """
     targets = np.asarray(targets)
     t = np.arange(n)
     seg = np.clip(np.searchsorted(targets, t, side="right") - 1, 0, len(targets) - 2)
     a, b = targets[seg], targets[seg + 1]
     s = (t - a) / (b - a)
-    if kind == "minjerk":
+    if interpolation == "minjerk":
         s = 10 * s**3 - 15 * s**4 + 6 * s**5
-    elif kind != "linear":
-        raise InputError(f"interpolation must be 'linear' or 'minjerk'; got {kind!r}")
+    elif interpolation != "linear":
+        raise InputError(f"interpolation must be 'linear' or 'minjerk'; got {interpolation!r}")
     V = np.asarray(values, float)
     return V[seg] + s[:, None] * (V[seg + 1] - V[seg])
 
