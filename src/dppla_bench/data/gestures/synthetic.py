@@ -292,6 +292,7 @@ def make_gesture(generator: str, *, n_samples: int = 10000, seed: int = 0, noise
     except TypeError as exc:
         raise InputError(f"gesture {generator!r}: {exc}") from None
     X = X + rng.normal(scale=noise / 1000.0, size=X.shape)
-    meta = {"generator": generator, "seed": int(seed), "noise_mm": noise, "params": {k: params[k] for k in sorted(params)},
+    meta = {"generator": generator, "seed": int(seed), "noise_mm": noise,
+            "params": {k: params[k] for k in sorted(params)},
             "units": "m", "source": "synthetic"}
     return Gesture(X=X, fs=fs, dX=dX, ddX=ddX, boundaries=bounds, meta=meta)

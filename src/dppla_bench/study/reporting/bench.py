@@ -306,7 +306,8 @@ def extra_runs(cfg: Mapping[str, Any], log: TextIO = sys.stderr) -> pd.DataFrame
     Error-bounded rows (``method`` ``dppla_fewest_<error norm>[_<curve>]``) have no rate (NaN:
     the count is the answer, ``n_targets``) and give the bound (``max_error``, and its
     error norm in the column ``max_error_kind``, the column's name kept); their error ratio
-    is to the exact optimum of their count for their curve. The random walk's rows are ``dppla_walk`` (their own optimum: ratio 1).
+    is to the exact optimum of their count for their curve. The random walk's rows are
+    ``dppla_walk`` (their own optimum: ratio 1).
 
     Parameters
     ----------
