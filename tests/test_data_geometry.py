@@ -35,3 +35,16 @@ def test_rotation_between_takes_one_direction_onto_the_other(rng):
     for u in ([1.0, 0, 0], [0, 0, 2.0], [0.3, -0.4, 0.5]):  # opposite: a half turn that maps u onto -u
         R, deg = rotation_between(u, -np.asarray(u))
         assert deg == 180.0 and np.allclose(R @ u, -np.asarray(u)) and np.isclose(np.linalg.det(R), 1.0)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: axis_rotation(3, 0.1), lambda: axis_rotation(True, 0.1), lambda: axis_rotation(0, float("nan")),
+    lambda: axis_rotations(1, np.zeros((2, 2))), lambda: axis_rotations(-1, np.zeros(2)),
+    lambda: exp_map([0.1, 0.2]), lambda: exp_map([np.inf, 0, 0]), lambda: rotvec(np.eye(2)),
+])
+def test_bad_rotation_input_is_a_named_error(call):
+    """The public wrappers check what the private kernels would misread or crash on."""
+    from dppla_bench import InputError
+
+    with pytest.raises(InputError, match="axis|angle|r must|R must"):
+        call()

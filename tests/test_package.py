@@ -272,3 +272,12 @@ def test_the_mirror_check_reads_names_with_underscores():
     assert _tested_module("test_signals_correlation_bootstrap") == "signals.correlation"
     assert _tested_module("test_data_gestures_readers_fuzz") == "data.gestures"
     assert _tested_module("test_smooth") is None
+
+
+def test_numba_kernels_live_in_private_modules():
+    """A module with ``@njit`` is private (its name or a folder starts with ``_``): the
+    public functions check their input and call the kernels."""
+    public = [m for m, p in MODULES.items()
+              if "@njit" in p.read_text() and not any(part.startswith("_") and not part.startswith("__")
+                                                     for part in m.split("."))]
+    assert not public, f"numba kernels in public modules: {public}"

@@ -1,84 +1,78 @@
-"""Rotation matrices, one definition for the whole package (numba, usable from
-kernels and from Python): axis rotations, the exponential map (Rodrigues'
-formula) and its inverse."""
+"""Rotation matrices, one definition for the whole package: axis rotations, the
+exponential map (Rodrigues' formula) and its inverse, checked here and computed by
+the private kernels of :mod:`dppla_bench.data._rotations` (which other kernels call)."""
 
 from __future__ import annotations
 
 import numpy as np
 import numpy.typing as npt
-from numba import njit
+
+from . import _rotations
+from ..errors import InputError
 
 
-@njit(cache=True)
+def _axis(axis: int) -> int:
+    if isinstance(axis, bool) or not isinstance(axis, (int, np.integer)) or axis not in (0, 1, 2):
+        raise InputError(f"axis must be 0, 1 or 2 (x, y, z); got {axis!r}")
+    return int(axis)
+
+
+def _finite(a: npt.ArrayLike, shape: tuple[int, ...], name: str) -> np.ndarray:
+    arr = np.ascontiguousarray(a, dtype=float)
+    if arr.shape != shape or not np.isfinite(arr).all():
+        raise InputError(f"{name} must be a finite array of shape {shape}; got shape {arr.shape}")
+    return arr
+
+
 def axis_rotation(axis: int, angle: float) -> np.ndarray:
     """Right-handed rotation by ``angle`` (rad) about axis ``0, 1, 2`` (x, y, z).
 
     Parameters
     ----------
-    axis : int
+    axis : {0, 1, 2}
     angle : float
 
     Returns
     -------
     array (3, 3)
+
+    Raises
+    ------
+    InputError
+        An axis other than 0, 1, 2 or an angle that is not finite.
     """
-    c, s = np.cos(angle), np.sin(angle)
-    R = np.eye(3)
-    j, k = (axis + 1) % 3, (axis + 2) % 3
-    R[j, j] = c
-    R[k, k] = c
-    R[j, k] = -s
-    R[k, j] = s
-    return R
+    angle = float(angle)
+    if not np.isfinite(angle):
+        raise InputError(f"angle must be finite; got {angle}")
+    return _rotations.axis_rotation(_axis(axis), angle)
 
 
-@njit(cache=True)
-def axis_rotations(axis: int, angles: np.ndarray) -> np.ndarray:
+def axis_rotations(axis: int, angles: npt.ArrayLike) -> np.ndarray:
     """:func:`axis_rotation` for each angle.
 
     Parameters
     ----------
-    axis : int
+    axis : {0, 1, 2}
     angles : array (F,)
+        Finite angles (rad).
 
     Returns
     -------
     array (F, 3, 3)
+
+    Raises
+    ------
+    InputError
+        A bad axis, or angles that are not a finite 1-D array.
     """
-    out = np.empty((angles.shape[0], 3, 3))
-    for f in range(angles.shape[0]):
-        out[f] = axis_rotation(axis, angles[f])
-    return out
+    a = np.ascontiguousarray(angles, dtype=float)
+    if a.ndim != 1 or not np.isfinite(a).all():
+        raise InputError(f"angles must be a finite 1-D array; got shape {a.shape}")
+    return _rotations.axis_rotations(_axis(axis), a)
 
 
-@njit(cache=True)
-def _skew(r: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
-
-
-@njit(cache=True)
-def rodrigues(axis: np.ndarray, s: float, c: float) -> np.ndarray:
-    """Rotation about the unit vector ``axis`` by the angle whose sine and cosine
-    are ``s`` and ``c``: ``I + s K + (1 - c) K^2`` (Rodrigues' formula).
-
-    Parameters
-    ----------
-    axis : array (3,)
-        A unit vector.
-    s, c : float
-        Sine and cosine of the angle.
-
-    Returns
-    -------
-    array (3, 3)
-    """
-    K = _skew(axis)
-    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
-
-
-@njit(cache=True)
-def exp_map(r: np.ndarray) -> np.ndarray:
-    """Rotation matrix of a rotation vector ``r`` (axis times angle).
+def exp_map(r: npt.ArrayLike) -> np.ndarray:
+    """Rotation matrix of a rotation vector ``r`` (axis times angle), by Rodrigues' formula.
 
     Parameters
     ----------
@@ -87,15 +81,16 @@ def exp_map(r: np.ndarray) -> np.ndarray:
     Returns
     -------
     array (3, 3)
+
+    Raises
+    ------
+    InputError
+        Unless ``r`` is a finite 3-vector.
     """
-    ang = np.sqrt(r[0] ** 2 + r[1] ** 2 + r[2] ** 2)
-    if ang < 1e-12:
-        return np.eye(3) + _skew(r)
-    return rodrigues(r / ang, np.sin(ang), np.cos(ang))
+    return _rotations.exp_map(_finite(r, (3,), "r"))
 
 
-@njit(cache=True)
-def rotvec(R: np.ndarray) -> np.ndarray:
+def rotvec(R: npt.ArrayLike) -> np.ndarray:
     """Rotation vector of a rotation matrix (the inverse of :func:`exp_map`).
 
     Parameters
@@ -105,29 +100,13 @@ def rotvec(R: np.ndarray) -> np.ndarray:
     Returns
     -------
     array (3,)
+
+    Raises
+    ------
+    InputError
+        Unless ``R`` is a finite 3 x 3 matrix.
     """
-    tr = R[0, 0] + R[1, 1] + R[2, 2]
-    c = min(1.0, max(-1.0, 0.5 * (tr - 1.0)))
-    ang = np.arccos(c)
-    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    s = np.sin(ang)
-    if s < 1e-9:
-        if c > 0:
-            return 0.5 * v
-        # near pi: axis from the diagonal
-        ax = np.sqrt(np.maximum(0.0, (np.array([R[0, 0], R[1, 1], R[2, 2]]) + 1.0) / 2.0))
-        k = np.argmax(ax)
-        if k == 0:
-            ax[1] = np.copysign(ax[1], R[0, 1])
-            ax[2] = np.copysign(ax[2], R[0, 2])
-        elif k == 1:
-            ax[0] = np.copysign(ax[0], R[0, 1])
-            ax[2] = np.copysign(ax[2], R[1, 2])
-        else:
-            ax[0] = np.copysign(ax[0], R[0, 2])
-            ax[1] = np.copysign(ax[1], R[1, 2])
-        return ang * ax
-    return ang / (2.0 * s) * v
+    return _rotations.rotvec(_finite(R, (3, 3), "R"))
 
 
 def rotation_between(u: npt.ArrayLike, v: npt.ArrayLike) -> tuple[np.ndarray, float]:
@@ -154,7 +133,7 @@ def rotation_between(u: npt.ArrayLike, v: npt.ArrayLike) -> tuple[np.ndarray, fl
     elif s < 1e-12:
         other = np.eye(3)[int(np.argmin(np.abs(u)))]
         perp = np.cross(u, other)
-        R = rodrigues(perp / np.linalg.norm(perp), 0.0, -1.0)
+        R = _rotations.rodrigues(perp / np.linalg.norm(perp), 0.0, -1.0)
     else:
-        R = rodrigues(axis / s, s, c)
+        R = _rotations.rodrigues(axis / s, s, c)
     return R, float(np.degrees(np.arctan2(s, c)))

@@ -7,8 +7,8 @@ orientation as a rotation vector times ``length_scale`` (docs/design.md 1).
 import numpy as np
 from numba import njit
 
-from .arm import chain
-from ..geometry import exp_map, rotvec
+from ._chain import chain
+from .._rotations import exp_map, rotvec
 
 
 @njit(cache=True)
