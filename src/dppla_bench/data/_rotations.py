@@ -8,17 +8,7 @@ from numba import njit
 
 @njit(cache=True)
 def axis_rotation(axis: int, angle: float) -> np.ndarray:
-    """Right-handed rotation by ``angle`` (rad) about axis ``0, 1, 2`` (x, y, z).
-
-    Parameters
-    ----------
-    axis : int
-    angle : float
-
-    Returns
-    -------
-    array (3, 3)
-    """
+    """Rotation by ``angle`` about axis ``axis`` (0, 1, 2): :func:`dppla_bench.data.geometry.axis_rotation`."""
     c, s = np.cos(angle), np.sin(angle)
     R = np.eye(3)
     j, k = (axis + 1) % 3, (axis + 2) % 3
@@ -31,17 +21,7 @@ def axis_rotation(axis: int, angle: float) -> np.ndarray:
 
 @njit(cache=True)
 def axis_rotations(axis: int, angles: np.ndarray) -> np.ndarray:
-    """:func:`axis_rotation` for each angle.
-
-    Parameters
-    ----------
-    axis : int
-    angles : array (F,)
-
-    Returns
-    -------
-    array (F, 3, 3)
-    """
+    """``axis_rotation`` for each angle: :func:`dppla_bench.data.geometry.axis_rotations`."""
     out = np.empty((angles.shape[0], 3, 3))
     for f in range(angles.shape[0]):
         out[f] = axis_rotation(axis, angles[f])
@@ -75,16 +55,7 @@ def rodrigues(axis: np.ndarray, s: float, c: float) -> np.ndarray:
 
 @njit(cache=True)
 def exp_map(r: np.ndarray) -> np.ndarray:
-    """Rotation matrix of a rotation vector ``r`` (axis times angle).
-
-    Parameters
-    ----------
-    r : array (3,)
-
-    Returns
-    -------
-    array (3, 3)
-    """
+    """Rotation matrix of a rotation vector: :func:`dppla_bench.data.geometry.exp_map`."""
     ang = np.sqrt(r[0] ** 2 + r[1] ** 2 + r[2] ** 2)
     if ang < 1e-12:
         return np.eye(3) + _skew(r)
@@ -93,16 +64,7 @@ def exp_map(r: np.ndarray) -> np.ndarray:
 
 @njit(cache=True)
 def rotvec(R: np.ndarray) -> np.ndarray:
-    """Rotation vector of a rotation matrix (the inverse of :func:`exp_map`).
-
-    Parameters
-    ----------
-    R : array (3, 3)
-
-    Returns
-    -------
-    array (3,)
-    """
+    """Rotation vector of a rotation matrix: :func:`dppla_bench.data.geometry.rotvec`."""
     tr = R[0, 0] + R[1, 1] + R[2, 2]
     c = min(1.0, max(-1.0, 0.5 * (tr - 1.0)))
     ang = np.arccos(c)
