@@ -71,6 +71,31 @@ def test_refine_segments_never_worse_and_keeps_the_floats():
     assert s1 == pytest.approx(ks.spline_sse(X, sk.knots_of(b2, c2)))
 
 
+
+@pytest.mark.parametrize("k", [3, 5])
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_screening_kernel_agrees_with_the_spline_sse(k, seed):
+    from dppla_bench.keys._lsq_screen import lsq_spline_sse
+    X = _signal(400, 3, seed)
+    n = len(X)
+    rng = np.random.default_rng(seed)
+    for m in (0, 5, 60):
+        interior = np.sort(rng.choice(np.arange(2, n - 2), m, replace=False) + rng.uniform(0, 0.9, m))
+        exact = ks.spline_sse(X, interior, k=k)
+        assert lsq_spline_sse(X, ks.full_knots(interior, n, k), k) == pytest.approx(exact, rel=1e-10)
+
+
+@pytest.mark.parametrize("k", [3, 5])
+def test_refine_segments_screened_decides_as_unscreened(monkeypatch, k):
+    X = _signal(600, 3, 5)
+    n = len(X)
+    b, c = np.array([0.0, 100.0, 250.0, 420.0, n - 1.0]), np.array([6, 25, 9, 14])
+    screened = sk.refine_segments(X, b, c, k=k, step=16.0, min_step=1.0, sweeps=2)
+    monkeypatch.setattr(sk, "lsq_spline_sse", lambda *a: -np.inf)  # never screens a candidate out
+    unscreened = sk.refine_segments(X, b, c, k=k, step=16.0, min_step=1.0, sweeps=2)
+    for a, u in zip(screened, unscreened):
+        np.testing.assert_array_equal(a, u)
+
 def test_float_counts():
     assert ks.spline_floats(10, 3) == 3 * 14 + 10
     assert ks.spline_floats(10, 3, uniform=True) == 42

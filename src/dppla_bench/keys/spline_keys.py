@@ -56,9 +56,10 @@ from ..errors import InputError
 from ..methods import exact_method
 from ..methods.costs import density_segmentation, density_table_sse
 from ..signals.validation import check_integer, check_number, check_trajectory
+from ._lsq_screen import SCREEN_ABS, SCREEN_REL, lsq_spline_sse
 from .selection import select_targets
-from .splines import (Fit, check_degree, evaluate_spline, lsq_spline, max_interior_within, refine_knots,
-                      spline_floats, spline_sse)
+from .splines import (Fit, check_degree, evaluate_spline, full_knots, lsq_spline, max_interior_within,
+                      refine_knots, spline_floats, spline_sse)
 
 #: relative spread of the knot spacings below which a result counts as evenly spaced
 EVEN_SPREAD = 0.02
@@ -286,6 +287,11 @@ def refine_segments(X: npt.ArrayLike, boundaries: npt.ArrayLike, counts: npt.Arr
     to a neighbour (floats unchanged). Boundaries stay strictly increasing with at least
     one sample per interval.
 
+    A candidate is first screened by :func:`~dppla_bench.keys._lsq_screen.lsq_spline_sse`
+    (the same fit in one numba pass, to rounding); only those not clearly worse than the
+    best so far are fitted exactly, and every decision is taken on the exact SSE, so the
+    screen changes the time, not the result. Candidates the search revisits are not refitted.
+
     Parameters
     ----------
     X : array (n, d)
@@ -310,12 +316,32 @@ def refine_segments(X: npt.ArrayLike, boundaries: npt.ArrayLike, counts: npt.Arr
     X = check_trajectory(X, min_samples=2)
     b = np.asarray(boundaries, dtype=np.float64).copy()
     c = np.asarray(counts, dtype=np.int64).copy()
+    n = X.shape[0]
+    Xc = np.ascontiguousarray(X)
+    margin = SCREEN_ABS * float((Xc ** 2).sum())
+    seen: dict = {}  # candidate -> its cost (the search revisits some)
 
-    def cost(bb, cc):
+    def cost(bb, cc, best=np.inf):
+        """The candidate's exact SSE; inf where infeasible or, screened, clearly above ``best``.
+
+        ``best`` only decreases during the search, so a candidate screened out once stays
+        out: the memo's inf says "not better", which is all the search asks.
+        """
+        key = (bb.tobytes(), cc.tobytes())
+        if key not in seen:
+            seen[key] = _cost(bb, cc, best)
+        return seen[key]
+
+    def _cost(bb, cc, best):
         if np.any(np.diff(bb) < cc):  # an interval shorter than one sample
             return np.inf
         try:
-            return spline_sse(X, knots_of(bb, cc), k=k)
+            tau = knots_of(bb, cc)
+            if best < np.inf:
+                screened = lsq_spline_sse(Xc, full_knots(tau, n, k), k)
+                if screened > best + SCREEN_REL * best + margin:
+                    return np.inf
+            return spline_sse(X, tau, k=k)
         except (ValueError, np.linalg.LinAlgError):
             return np.inf
 
@@ -331,7 +357,7 @@ def refine_segments(X: npt.ArrayLike, boundaries: npt.ArrayLike, counts: npt.Arr
                     bb[i] += delta
                     if not bb[i - 1] < bb[i] < bb[i + 1]:
                         continue
-                    v = cost(bb, c)
+                    v = cost(bb, c, best)
                     if v < best:
                         b, best, improved = bb, v, True
                         break
@@ -342,7 +368,7 @@ def refine_segments(X: npt.ArrayLike, boundaries: npt.ArrayLike, counts: npt.Arr
                     cc = c.copy()
                     cc[give] -= 1
                     cc[take] += 1
-                    v = cost(b, cc)
+                    v = cost(b, cc, best)
                     if v < best:
                         c, best, improved = cc, v, True
                         break
