@@ -6,7 +6,7 @@ The build folder (``<results>/paper/`` by default) is Typst's compile root::
 
     values.json        every value the text reads (:func:`~.values.paper_values`)
     tables/*.csv       the generated tables
-    figures/<key>.svg  the figures the text cites (the study's SVG files, and those drawn here)
+    figures/<key>.svg  the figures the text cites (the study's SVG files, :data:`FIGURES`)
     manuscript/        a copy of the sources (``paper/``: main.typ, template.typ, sections/, refs.bib)
     page1.png          the first page, for the README
 """
@@ -27,7 +27,6 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from .... import figures as figs
 from ....errors import DpplaError
 from ....utils import write_text
 from ... import claims
@@ -50,6 +49,7 @@ FIGURES: dict[str, tuple[str, str | None]] = {
     "segmentation": ("figures/fig4_segmentation/{gesture}", "synthetic"),
     "synthesis_error": ("figures/fig5_targets_error/{gesture}", "synthetic"),
     "wrist": ("figures/fig6_wrist/{gesture}", "recording"),
+    "rate_distortion": ("figures/rate_distortion", None),
 }
 #: a figure wider than this (pt) spans both columns
 COLUMN_PT = 300.0
@@ -211,7 +211,8 @@ def _svg_size_pt(path: Path) -> tuple[float, float]:
 
 def figure_values(files: Mapping[str, str | os.PathLike]) -> dict[str, dict[str, str]]:
     """What the text knows of each figure: its path under the compile root, its width,
-    whether it spans both columns, and the gesture it shows.
+    whether it spans both columns, and the gesture it shows (the file's name, for a
+    per-gesture figure of :data:`FIGURES`).
 
     Parameters
     ----------
@@ -226,33 +227,11 @@ def figure_values(files: Mapping[str, str | os.PathLike]) -> dict[str, dict[str,
     for key, f in files.items():
         p = Path(f)
         width, height = _svg_size_pt(p)
-        per_gesture = p.parent.name.startswith("fig") and p.parent.name[3:4].isdigit()
+        per_gesture = FIGURES.get(key, ("", None))[1] is not None
         out[key] = {"path": f"/figures/{key}.svg", "width_pt": f"{width:.1f}", "height_pt": f"{height:.1f}",
                     "wide": "yes" if width > COLUMN_PT else "no",
                     "gesture": p.stem if per_gesture else "all gestures"}
     return out
-
-
-def draw_figures(study: pv.Study, out_dir: str | os.PathLike) -> dict[str, Path]:
-    """The figures drawn for the paper from the study's tables (key -> SVG).
-
-    Parameters
-    ----------
-    study : Study
-    out_dir : path
-
-    Returns
-    -------
-    dict
-    """
-    out = Path(out_dir)
-    made = {}
-    rd = study.table("rate_distortion")
-    if rd is not None:
-        fig, _ = figs.fig_rate_distortion_grid(rd)
-        figs.save(fig, str(out / "rate_distortion"))
-        made["rate_distortion"] = out / "rate_distortion.svg"
-    return made
 
 
 def _timestamp(repo: Path | None) -> datetime.datetime:
@@ -313,10 +292,9 @@ def prepare(results_dir: str | os.PathLike, config: Mapping[str, Any], *, manusc
         if not Path(f).exists():
             raise pv.MissingInput(f"the paper needs the figure {f} ({key})")
     build = Path(build_dir) if build_dir is not None else results / "paper"
-    for sub in ("figures", "tables", "manuscript", "drawn"):
+    for sub in ("figures", "tables", "manuscript"):
         shutil.rmtree(build / sub, ignore_errors=True)
     build.mkdir(parents=True, exist_ok=True)
-    files.update(draw_figures(study, build / "drawn"))
     fig_values = figure_values(files)
     values, tables = pv.paper_values(study, figures=fig_values, configfiles=configfiles, repo=repo, run=run)
     (build / "figures").mkdir()
