@@ -6,7 +6,9 @@ max_gap_s: 0.1
 filter:
   cutoff_hz: 10.0
   order: 4
-rates: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95]
+# the paper's grid (0.50-0.95) and three rates beyond it, where the acceleration's fall is
+# seen whole (its shape: where r leaves its plateau); each claim is judged on its own rates
+rates: [0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 0.97, 0.98, 0.99]
 # The differentiation of the instantaneous reference, chosen by the stated criterion of
 # dppla_bench.study.science.kinematics.choose_differentiation: among the candidates whose derivative
 # keeps the band of the position filter (-3 dB at or above the filter's, 8.96 Hz for 10 Hz
