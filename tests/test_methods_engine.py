@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import dppla_bench as db
+from dppla_bench.methods._kernels import exact as ex
 from dppla_bench.methods._kernels import lagrange as lg
 from dppla_bench.methods._kernels.costs import total_error
 from dppla_bench.methods._kernels.relaxed import adjust_count
@@ -119,6 +120,118 @@ def test_penalised_dps_match_the_dense_reference():
         for i in range(1, 60):  # F by its definition, G by the reversed signal
             assert np.isclose(F[i], penalised_optimum(X[: i + 1], lam), rtol=1e-9, atol=1e-12)
         assert np.isclose(G[17], penalised_optimum(X[17:], lam), rtol=1e-9, atol=1e-12)
+
+
+def _dense(args, cand):
+    """Every segment over the candidates, its cost computed (the unpruned reference)."""
+    return lg.build_set(*args, cand, np.zeros(len(cand), np.int64))
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("cost_kind", ["linear", "bezier", "hermite"])
+def test_pruned_penalised_dps_equal_the_dps_over_every_segment(seed, cost_kind):
+    """The exact F and G over every segment, pruned by the fit bound, on rough walks
+    (where the bound is loosest), all samples or a candidate subset, capped or not:
+    the same values as the forward and backward DPs over the full segment set."""
+    rng = np.random.default_rng(300 + seed)
+    n = int(rng.integers(60, 200))
+    X = np.cumsum(rng.normal(size=(n, 3)), axis=0)
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    args = cost_args(Xc, cost_kind, np.gradient(Xc, axis=0) if cost_kind == "hermite" else None)
+    cand = np.arange(n, dtype=np.int64)
+    if seed % 2:
+        cand = np.unique(np.r_[0, rng.choice(np.arange(1, n - 1), n // 2, replace=False), n - 1])
+    span = len(cand) if seed < 4 else 12
+    R = lg.build_set(*args, cand, np.maximum(np.arange(len(cand)) - span, 0))
+    e = float(total_error(*args, cand[np.round(np.linspace(0, len(cand) - 1, 10)).astype(np.int64)]))
+    for lam in (0.0, 0.1 * e / 9, e / 9, 10.0 * e / 9):
+        F, cnt, arg, H = ex.pruned_forward(*args, cand, span, lam, 0.0)
+        G, HG = ex.pruned_backward(*args, cand, span, lam, 0.0)
+        Fr, cr, _ = lg.forward(*R, lam)
+        Gr, _ = lg.backward(*R, lam)
+        assert np.allclose(F, Fr, rtol=1e-12, atol=1e-12 * e)
+        assert np.allclose(G, Gr, rtol=1e-12, atol=1e-12 * e)
+        assert cnt[-1] == cr[-1] and len(lg.chain(arg)) - 1 == cnt[-1]
+        assert np.all(H <= F + 1e-12 * e) and np.all(HG <= G + 1e-12 * e)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_reach_starts_keep_every_segment_the_reduced_costs_keep(seed):
+    """The rows cut by the fit bound hold every segment of the full set that passes
+    the reduced-cost test at the same penalty and threshold (rough walks)."""
+    rng = np.random.default_rng(400 + seed)
+    n = int(rng.integers(60, 200))
+    X = np.cumsum(rng.normal(size=(n, 2)), axis=0)
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    args = cost_args(Xc)
+    cand = np.arange(n, dtype=np.int64)
+    R = _dense(args, cand)
+    M = max(3, n // 10)
+    ub = 1.01 * float(total_error(*args, dppla.plain(args, M, n)))
+    kept = 0
+    for lam in (0.3 * ub / M, ub / M, 3.0 * ub / M):
+        _, _, _, H = ex.pruned_forward(*args, cand, n, lam, 0.0)
+        G, _ = ex.pruned_backward(*args, cand, n, lam, 0.0)
+        thr = ub + lam * (M - 1)
+        starts = ex.reduced_starts(*args, cand, np.zeros(n, np.int64), H, G, lam, thr, 0.0)
+        F = lg.forward(*R, lam)[0]
+        Gr = lg.backward(*R, lam)[0]
+        ptr, pred, _ = lg.reduced_filter(*R, F, Gr, lam, thr * (1 - 1e-12))
+        for i in range(1, n):
+            assert np.all(pred[ptr[i] : ptr[i + 1]] >= starts[i])
+        kept += np.sum(np.arange(n) - starts)
+    assert kept < 0.8 * 3 * n * (n - 1) / 2  # it prunes
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_engine_on_rough_walks_equals_the_unpruned_dp(seed, monkeypatch):
+    """Rough random walks (the reach bound's hard case) at the benchmark's rate and
+    others: the engine returns the plain (unpruned) DP's targets and optimum. The
+    reduced-cost cut over every segment runs on every problem (at these sizes the
+    engine would skip it: the fit bound keeps few segments beyond the window)."""
+    monkeypatch.setattr(_engine, "REACH_FACTOR", 0.0)
+    calls = []
+    reach = _engine.reach_starts
+    monkeypatch.setattr(_engine, "reach_starts", lambda *a: calls.append(1) or reach(*a))
+    rng = np.random.default_rng(500 + seed)
+    n = int(rng.integers(60, 201))
+    X = np.cumsum(rng.normal(size=(n, 3)), axis=0)
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    args = cost_args(Xc)
+    for M in sorted({3, max(3, n // 10), n // 5, n // 2}):
+        t = engine(X, M)
+        assert np.array_equal(t, plain(X, M))
+        if seed == 0 and M <= n // 5:
+            assert np.isclose(direct_error(X, t), slow_dp(X, M), rtol=1e-9, atol=1e-9)
+    if seed == 0:  # a short one against brute force
+        X = X[:14]
+        for M in (3, 4, 6):
+            assert np.isclose(direct_error(X, engine(X, M)), brute_force(X, M)[0], rtol=1e-9, atol=1e-12)
+    assert calls
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_fewest_within_on_rough_walks_equals_the_plain_dp_count_by_count(seed, monkeypatch):
+    """The error-bounded search on rough walks (its segment set cut by the reduced
+    costs over every segment, forced at these sizes): the fewest targets whose
+    optimum is within the limit, by the plain DP for every count."""
+    monkeypatch.setattr(_engine, "REACH_FACTOR", 0.0)
+    calls = []
+    starts = _engine.ex.reduced_starts
+    monkeypatch.setattr(_engine.ex, "reduced_starts", lambda *a: calls.append(1) or starts(*a))
+    rng = np.random.default_rng(600 + seed)
+    n = int(rng.integers(60, 150))
+    X = np.cumsum(rng.normal(size=(n, 3)), axis=0)
+    Xc = np.ascontiguousarray(X - X.mean(axis=0))
+    args = cost_args(Xc)
+    opt = {M: float(total_error(*args, dppla.plain(args, M, n))) for M in range(2, n + 1)}
+    for share in (0.02, 0.1, 0.3):
+        limit = share * opt[3]
+        t, err, proved = _engine.fewest_within(args, limit)
+        fewest = min(M for M in opt if opt[M] <= limit)
+        assert len(t) == fewest and proved == fewest - 1
+        assert err <= limit and np.isclose(err, opt[fewest], rtol=1e-9, atol=1e-12)
+    assert calls
 
 
 @pytest.mark.parametrize("seed", range(4))

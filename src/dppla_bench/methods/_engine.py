@@ -2,8 +2,11 @@
 
 1. A near-optimal solution (the penalised DP over short segments, its count made
    exact) bounds the optimum: ``ub``.
-2. The segment set ``R``: every segment whose ``fit_bound`` is at most ``ub`` (no
-   segment of a better solution is left out), costs computed once and stored.
+2. The segment set ``R``: every segment whose ``fit_bound`` is at most ``ub`` and
+   whose reduced cost at the penalty of step 1, with the exact penalised DPs over
+   every segment (pruned by ``fit_bound``, ``_kernels.exact``) and its ``fit_bound``
+   for its cost, is at most ``ub`` (no segment of a better solution is left out),
+   costs computed once and stored.
 3. The Lagrangian dual ``max_lam F_lam(n - 1) - lam (M - 1)`` is maximised over ``R``;
    a penalised optimum with exactly ``M - 1`` segments is the optimum. Every
    solution met on the way, its count made exact, may lower ``ub``.
@@ -23,6 +26,7 @@ import math
 
 import numpy as np
 
+from ._kernels import exact as ex
 from ._kernels import lagrange as lg
 from ._kernels.costs import BEZIER, HERMITE, LINEAR, total_error
 from ._kernels.sparse import backtrack, layer_ranges, layer_ranges_span, layered_states, sparse_layered
@@ -32,6 +36,11 @@ from ._common import search, to_exact_count, window_set
 SPAN = 3.0
 #: penalties around the optimal one whose DPs bound the layers of each row
 RANGE_FACTORS = (0.9, 0.97, 0.99, 1.0, 1.01, 1.03, 1.1)
+#: the reduced-cost cut of the segment set over every segment (``reach_starts``) runs
+#: where the fit bound alone keeps more than this many times the window set's
+#: segments (a rough signal: measured 20x on a random walk, 3x on a smooth reach,
+#: where the cut costs more than the costs it saves)
+REACH_FACTOR = 4.0
 #: most stored segments (8 bytes each): beyond, the engine gives way to the plain DP.
 #: It happens where ``fit_bound`` prunes little: very few targets (long segments),
 #: or white noise, where one long segment fits no worse than many short ones
@@ -82,6 +91,20 @@ class Bound:
         return self.ub + 1e-9 * (self.ub + abs(lam) * self.M) + 1e-300
 
 
+def reach_starts(args, cand, max_span, jlow, lam, n_segments, bound):
+    """The first start of each row's segments that can be in a solution better than
+    ``ub``: the reduced-cost test at ``lam`` with ``F_lam``, ``G_lam`` over EVERY
+    segment (exact, pruned by ``fit_bound``: ``_kernels.exact.pruned_forward``), the
+    segment's cost bounded below by its ``fit_bound``. Far tighter than ``fit_bound
+    <= ub`` on a rough signal, where one long segment fits under the whole budget.
+    The penalised optimum met on the way is offered to the bound."""
+    slack = bound.cost_slack
+    _, cnt, arg, H = ex.pruned_forward(*args, cand, max_span, lam, slack)
+    bound(arg, int(cnt[-1]))
+    G, _ = ex.pruned_backward(*args, cand, max_span, lam, slack)
+    return ex.reduced_starts(*args, cand, jlow, H, G, lam, bound.threshold(lam) + lam * n_segments, slack)
+
+
 def reduce(R, n_segments, lam, bound):
     """The segments of ``R`` whose reduced cost at ``lam`` does not exceed ``ub``."""
     F, _, _ = lg.forward(*R, lam)
@@ -114,9 +137,11 @@ def reduced_set(args, M, max_span, cand):
     if N * span <= MAX_SEGMENTS:
         W = window_set(args, cand, span)
         lam, _, _ = search(W, K, lam, bound, close=0.01 * K)
-    # 2. every segment that fits under the bound (the window's costs reused),
-    # 3. the dual over them, 4. reduced costs
+    # 2. every segment that fits under the bound and passes the reduced-cost test
+    # over all segments (the window's costs reused), 3. the dual over them, 4. reduced costs
     jlow = lg.fit_starts(*args, cand, max_span, bound.fit_threshold())
+    if np.sum(np.arange(N) - jlow) > REACH_FACTOR * len(W[2]):
+        jlow = np.maximum(jlow, reach_starts(args, cand, max_span, jlow, lam, K, bound))
     if np.sum(np.arange(N) - jlow) > MAX_SEGMENTS:
         raise TooLarge(f"{N} candidates, {M} targets")
     R = lg.extend_set(*args, cand, jlow, W[0], W[2])
@@ -262,14 +287,56 @@ def _crossing(R, limit, kmin, slack):
     raise RuntimeError("the penalty search did not converge (a bug)")
 
 
+#: shortest window of the first penalised DPs of :func:`fewest_within`
+FEWEST_SPAN = 8
+
+
+def _fewest_set(args, cand, jlow, limit, slack):
+    """Step 1 of :func:`fewest_within`: the segments (``jlow[i] <= j < i``, the fit
+    bound) that can be in a chain within the limit with no more segments than a known
+    one within it.
+
+    The known chain (``k_a`` segments, error ``<= limit``) and a penalty ``lam`` come
+    from the crossing over a window set (the segments of the fit bound up to a few
+    mean ones; all of them where that is not many more: then no cut). A chain
+    of ``k <= k_a`` segments and error ``<= limit`` through ``(j, i)`` has
+    ``F(j) + e(j, i) + lam + G(i) <= limit + lam k_a`` for the penalised DPs ``F``, ``G``
+    over EVERY segment (``_kernels.exact``, exact): the rows are cut where the fit
+    bound fails that, and every count up to ``k_a`` keeps all its chains within the
+    limit (no more is ever needed, ``k_a`` being feasible). Far fewer segments than
+    ``fit_bound <= limit`` on a rough signal."""
+    n = len(cand)
+    span = FEWEST_SPAN
+    W = None
+    while W is None or (span < n - 1 and 3 * (n - 1) > span * a[0]):
+        if W is not None:
+            span = min(n - 1, max(2 * span, math.ceil(3 * (n - 1) / a[0])))
+        W = lg.build_set(*args, cand, np.maximum(cand - span, jlow))
+        a, b = _crossing(W, limit, int(lg.count_ranges(W[0], W[1])[0][-1]), slack)
+    if np.sum(cand - jlow) <= REACH_FACTOR * len(W[2]):
+        return lg.extend_set(*args, cand, jlow, W[0], W[2])
+    lam = a[2] if b is None else (b[1] - a[1]) / (a[0] - b[0])
+    F, cnt, arg, H = ex.pruned_forward(*args, cand, n, lam, slack)
+    k = int(cnt[-1])
+    ka = min(a[0], k) if float(F[-1]) - lam * k <= limit else a[0]
+    G, _ = ex.pruned_backward(*args, cand, n, lam, slack)
+    thr = limit * (1 + 1e-9) + slack + lam * ka * (1 + 1e-9) + 1e-300
+    jlow = np.maximum(jlow, ex.reduced_starts(*args, cand, jlow, H, G, lam, thr, slack))
+    if np.sum(cand - jlow) > MAX_SEGMENTS:
+        raise TooLarge(f"{n} samples, error limit {limit}")
+    return lg.extend_set(*args, cand, jlow, W[0], W[2])
+
+
 def fewest_within(args: tuple, limit: float) -> tuple[np.ndarray, float, int]:
     """The fewest targets whose least error (sum of segment costs) is at most ``limit``.
 
     One exact search for every count at once, instead of one DP per count:
 
     1. ``R``: every segment whose ``fit_bound`` is within the limit (with the rounding
-       of one cost): a solution within the limit uses no other, so a count is
-       feasible over ``R`` exactly when it is feasible at all.
+       of one cost) and that can be in a chain within the limit with no more segments
+       than a known one (:func:`_fewest_set`): a solution within the limit with at
+       most that many segments uses no other, so such a count is feasible over ``R``
+       exactly when it is feasible at all.
     2. The penalised DPs over ``R`` find the two adjacent vertices of the lower convex
        hull of the least error per count around the limit: ``a`` within it (its
        chain is optimal for its count), ``b`` beyond. The dual line through both
@@ -314,9 +381,7 @@ def fewest_within(args: tuple, limit: float) -> tuple[np.ndarray, float, int]:
     slack = 1e-12 * float((Xc * Xc).sum())
     tol = 1e-9 * limit + slack
     jlow = lg.fit_starts(*args, cand, n, limit * (1 + 1e-9) + slack)
-    if np.sum(cand - jlow) > MAX_SEGMENTS:
-        raise TooLarge(f"{n} samples, error limit {limit}")
-    R = lg.build_set(*args, cand, jlow)
+    R = _fewest_set(args, cand, jlow, limit, slack)
     kmin_R = int(lg.count_ranges(R[0], R[1])[0][-1])
     a, b = _crossing(R, limit, kmin_R, slack)
     ka = a[0]

@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit, prange
 
 from .config import CACHE, FASTMATH, INLINE, NOGIL, PARALLEL
-from .costs import seg_cost
+from .costs import fit_bound, seg_cost
 
 INF = np.inf
 
@@ -108,3 +108,129 @@ def layered_dp(kind, Xc, S, V, M, max_len, n_chunks, block):
         m -= 1
         targets[m - 1] = i
     return targets, D[off[n - 1] + (M - lo[n - 1])]
+
+
+# --- exact penalised DPs over every segment, pruned by the fit bound -------------
+#
+# ``F_lam(i)`` (``G_lam(j)``), the least ``E + lam k`` of a chain from the first
+# candidate to ``i`` (from ``j`` to the last), over EVERY segment skipping at most
+# ``max_span`` candidates, not over a stored set. A segment costs at least its
+# ``fit_bound`` minus ``slack`` (the rounding of one cost: they are different
+# formulas), and ``fit_bound`` is a least-squares fit error, so it is superadditive
+# over disjoint runs of samples: ``fit(a, b) >= fit(a, c) + fit(c + 1, b)``. Hence,
+# with ``H(j) = min_{j' <= j} F(j') + fit(j', j)`` (the chains to ``j`` whose last
+# segment is relaxed to its fit), every start ``j' <= j`` of a segment ending at
+# ``i`` gives at least ``H(j) + fit(j + 1, i) + lam``: once that exceeds the best
+# value found for ``i``, the scan of row ``i`` stops, and the result is the exact
+# ``F_lam`` (the minimum over all segments) at the cost of the segments within
+# reach of the bound. ``H(i)`` (a lower bound of it: the rounding slack is taken
+# off every fit) comes from the same scan, stopped by the same bound. On a rough
+# signal (a random walk) the reach is a few mean segments, where ``fit_bound <= ub``
+# (a single segment under the whole budget) reaches a hundred times farther.
+
+
+@njit(cache=CACHE, nogil=NOGIL)
+def pruned_forward(kind, Xc, S, V, cand, max_span, lam, slack):
+    """``(F, cnt, arg, H)``: ``F_lam`` over every segment (ties to fewer segments, as
+    ``lagrange.forward``), its segment counts, best predecessors, and the lower
+    bounds ``H[j] <= min_{j' <= j} F(j') + fit_bound(cand[j'], cand[j])``."""
+    N = cand.shape[0]
+    F = np.full(N, INF)
+    H = np.empty(N)
+    cnt = np.zeros(N, np.int64)
+    arg = np.zeros(N, np.int64)
+    F[0] = 0.0
+    H[0] = 0.0
+    for i in range(1, N):
+        b = cand[i]
+        best = INF
+        bc = 0
+        bj = -1
+        h = INF  # min over the starts scanned of F(j) + fit(j, i)
+        g = INF  # the bound of the starts not scanned
+        fit_next = 0.0  # fit(cand[j + 1], b), reused where cand[j] + 1 == cand[j + 1]
+        for j in range(i - 1, -1, -1):
+            # every start <= j: F(j') + fit(j', i) >= g
+            if cand[j] + 1 == cand[j + 1]:
+                g = H[j] + fit_next - slack
+            else:
+                g = H[j] + fit_bound(kind, Xc, S, V, cand[j] + 1, b) - slack
+            if g >= min(h, best) and g + lam > best:
+                g = INF
+                break
+            fit_next = fit_bound(kind, Xc, S, V, cand[j], b)
+            if j < i - max_span:
+                continue  # too long a segment: only the bound H goes on
+            f = F[j] + fit_next - slack
+            h = min(h, f)
+            if f + lam > best:
+                continue
+            v = F[j] + seg_cost(kind, Xc, S, V, cand[j], b) + lam
+            if v < best or (v == best and cnt[j] + 1 < bc):
+                best = v
+                bc = cnt[j] + 1
+                bj = j
+        F[i] = best
+        cnt[i] = bc
+        arg[i] = bj
+        H[i] = min(h, best, g)
+    return F, cnt, arg, H
+
+
+@njit(cache=CACHE, nogil=NOGIL)
+def pruned_backward(kind, Xc, S, V, cand, max_span, lam, slack):
+    """``(G, H)``: ``G_lam`` over every segment and the lower bounds
+    ``H[i] <= min_{i' >= i} G(i') + fit_bound(cand[i], cand[i'])``, by the bound of
+    :func:`pruned_forward` mirrored."""
+    N = cand.shape[0]
+    G = np.full(N, INF)
+    H = np.empty(N)
+    G[N - 1] = 0.0
+    H[N - 1] = 0.0
+    for j in range(N - 2, -1, -1):
+        a = cand[j]
+        best = INF
+        h = INF
+        g = INF
+        fit_prev = 0.0  # fit(a, cand[i - 1]), reused where cand[i] - 1 == cand[i - 1]
+        for i in range(j + 1, N):
+            # every end >= i: fit(a, i') + G(i') >= g
+            if cand[i] - 1 == cand[i - 1]:
+                g = H[i] + fit_prev - slack
+            else:
+                g = H[i] + fit_bound(kind, Xc, S, V, a, cand[i] - 1) - slack
+            if g >= min(h, best) and g + lam > best:
+                g = INF
+                break
+            fit_prev = fit_bound(kind, Xc, S, V, a, cand[i])
+            if i > j + max_span:
+                continue
+            f = G[i] + fit_prev - slack
+            h = min(h, f)
+            if f + lam > best:
+                continue
+            v = G[i] + seg_cost(kind, Xc, S, V, a, cand[i]) + lam
+            if v < best:
+                best = v
+        G[j] = best
+        H[j] = min(h, best, g)
+    return G, H
+
+
+@njit(cache=CACHE, parallel=PARALLEL, nogil=NOGIL)
+def reduced_starts(kind, Xc, S, V, cand, jlow, H, G, lam, thr, slack):
+    """For each candidate ``i``, the first start ``j >= jlow[i]`` such that no segment
+    ``(j', i)``, ``j' < j``, has ``F(j') + e(j', i) + lam + G(i) <= thr`` (the
+    reduced-cost test of ``lagrange.reduced_filter``, with ``F``, ``G`` over every
+    segment: it keeps every segment of a chain within ``thr``), by the bound of
+    :func:`pruned_forward` (``H`` from it). ``(i - 1, i)`` is always kept."""
+    N = cand.shape[0]
+    out = np.zeros(N, np.int64)
+    for i in prange(1, N):
+        b = cand[i]
+        r = thr - lam - G[i] + slack
+        j = i - 1
+        while j > jlow[i] and H[j - 1] + fit_bound(kind, Xc, S, V, cand[j - 1] + 1, b) <= r:
+            j -= 1
+        out[i] = j
+    return out
