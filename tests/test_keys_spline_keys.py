@@ -72,6 +72,18 @@ def test_refine_segments_never_worse_and_keeps_the_floats():
 
 
 
+
+def test_knots_of_is_numpy_linspace_bit_for_bit():
+    rng = np.random.default_rng(3)
+    for trial in range(300):
+        n, K = int(rng.integers(50, 5000)), int(rng.integers(1, 20))
+        b = np.r_[0.0, np.sort(rng.uniform(1, n - 2, K - 1)), n - 1.0]
+        if trial % 2:
+            b = np.round(b * 8) / 8
+        c = rng.integers(1, 40, K)
+        ref = np.concatenate([np.linspace(b[i], b[i + 1], int(m) + 1)[1:] for i, m in enumerate(c)])[:-1]
+        np.testing.assert_array_equal(sk.knots_of(b, c), ref)
+
 @pytest.mark.parametrize("k", [3, 5])
 @pytest.mark.parametrize("seed", [0, 1])
 def test_the_screening_kernel_agrees_with_the_spline_sse(k, seed):

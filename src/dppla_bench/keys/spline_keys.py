@@ -172,8 +172,18 @@ def knots_of(boundaries: npt.ArrayLike, counts: npt.ArrayLike) -> npt.NDArray[np
     array (sum m - 1,)
     """
     b = np.asarray(boundaries, dtype=np.float64)
-    pieces = [np.linspace(b[i], b[i + 1], int(m) + 1)[1:] for i, m in enumerate(counts)]
-    return np.concatenate(pieces)[:-1]
+    m = np.asarray(counts, dtype=np.int64)
+    step = (b[1:] - b[:-1]) / np.maximum(m, 1)
+    if m.size == 0 or np.any(m < 1) or np.any(step == 0):  # numpy's own special cases, as it does them
+        pieces = [np.linspace(b[i], b[i + 1], int(c) + 1)[1:] for i, c in enumerate(counts)]
+        return np.concatenate(pieces)[:-1]
+    # every segment at once, rounded as np.linspace(a, b, m + 1)[1:]: j * step + a, the last b itself
+    seg = np.repeat(np.arange(m.size), m)
+    ends = np.cumsum(m)
+    j = np.arange(1, ends[-1] + 1, dtype=np.float64) - np.repeat(ends - m, m)
+    y = j * step[seg] + b[:-1][seg]
+    y[ends - 1] = b[1:]
+    return y[:-1]
 
 
 def level_counts(n: int, *, min_spacing: float = 1.25, ratio: float = 1.08) -> npt.NDArray[np.int64]:
