@@ -144,9 +144,11 @@ def test_pruned_penalised_dps_equal_the_dps_over_every_segment(seed, cost_kind):
     span = len(cand) if seed < 4 else 12
     R = lg.build_set(*args, cand, np.maximum(np.arange(len(cand)) - span, 0))
     e = float(total_error(*args, cand[np.round(np.linspace(0, len(cand) - 1, 10)).astype(np.int64)]))
-    for lam in (0.0, 0.1 * e / 9, e / 9, 10.0 * e / 9):
-        F, cnt, arg, H = ex.pruned_forward(*args, cand, span, lam, 0.0)
-        G, HG = ex.pruned_backward(*args, cand, span, lam, 0.0)
+    none = (np.zeros(0, np.int64), np.zeros(0))
+    W = lg.build_set(*args, cand, np.maximum(np.arange(len(cand)) - 5, 0))  # costs read from it
+    for lam, known in zip((0.0, 0.1 * e / 9, e / 9, 10.0 * e / 9), (none, (W[0], W[2])) * 2):
+        F, cnt, arg, H = ex.pruned_forward(*args, cand, span, lam, 0.0, *known)
+        G, HG = ex.pruned_backward(*args, cand, span, lam, 0.0, *known)
         Fr, cr, _ = lg.forward(*R, lam)
         Gr, _ = lg.backward(*R, lam)
         assert np.allclose(F, Fr, rtol=1e-12, atol=1e-12 * e)
@@ -170,8 +172,8 @@ def test_reach_starts_keep_every_segment_the_reduced_costs_keep(seed):
     ub = 1.01 * float(total_error(*args, dppla.plain(args, M, n)))
     kept = 0
     for lam in (0.3 * ub / M, ub / M, 3.0 * ub / M):
-        _, _, _, H = ex.pruned_forward(*args, cand, n, lam, 0.0)
-        G, _ = ex.pruned_backward(*args, cand, n, lam, 0.0)
+        _, _, _, H = ex.pruned_forward(*args, cand, n, lam, 0.0, np.zeros(0, np.int64), np.zeros(0))
+        G, _ = ex.pruned_backward(*args, cand, n, lam, 0.0, np.zeros(0, np.int64), np.zeros(0))
         thr = ub + lam * (M - 1)
         starts = ex.reduced_starts(*args, cand, np.zeros(n, np.int64), H, G, lam, thr, 0.0)
         F = lg.forward(*R, lam)[0]

@@ -23,6 +23,7 @@ candidates.
 """
 
 import math
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -91,7 +92,16 @@ class Bound:
         return self.ub + 1e-9 * (self.ub + abs(lam) * self.M) + 1e-300
 
 
-def reach_starts(args, cand, max_span, jlow, lam, n_segments, bound):
+def _both_ways(args, cand, max_span, lam, slack, W):
+    """The exact forward and backward penalised DPs over every segment (W's costs
+    read), side by side in two threads (the kernels release the GIL)."""
+    with ThreadPoolExecutor(2) as pool:
+        back = pool.submit(ex.pruned_backward, *args, cand, max_span, lam, slack, W[0], W[2])
+        fwd = ex.pruned_forward(*args, cand, max_span, lam, slack, W[0], W[2])
+        return fwd, back.result()
+
+
+def reach_starts(args, cand, max_span, jlow, lam, n_segments, bound, W):
     """The first start of each row's segments that can be in a solution better than
     ``ub``: the reduced-cost test at ``lam`` with ``F_lam``, ``G_lam`` over EVERY
     segment (exact, pruned by ``fit_bound``: ``_kernels.exact.pruned_forward``), the
@@ -99,9 +109,8 @@ def reach_starts(args, cand, max_span, jlow, lam, n_segments, bound):
     <= ub`` on a rough signal, where one long segment fits under the whole budget.
     The penalised optimum met on the way is offered to the bound."""
     slack = bound.cost_slack
-    _, cnt, arg, H = ex.pruned_forward(*args, cand, max_span, lam, slack)
+    (_, cnt, arg, H), (G, _) = _both_ways(args, cand, max_span, lam, slack, W)
     bound(arg, int(cnt[-1]))
-    G, _ = ex.pruned_backward(*args, cand, max_span, lam, slack)
     return ex.reduced_starts(*args, cand, jlow, H, G, lam, bound.threshold(lam) + lam * n_segments, slack)
 
 
@@ -141,7 +150,7 @@ def reduced_set(args, M, max_span, cand):
     # over all segments (the window's costs reused), 3. the dual over them, 4. reduced costs
     jlow = lg.fit_starts(*args, cand, max_span, bound.fit_threshold())
     if np.sum(np.arange(N) - jlow) > REACH_FACTOR * len(W[2]):
-        jlow = np.maximum(jlow, reach_starts(args, cand, max_span, jlow, lam, K, bound))
+        jlow = np.maximum(jlow, reach_starts(args, cand, max_span, jlow, lam, K, bound, W))
     if np.sum(np.arange(N) - jlow) > MAX_SEGMENTS:
         raise TooLarge(f"{N} candidates, {M} targets")
     R = lg.extend_set(*args, cand, jlow, W[0], W[2])
@@ -316,10 +325,9 @@ def _fewest_set(args, cand, jlow, limit, slack):
     if np.sum(cand - jlow) <= REACH_FACTOR * len(W[2]):
         return lg.extend_set(*args, cand, jlow, W[0], W[2])
     lam = a[2] if b is None else (b[1] - a[1]) / (a[0] - b[0])
-    F, cnt, arg, H = ex.pruned_forward(*args, cand, n, lam, slack)
+    (F, cnt, arg, H), (G, _) = _both_ways(args, cand, n, lam, slack, W)
     k = int(cnt[-1])
     ka = min(a[0], k) if float(F[-1]) - lam * k <= limit else a[0]
-    G, _ = ex.pruned_backward(*args, cand, n, lam, slack)
     thr = limit * (1 + 1e-9) + slack + lam * ka * (1 + 1e-9) + 1e-300
     jlow = np.maximum(jlow, ex.reduced_starts(*args, cand, jlow, H, G, lam, thr, slack))
     if np.sum(cand - jlow) > MAX_SEGMENTS:

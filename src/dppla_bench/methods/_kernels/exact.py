@@ -130,11 +130,14 @@ def layered_dp(kind, Xc, S, V, M, max_len, n_chunks, block):
 
 
 @njit(cache=CACHE, nogil=NOGIL)
-def pruned_forward(kind, Xc, S, V, cand, max_span, lam, slack):
+def pruned_forward(kind, Xc, S, V, cand, max_span, lam, slack, kptr, kcost):
     """``(F, cnt, arg, H)``: ``F_lam`` over every segment (ties to fewer segments, as
     ``lagrange.forward``), its segment counts, best predecessors, and the lower
-    bounds ``H[j] <= min_{j' <= j} F(j') + fit_bound(cand[j'], cand[j])``."""
+    bounds ``H[j] <= min_{j' <= j} F(j') + fit_bound(cand[j'], cand[j])``. The costs
+    of a known dense set ``(kptr, kcost)`` (a window set; empty: none) are read, not
+    recomputed."""
     N = cand.shape[0]
+    known = kptr.shape[0] > 0
     F = np.full(N, INF)
     H = np.empty(N)
     cnt = np.zeros(N, np.int64)
@@ -165,7 +168,12 @@ def pruned_forward(kind, Xc, S, V, cand, max_span, lam, slack):
             h = min(h, f)
             if f + lam > best:
                 continue
-            v = F[j] + seg_cost(kind, Xc, S, V, cand[j], b) + lam
+            q = i - 1 - j
+            if known and q < kptr[i + 1] - kptr[i]:
+                e = kcost[kptr[i] + q]
+            else:
+                e = seg_cost(kind, Xc, S, V, cand[j], b)
+            v = F[j] + e + lam
             if v < best or (v == best and cnt[j] + 1 < bc):
                 best = v
                 bc = cnt[j] + 1
@@ -178,11 +186,12 @@ def pruned_forward(kind, Xc, S, V, cand, max_span, lam, slack):
 
 
 @njit(cache=CACHE, nogil=NOGIL)
-def pruned_backward(kind, Xc, S, V, cand, max_span, lam, slack):
+def pruned_backward(kind, Xc, S, V, cand, max_span, lam, slack, kptr, kcost):
     """``(G, H)``: ``G_lam`` over every segment and the lower bounds
     ``H[i] <= min_{i' >= i} G(i') + fit_bound(cand[i], cand[i'])``, by the bound of
-    :func:`pruned_forward` mirrored."""
+    :func:`pruned_forward` mirrored (the known costs read likewise)."""
     N = cand.shape[0]
+    known = kptr.shape[0] > 0
     G = np.full(N, INF)
     H = np.empty(N)
     G[N - 1] = 0.0
@@ -209,7 +218,12 @@ def pruned_backward(kind, Xc, S, V, cand, max_span, lam, slack):
             h = min(h, f)
             if f + lam > best:
                 continue
-            v = G[i] + seg_cost(kind, Xc, S, V, a, cand[i]) + lam
+            q = i - 1 - j
+            if known and q < kptr[i + 1] - kptr[i]:
+                e = kcost[kptr[i] + q]
+            else:
+                e = seg_cost(kind, Xc, S, V, a, cand[i])
+            v = G[i] + e + lam
             if v < best:
                 best = v
         G[j] = best
