@@ -55,25 +55,26 @@ def lsq_spline_sse(Y, t, k):
     c = np.zeros((nc, d))  # right-hand side, then the coefficients
     h = np.empty(kp)
     hh = np.empty(kp)
+    inv = np.zeros((kp, kp))  # the knot interval's 1 / (t[ell + i] - t[ell + i - j]), 0 where empty
     ell = k
     for s in range(n):
         x = float(s)
-        while ell < nc - 1 and x >= t[ell + 1]:
-            ell += 1
+        if s == 0 or (ell < nc - 1 and x >= t[ell + 1]):
+            while ell < nc - 1 and x >= t[ell + 1]:
+                ell += 1
+            for j in range(1, kp):
+                for i in range(1, j + 1):
+                    span = t[ell + i] - t[ell + i - j]
+                    inv[j, i] = 1.0 / span if span > 0.0 else 0.0
         h[0] = 1.0
-        for j in range(1, kp):
+        for j in range(1, kp):  # Cox-de Boor: the non-zero B-splines of degree j at x
             for i in range(j):
                 hh[i] = h[i]
             h[0] = 0.0
             for i in range(1, j + 1):
-                xb = t[ell + i]
-                xa = t[ell + i - j]
-                if xb == xa:
-                    h[i] = 0.0
-                    continue
-                w = hh[i - 1] / (xb - xa)
-                h[i - 1] += w * (xb - x)
-                h[i] = w * (x - xa)
+                w = hh[i - 1] * inv[j, i]
+                h[i - 1] += w * (t[ell + i] - x)
+                h[i] = w * (x - t[ell + i - j])
         f = ell - k
         first[s] = f
         for a in range(kp):
