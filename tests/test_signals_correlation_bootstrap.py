@@ -69,3 +69,15 @@ def test_partial_correlation_replicates_and_bad_input():
         TimeBlocks.draw(10.0, 0.0, 10, seed=0)
     with pytest.raises(InputError, match="same length"):
         correlate(x, y[:-1], log=False)
+
+
+@pytest.mark.parametrize("m", [1, 2, 6, 17])
+def test_window_sums_are_numpys_to_the_last_bit(m):
+    rng = np.random.default_rng(m)
+    blocks = TimeBlocks.draw(40.0, 1.0, 300, seed=m)
+    t = np.sort(rng.uniform(0.0, 40.0, 3000))
+    V = rng.standard_normal((3000, m)) ** 3
+    P = np.vstack([np.zeros((1, m)), np.cumsum(V, axis=0)])
+    lo = np.searchsorted(t, blocks.starts, side="left")
+    hi = np.searchsorted(t, blocks.starts + blocks.length, side="left")
+    np.testing.assert_array_equal(blocks.sums(t, V), (P[hi] - P[lo]).sum(axis=1))

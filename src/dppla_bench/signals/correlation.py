@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 import zlib
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -23,6 +24,7 @@ import numpy.typing as npt
 from scipy.stats import rankdata
 
 from ..errors import InputError
+from ._block_sums import window_sums
 from .validation import check_integer, check_positive
 
 #: measures and whether they are correlated on logs (docs/design.md 3)
@@ -127,9 +129,21 @@ class TimeBlocks:
         t = np.asarray(times, float)
         V = np.asarray(columns, float)
         P = np.vstack([np.zeros((1, V.shape[1])), np.cumsum(V, axis=0)])
-        lo = np.searchsorted(t, self.starts, side="left")
-        hi = np.searchsorted(t, self.starts + self.length, side="left")
-        return (P[hi] - P[lo]).sum(axis=1)
+        order, first, past = self._sorted_windows
+        lo = np.empty(order.size, dtype=np.intp)
+        hi = np.empty(order.size, dtype=np.intp)
+        lo[order] = np.searchsorted(t, first, side="left")  # sorted queries: numpy's fast path
+        hi[order] = np.searchsorted(t, past, side="left")
+        lo, hi = lo.reshape(self.starts.shape), hi.reshape(self.starts.shape)
+        if V.shape[1] == 1:  # numpy sums a single column pairwise: keep its rounding
+            return (P[hi] - P[lo]).sum(axis=1)
+        return window_sums(P, lo, hi)
+
+    @cached_property
+    def _sorted_windows(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The windows in the order of their starts: that order, their starts and their ends."""
+        order = np.argsort(self.starts, axis=None, kind="stable")
+        return order, self.starts.ravel()[order], (self.starts + self.length).ravel()[order]
 
 
 def _pearson_rows(A, B):
