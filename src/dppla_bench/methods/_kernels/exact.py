@@ -237,14 +237,38 @@ def reduced_starts(kind, Xc, S, V, cand, jlow, H, G, lam, thr, slack):
     ``(j', i)``, ``j' < j``, has ``F(j') + e(j', i) + lam + G(i) <= thr`` (the
     reduced-cost test of ``lagrange.reduced_filter``, with ``F``, ``G`` over every
     segment: it keeps every segment of a chain within ``thr``), by the bound of
-    :func:`pruned_forward` (``H`` from it). ``(i - 1, i)`` is always kept."""
+    :func:`pruned_forward` (``H`` from it). ``(i - 1, i)`` is always kept.
+
+    The test at ``j`` (``H[j] + fit(cand[j] + 1, b) > r``) clears every start ``<= j``
+    at once, so ANY start that fails it bounds the row: one is found by doubling
+    steps down from ``i - 2``, then moved up by bisection towards the last that
+    passed (O(log) fits a row instead of one per start; the row may keep a few
+    starts more than the first failure from the top would, never fewer)."""
     N = cand.shape[0]
     out = np.zeros(N, np.int64)
     for i in prange(1, N):
         b = cand[i]
         r = thr - lam - G[i] + slack
-        j = i - 1
-        while j > jlow[i] and H[j - 1] + fit_bound(kind, Xc, S, V, cand[j - 1] + 1, b) <= r:
-            j -= 1
-        out[i] = j
+        lowest = jlow[i]
+        start = lowest
+        p = i - 1  # the last start known to pass (or the row's end)
+        q = i - 2
+        step = 1
+        found = False
+        while q >= lowest:
+            if H[q] + fit_bound(kind, Xc, S, V, cand[q] + 1, b) > r:
+                found = True
+                break
+            p = q
+            step *= 2
+            q = max(p - step, lowest) if p > lowest else lowest - 1
+        if found:
+            while p - q > 1:
+                m = (p + q) // 2
+                if H[m] + fit_bound(kind, Xc, S, V, cand[m] + 1, b) > r:
+                    q = m
+                else:
+                    p = m
+            start = q + 1
+        out[i] = min(max(start, lowest), i - 1)
     return out
