@@ -17,7 +17,6 @@ or better is evaluated exactly, so the search's decisions and results are unchan
 import numpy as np
 from numba import njit
 
-from ..methods._kernels.config import CACHE
 
 #: a candidate whose screened SSE exceeds the best by more than this share of it (plus
 #: :data:`SCREEN_ABS` of the data's squared norm) is rejected without its exact SSE
@@ -26,7 +25,7 @@ SCREEN_REL = 1e-9
 SCREEN_ABS = 1e-12
 
 
-@njit(cache=CACHE)
+@njit(cache=True)
 def lsq_spline_sse(Y, t, k):
     """SSE of the least-squares spline of degree ``k`` on the full knot vector ``t``.
 
