@@ -5,7 +5,7 @@ the code:
 
 - ``compression-schemes.md``: one row per scheme of the rate-distortion registry
   (:data:`dppla_bench.compression.rate_distortion.SCHEMES` and ``BLENDER``), with its
-  label, family, reconstruction kind, what it needs and its one-sentence ``about``;
+  label, family, form (what it fits), what it needs and its one-sentence ``about``;
   and whether the study's config (``config/config.yaml``) runs it.
 - ``reference/cli.md``: the ``--help`` of ``dppla-bench`` and of each of its
   subcommands, as the installed command prints it (at a fixed width of 100 columns).
@@ -62,7 +62,7 @@ def schemes_markdown() -> str:
 
     registry = {**rd.SCHEMES, **rd.BLENDER}
     gestures, skeletons = _study_schemes()
-    kinds = {"linear": "linear keys", "bezier": "Bezier keys", "hermite": "Hermite keys",
+    forms = {"linear": "linear keys", "bezier": "Bezier keys", "hermite": "Hermite keys",
              "spline": "uniform keys, cubic spline", "budget": "spline or keys at a float budget",
              "blender": "Blender's Decimate"}
     lines = [
@@ -104,13 +104,13 @@ def schemes_markdown() -> str:
         for name, s in rows:
             where = [w for w, inside in (("gestures", name in gestures), ("whole postures", name in skeletons))
                      if inside]
-            if s.kind == "blender":
+            if s.form == "blender":
                 where = ["gestures, whole postures (where bpy imports)"]
             needs = ", ".join(f"`{n}`" for n in s.needs) or "-"
-            kind = kinds.get(s.kind, s.kind)
+            form = forms.get(s.form, s.form)
             if s.method:
-                kind += f" (`{s.method}`)"
-            lines.append(f"| `{name}` | {_cell(s.title(name))} | {_cell(kind)} | {needs} | "
+                form += f" (`{s.method}`)"
+            lines.append(f"| `{name}` | {_cell(s.title(name))} | {_cell(form)} | {needs} | "
                          f"{_cell(', '.join(where) or 'no')} | {_cell(s.about)} |")
         lines.append("")
     others = sorted({s.family for s in registry.values()} - {f for f, _, _ in families})
