@@ -40,6 +40,19 @@ def test_the_nominal_95_interval_covers_the_truth_in_at_least_90_of_200_replicat
     assert hits >= 180, f"coverage {hits / 200:.3f}"
 
 
+def test_with_four_blocks_the_interval_under_covers_as_the_docs_say():
+    """A short recording (4 s of one-second blocks, as basket_sprint's 4-6) leaves the
+    bootstrap few blocks to draw: the nominal 95% interval covers in about 84% of 200
+    replicates (docs/study.md states it; 30 s covers 94.5%). The floor guards the number said."""
+    rho, hits = 0.6, 0
+    for rep in range(200):
+        z = _ar_pairs(np.random.default_rng(rep), 80, rho, phi=0.8)
+        c, _ = correlate(z[:, 0], z[:, 1], log=False, times=np.arange(80) / 20.0,
+                         blocks=TimeBlocks.draw(4.0, 1.0, 500, seed=rep))
+        hits += c["ci_low"] <= rho <= c["ci_high"]
+    assert 0.78 <= hits / 200 < 0.95, f"coverage {hits / 200:.3f}"
+
+
 def test_paired_differences_see_what_independent_intervals_hide():
     rng = np.random.default_rng(0)
     n = 400
