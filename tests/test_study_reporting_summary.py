@@ -138,3 +138,43 @@ def test_the_comparisons_are_listed_per_family_the_controls_apart():
     assert "on the domain (3 comparisons in 3 families" in head and "controls apart" in head
     plan = "\n".join(plan_lines(load_plan(PLAN)))
     assert "one family per rate (0.80, 0.90, 0.95" in plan and "the controls' apart" in plan
+
+
+def _differences(rates=(0.80, 0.90, 0.95, 0.97, 0.98), planned=(0.80, 0.90, 0.95)):
+    rows = []
+    for base in ("uniform", "douglas_peucker"):
+        for rate in rates:
+            behind = base == "uniform" and rate == 0.98  # the one baseline ahead, beyond the plan
+            v = -0.2 if behind else 0.05
+            rows.append({"baseline": base, "measure": "curvature", "rate": rate, "planned": rate in planned,
+                         "n_units": 12, "value": v, "low": v - 0.1 if behind else -0.01, "high": v + 0.1})
+    return pd.DataFrame(rows)
+
+
+def test_beyond_the_planned_rates_a_baseline_ahead_is_named_with_its_difference():
+    from dppla_bench.study.reporting.summary import beyond_line
+
+    (line,) = beyond_line(_differences())
+    assert "(0.97-0.98;" in line and "exact DPPLA ahead in 0 of 4, a baseline ahead in 1" in line
+    assert "curvature r vs uniform at 0.98 (-0.200 [-0.300, -0.100])" in line
+    # nothing beyond the planned rates, or no plan of rates: no bullet
+    assert beyond_line(_differences(rates=(0.80, 0.90, 0.95))) == []
+    assert beyond_line(_differences(planned=())) == []
+
+
+def test_the_differences_table_pools_every_rate_and_marks_the_planned_ones():
+    j, md = _judged()
+    d = j.differences
+    assert sorted(d["rate"].unique()) == sorted(RATES) and set(d["baseline"]) == {"uniform"}
+    # the slow obvious reference: each gesture's difference, averaged over a family's seeds
+    # (one unit), then over the two units (reach, salsa)
+    corr, _ = _tables()
+    v = corr[(corr["measure"] == "velocity") & (corr["reference"] == "estimated")]
+    w = v.pivot_table(index=["family", "gesture", "rate"], columns="method", values="pearson")
+    per_unit = (w["dppla"] - w["uniform"]).groupby(["family", "rate"]).mean()
+    expected = per_unit.groupby("rate").mean()
+    cur = d[d["measure"] == "velocity"].set_index("rate")["value"]
+    assert np.allclose(cur.sort_index().to_numpy(), expected.sort_index().to_numpy(), atol=1e-12)
+    assert ((d["low"] <= d["value"]) & (d["value"] <= d["high"]) & (d["n_units"] == 2)).all()
+    planned = {round(r, 4) for r in PLAN.get("comparison_rates", [])}
+    assert d["planned"].tolist() == [round(r, 4) in planned for r in d["rate"]]

@@ -34,6 +34,7 @@ rule judge_claims:
             category="Paper comparison",
         ),
         breakpoints="{study}/tables/breakpoints.csv",
+        differences="{study}/tables/differences.csv",
     log:
         "{study}/logs/judge_claims.log",
     benchmark:
@@ -80,6 +81,7 @@ rule write_summary:
         verdicts=rules.judge_claims.output.verdicts,
         comparisons=rules.judge_claims.output.comparisons,
         breakpoints=rules.judge_claims.output.breakpoints,
+        differences=rules.judge_claims.output.differences,
         sensitivity=RUNS.full_only("aggregate_sensitivity", "table"),
         timescale=RUNS.full_only("timescale", "table"),
         differentiation=RUNS.full_only("aggregate_differentiation", "table"),

@@ -22,6 +22,7 @@ rule build_paper:
         verdicts=rules.judge_claims.output.verdicts,
         comparisons=rules.judge_claims.output.comparisons,
         breakpoints=rules.judge_claims.output.breakpoints,
+        differences=rules.judge_claims.output.differences,
         summary=rules.write_summary.output.summary,
         gestures=rules.aggregate_tables.output.gestures,
         segmentation=rules.aggregate_tables.output.segmentation,

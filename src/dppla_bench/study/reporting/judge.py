@@ -36,6 +36,13 @@ class Judgement:
         The per-unit verdicts as Markdown.
     breakpoints : pandas.DataFrame
         The acceleration breakpoints against both references.
+    secondary : pandas.DataFrame or None
+        The secondary endpoints.
+    differences : pandas.DataFrame or None
+        Exact minus each baseline pooled over the domain at every rate of the grid, with
+        its 95% t interval over units and whether the rate is one of the plan's
+        comparison rates (:func:`differences_table`; the numbers behind figure 3's
+        right column).
     """
 
     primary: pd.DataFrame
@@ -44,6 +51,7 @@ class Judgement:
     markdown: str
     breakpoints: pd.DataFrame
     secondary: pd.DataFrame | None = None
+    differences: pd.DataFrame | None = None
 
 
 def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFrame | None,
@@ -75,7 +83,43 @@ def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | No
     comp = claims.comparisons(paired, seg, synth, p, method=method)
     breaks = pd.concat([breakpoints(corr, gestures, reference=r) for r in references], ignore_index=True)
     return Judgement(primary=primary, verdicts=verdicts, comparisons=comp,
-                     markdown=claims.verdicts_markdown(verdicts), breakpoints=breaks, secondary=secondary)
+                     markdown=claims.verdicts_markdown(verdicts), breakpoints=breaks, secondary=secondary,
+                     differences=differences_table(corr, paired, p, method=method))
+
+
+#: columns of :func:`differences_table`
+DIFFERENCE_COLUMNS = ["baseline", "measure", "rate", "planned", "n_units", "value", "low", "high"]
+
+
+def differences_table(corr: pd.DataFrame, paired: pd.DataFrame, plan: claims.Plan, *,
+                      method: str) -> pd.DataFrame:
+    """Exact minus each baseline, pooled over the domain at every rate of the grid.
+
+    The planned comparisons (:func:`claims.comparisons`) test a few rates, corrected; this
+    table gives every rate, uncorrected, so that a difference beyond the planned rates is
+    seen and said (an exploratory reading: ``planned`` is False there).
+
+    Parameters
+    ----------
+    corr, paired : pandas.DataFrame
+        ``tables/correlations.csv`` and ``tables/paired.csv``.
+    plan : Plan
+    method : str
+        The exact method.
+
+    Returns
+    -------
+    pandas.DataFrame
+        :data:`DIFFERENCE_COLUMNS`: ``value`` the pooled ``r(exact) - r(baseline)``,
+        ``low``/``high`` its 95% t interval over the domain's units.
+    """
+    if not len(paired):
+        return pd.DataFrame(columns=DIFFERENCE_COLUMNS)
+    _, d = claims.domain_curves(corr, paired, plan, methods=(method, *plan.baselines))
+    d = d.rename(columns={"method": "baseline"})
+    planned = {round(float(r), 4) for r in plan.comparison_rates}
+    d = d.assign(planned=[round(float(r), 4) in planned for r in d["rate"]])
+    return d[DIFFERENCE_COLUMNS].reset_index(drop=True)
 
 
 def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame, breaks: pd.DataFrame, *,
@@ -83,7 +127,8 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
                   sensitivity: pd.DataFrame | None = None,
                   timescale: pd.DataFrame | None = None, max_cv: float = 0.25,
                   differentiation: pd.DataFrame | None = None,
-                  configured: Mapping[str, Any] | None = None, regime: pd.DataFrame | None = None) -> str:
+                  configured: Mapping[str, Any] | None = None, regime: pd.DataFrame | None = None,
+                  differences: pd.DataFrame | None = None) -> str:
     """``results/summary.md`` from the judged tables.
 
     Parameters
@@ -104,6 +149,9 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
         The config's differentiation block, compared with the criterion's choice.
     regime : pandas.DataFrame, optional
         ``tables/regime.csv``: the recordings' roles, the verdicts with and without the long ones.
+    differences : pandas.DataFrame, optional
+        ``tables/differences.csv`` (:func:`differences_table`): the exact method against
+        the baselines at every rate, read beyond the planned rates (:func:`summary.beyond_line`).
 
     Returns
     -------
@@ -116,7 +164,7 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
     if secondary is not None:
         secondary = claims.read_back(secondary)
     quoted = breaks[(breaks["reference"] == p.reference) & (breaks["method"] == exact_method())]
-    extra = []
+    extra = summary.beyond_line(differences)
     if sensitivity is not None:
         extra.append(sensitivity_line(sensitivity))
     if timescale is not None and len(timescale):

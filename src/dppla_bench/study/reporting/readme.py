@@ -1,7 +1,8 @@
 """The README's generated block, ``docs/summary.md`` and the docs' methods table.
 
 The README carries one generated block, the study at a glance (:func:`glance`: the
-claims' table from ``tables/primary.csv``, the compression table from
+claims' table from ``tables/primary.csv``, the comparisons with the baselines from
+``tables/comparisons.csv`` and ``tables/differences.csv``, the compression table from
 ``tables/compression_summary.csv`` and the wall time of ``make reproduce``, between
 :data:`GLANCE_BEGIN` and :data:`GLANCE_END`); ``docs/summary.md`` carries it too, with
 the long sentences of what ``make reproduce`` and the other commands measured.
@@ -34,7 +35,8 @@ from ... import methods
 from ...errors import InputError
 from ...utils import write_text
 from ..analyses.compression_summary import compression_lines
-from .summary import HEADLINE
+from ..claims import read_back
+from .summary import HEADLINE, baselines_line, beyond_line
 
 #: the markers of the README's measured block
 BEGIN = "<!-- measured:begin (generated from results/summary.md; do not edit) -->"
@@ -324,7 +326,8 @@ def compression_table(summary: pd.DataFrame) -> list[str]:
 
 
 def glance(results: str = "results") -> str:
-    """The README's at-a-glance block: the claims' table and the compression table.
+    """The README's at-a-glance block: the claims' table, the comparisons with the
+    baselines (planned, and beyond the planned rates) and the compression table.
 
     Parameters
     ----------
@@ -338,6 +341,10 @@ def glance(results: str = "results") -> str:
     """
     primary = _csv(os.path.join(results, "tables", "primary.csv"))
     lines = claims_table(primary) if primary is not None else ["- no `tables/primary.csv` yet (`make reproduce`)"]
+    against = _csv(os.path.join(results, "tables", "comparisons.csv"))
+    if against is not None and len(against):
+        lines += [""] + baselines_line(read_back(against)) + beyond_line(
+            _csv(os.path.join(results, "tables", "differences.csv")))
     comp = _csv(os.path.join(results, "tables", "compression_summary.csv"))
     if comp is not None and len(comp):
         lines += [""] + compression_table(comp)

@@ -263,6 +263,61 @@ def plan_lines(plan: Plan) -> list[str]:
     return out
 
 
+def beyond(differences: pd.DataFrame | None) -> dict | None:
+    """The exact method against the baselines beyond the planned comparisons' rates.
+
+    An exploratory reading of ``tables/differences.csv`` (every rate, uncorrected): the
+    rates above the last planned one, where each pooled difference's 95% interval lies
+    wholly on one side of zero. A baseline ahead is named with its difference, so that a
+    finding against the method beyond the paper's grid is said beside the planned tests.
+
+    Parameters
+    ----------
+    differences : pandas.DataFrame or None
+        :func:`dppla_bench.study.reporting.judge.differences_table`.
+
+    Returns
+    -------
+    dict or None
+        ``span`` (the rates, as text), ``n`` (the differences read), ``exact_ahead`` (how
+        many clear zero for the exact method) and ``baseline_ahead`` (a phrase per
+        difference wholly below zero); None where no rate lies beyond the planned ones.
+    """
+    if differences is None or not len(differences) or not differences["planned"].any():
+        return None
+    last = float(differences.loc[differences["planned"].astype(bool), "rate"].max())
+    d = differences[(differences["rate"] > last + 1e-9) & (differences["n_units"] >= 2)]
+    if not len(d):
+        return None
+    rates = sorted(d["rate"].unique())
+    return {"span": f"{rates[0]:.2f}" if len(rates) == 1 else f"{rates[0]:.2f}-{rates[-1]:.2f}", "n": len(d),
+            "exact_ahead": int((d["low"] > 0).sum()),
+            "baseline_ahead": [f"{_STATS.get(r['measure'], r['measure'])} vs {r['baseline']} at {r['rate']:.2f} "
+                               f"({r['value']:+.3f} [{r['low']:+.3f}, {r['high']:+.3f}])"
+                               for _, r in d[d["high"] < 0].iterrows()]}
+
+
+def beyond_line(differences: pd.DataFrame | None) -> list[str]:
+    """:func:`beyond` as one bullet of the summary (none where it is None).
+
+    Parameters
+    ----------
+    differences : pandas.DataFrame or None
+
+    Returns
+    -------
+    list of str
+    """
+    b = beyond(differences)
+    if b is None:
+        return []
+    lost = "; ".join(b["baseline_ahead"])
+    return [f"- Beyond the planned comparisons' rates ({b['span']}; exploratory: exact DPPLA minus each baseline "
+            f"pooled over the domain's units, 95% t interval, not corrected; `tables/differences.csv`): "
+            f"exact DPPLA ahead in {b['exact_ahead']} of {b['n']}, a baseline ahead in "
+            f"{len(b['baseline_ahead'])}" + (f" ({lost})" if lost else "") + "."]
+
+
 def headline(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame,
              extra: list[str] | None = None) -> str:
     """The headline (Markdown): a sentence per claim, then the tallies and the comparisons' count.
@@ -283,19 +338,36 @@ def headline(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame,
     counts = "; ".join(f"{c} " + "/".join(str(v[k]) for k in VERDICTS) for c, v in t.items())
     ref = f", against the {primary['reference'].iloc[0]} measures" if len(primary) else ""
     lines.append(f"- Per unit of the domain{ref} ({'/'.join(VERDICTS)}): {counts}.")
+    return "\n".join(lines + baselines_line(comp) + list(extra or []))
+
+
+def baselines_line(comp: pd.DataFrame) -> list[str]:
+    """The planned comparisons on the domain in one bullet: how many the exact method
+    wins, loses (each loss named, with its advantage) and ties.
+
+    Parameters
+    ----------
+    comp : pandas.DataFrame
+        ``tables/comparisons.csv`` (read back: :func:`dppla_bench.study.claims.read_back`).
+
+    Returns
+    -------
+    list of str
+        One bullet, or none where no comparison was made on the domain.
+    """
     dom = comp[comp["domain"] == "domain"] if "domain" in comp else comp
-    if len(dom):
-        oc = dom["outcome"].value_counts()
-        worse = dom[dom["outcome"] == "worse"]
-        lost = "; ".join(f"{_STATS.get(r['statistic'], r['statistic'])} vs {r['baseline']} at {r['rates']} "
-                         f"({r['advantage']:+.3f})" for _, r in worse.iterrows()) or "none"
-        n_fam = len(_family_groups(dom))
-        apart = "; the controls apart (below)" if len(dom) < len(comp) else ""
-        lines.append(f"- Against the baselines on the domain ({len(dom)} comparisons in {n_fam} families, "
-                     f"each corrected on its own): exact DPPLA better in {oc.get('better', 0)}, a baseline "
-                     f"better in {oc.get('worse', 0)} ({lost}), no difference in "
-                     f"{oc.get('no difference', 0)}, not tested in {oc.get('n/a', 0)}{apart}.")
-    return "\n".join(lines + list(extra or []))
+    if not len(dom):
+        return []
+    oc = dom["outcome"].value_counts()
+    worse = dom[dom["outcome"] == "worse"]
+    lost = "; ".join(f"{_STATS.get(r['statistic'], r['statistic'])} vs {r['baseline']} at {r['rates']} "
+                     f"({r['advantage']:+.3f})" for _, r in worse.iterrows()) or "none"
+    n_fam = len(_family_groups(dom))
+    apart = "; the controls apart (below)" if len(dom) < len(comp) else ""
+    return [f"- Against the baselines on the domain ({len(dom)} comparisons in {n_fam} families, "
+            f"each corrected on its own): exact DPPLA better in {oc.get('better', 0)}, a baseline "
+            f"better in {oc.get('worse', 0)} ({lost}), no difference in "
+            f"{oc.get('no difference', 0)}, not tested in {oc.get('n/a', 0)}{apart}."]
 
 
 def role_rows(plan: Plan, regime: pd.DataFrame | None = None) -> list[str]:

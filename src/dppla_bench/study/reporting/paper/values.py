@@ -127,7 +127,7 @@ TEXT_COLUMNS = {"comparisons": {"rates": str}, "sensitivity": {"value": str}, "p
 #: the tables the paper cannot do without, and those it reports when present
 REQUIRED = ("primary", "verdicts", "comparisons", "gestures")
 OPTIONAL = ("breakpoints", "sensitivity", "timescale", "differentiation", "rate_distortion", "segmentation",
-            "synthesis", "regime")
+            "synthesis", "regime", "differences")
 
 
 def load_study(results_dir: str | os.PathLike, config: Mapping[str, Any]) -> Study:
@@ -963,6 +963,11 @@ def limitation_values(study: Study, ids: Sequence[str], cl: Mapping[str, Mapping
                 against.append(f"{cl[c]['title']}: {v} on {cl[c][f'n_{v}_units']} of the "
                                f"{cl[c]['n_domain']} units of the domain ({cl[c][f'{v}_units']}).")
     against += [f"A baseline does better: {x}." for x in comp["baseline_wins"]]
+    b = summary.beyond(study.table("differences"))
+    if b is not None and b["baseline_ahead"]:
+        against.append(f"Beyond the planned comparisons' rates ({b['span']}; exploratory, pooled over the domain's "
+                       f"units with a 95% t interval, not corrected), a baseline's r is above the exact method's: "
+                       f"{'; '.join(b['baseline_ahead'])}.")
     if sens.get("available") == "yes" and int(sens["flipped"]):
         against.append(f"{sens['flipped']} of the {sens['n']} primary verdicts of the sensitivity sweeps differ "
                        f"from the study's: {'; '.join(sens['flips'])}.")
