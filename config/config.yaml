@@ -120,6 +120,11 @@ plan:
     rate: 0.80
     segmentation: [kappa_w, f1_target]
     synthesis: [joint_rmse_deg_aligned, endpoint_rmse_targets, joint_rmse_deg]
+    # no test of the method: for evenly spaced keys V_Tg K_Tg ranks against v kappa (their
+    # kappa is negative by construction), so DPPLA's kappa advantage over uniform keys says
+    # nothing of turning. An amendment after the first runs showed it (issue 28), and one
+    # that takes a win away from the method; the turning rate over time compares them fairly
+    not_compared: {kappa_w: [uniform]}
 # the regime table (tables/regime.csv): per recording, pooled with and without the recordings
 # of at least long_s seconds, and each long recording on consecutive windows of windows_s
 regime:

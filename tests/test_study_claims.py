@@ -191,7 +191,7 @@ def test_the_applications_are_paired_by_gesture_at_their_rate():
             rows.append({"gesture": f"{n}_s1", "family": f"{n}-u{k}", "seed": 1, "source": "synthetic", "name": n,
                          "method": m, "rate": 0.80, "kappa_w": kappa + 0.01 * k * (-1) ** k})
     seg = pd.DataFrame(rows)
-    P1 = dataclasses.replace(P5, segmentation=("kappa_w",))
+    P1 = dataclasses.replace(P5, segmentation=("kappa_w",), not_compared={})  # every pair tested
     comp = comparisons(_paired(P5.families, DIFFS), seg, None, P1, method="dppla")
     k = comp[comp["statistic"] == "kappa_w"].set_index("baseline")
     assert set(k["paired_on"]) == {"gestures"} and set(k["family"]) == {"rate 0.80"}
@@ -281,3 +281,34 @@ def test_a_length_check_is_not_a_unit_of_the_domain_and_the_secondary_tables_sub
     assert "reach_10k-0.5mm" in swapped and "reach-0.5mm" not in swapped
     with pytest.raises(InputError, match="lengths"):
         load_plan({**PLAN, "domain": {**PLAN["domain"], "lengths": {"reach_10k": "no_such_family"}}})
+
+
+def test_a_pair_the_plan_does_not_compare_leaves_the_table_and_its_family():
+    """kappa_w against uniform keys is no test of the method (the shipped plan says so): its
+    row is gone, and the rest of its family is Holm-corrected without it."""
+    assert P.not_compared == {"kappa_w": ("uniform",)}  # the shipped plan's amendment
+    rows = []
+    for k, n in enumerate(P5.families):
+        for m, kappa in (("dppla", 0.3), ("uniform", -0.5), ("douglas_peucker", 0.2), ("curvature_extrema", 0.25)):
+            rows.append({"gesture": f"{n}_s1", "family": f"{n}-u{k}", "seed": 1, "source": "synthetic", "name": n,
+                         "method": m, "rate": 0.80, "kappa_w": kappa + 0.01 * k * (-1) ** k})
+    seg = pd.DataFrame(rows)
+    plan = dataclasses.replace(P5, segmentation=("kappa_w",), synthesis=())
+    every = comparisons(_paired(P5.families, DIFFS), seg, None, dataclasses.replace(plan, not_compared={}),
+                        method="dppla")
+    fewer = comparisons(_paired(P5.families, DIFFS), seg, None, plan, method="dppla")
+    key = ["domain", "family", "statistic", "baseline"]
+    gone = set(map(tuple, every[key].to_numpy())) - set(map(tuple, fewer[key].to_numpy()))
+    assert gone == {("domain", "rate 0.80", "kappa_w", "uniform")}
+    fam = fewer[(fewer["domain"] == "domain") & (fewer["family"] == "rate 0.80") & fewer["p"].notna()]
+    assert fam["p_adjusted"].to_numpy() == pytest.approx(_holm(fam["p"]))  # corrected without it
+    k = fewer[fewer["statistic"] == "kappa_w"].set_index("baseline")
+    assert set(k.index) == {"douglas_peucker", "curvature_extrema"}
+
+
+def test_not_compared_names_a_statistic_and_baselines_of_the_plan():
+    app = PLAN["applications"]
+    with pytest.raises(InputError, match="not_compared.kappa: not an application statistic"):
+        load_plan({**PLAN, "applications": {**app, "not_compared": {"kappa": ["uniform"]}}})
+    with pytest.raises(InputError, match="spline not among plan.baselines"):
+        load_plan({**PLAN, "applications": {**app, "not_compared": {"kappa_w": ["spline"]}}})

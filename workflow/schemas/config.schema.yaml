@@ -396,6 +396,7 @@ properties:
           rate: {type: number, minimum: 0, exclusiveMaximum: 1, description: The rate (one of rates and of synthesis.rates).}
           segmentation: {type: array, items: {type: string, enum: [kappa_w, f1_target, share_same]}, description: The segmentation statistics compared.}
           synthesis: {type: array, items: {type: string, enum: [joint_rmse_deg, joint_rmse_deg_aligned, endpoint_rmse_targets]}, description: "The synthesis statistics compared (joint_rmse_deg_aligned: the joint error with the IK's configuration switches left out, the primary one)."}
+          not_compared: {type: object, default: {}, additionalProperties: {type: array, items: {type: string}}, description: "{statistic: [baseline, ...]}: an application statistic that is no test of the exact method against these baselines (kappa_w against uniform keys: evenly spaced keys make V_Tg K_Tg rank against v kappa, a negative kappa by construction); the pair is left out of the comparisons and its family, and the plan says so."}
   sensitivity:
     type: object
     description: The sensitivity of the primary verdicts to the shipped sweeps (full study only).

@@ -214,6 +214,10 @@ class Plan:
         one over the claims' rates (each correlation averaged over its claim's rates).
     segmentation, synthesis : tuple of str
         The application statistics compared with the baselines.
+    not_compared : dict
+        ``{statistic: (baseline, ...)}``: application statistics that are no test of the
+        exact method against these baselines (left out of the comparisons and their
+        families; the plan's lines say so).
     """
 
     claims: dict[str, Claim]
@@ -233,6 +237,7 @@ class Plan:
     lengths: Mapping[str, str] = field(default_factory=dict)
     roles: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
     flags: Mapping[str, float] = field(default_factory=dict)
+    not_compared: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
     def role(self, name: str) -> str | None:
         """A recording's role (:data:`ROLES`), or None if the plan does not know it."""
@@ -318,6 +323,15 @@ def load_plan(block: Mapping[str, Any]) -> Plan:
         if sibling not in dom["families"] or fam in dom["families"]:
             raise InputError(f"plan.domain.lengths.{fam}: {sibling!r} must be a family of the domain and "
                              f"{fam!r} not one")
+    not_compared = {str(k): tuple(v) for k, v in (app.get("not_compared") or {}).items()}
+    for stat, bases in not_compared.items():
+        if stat not in (*app["segmentation"], *app["synthesis"]):
+            raise InputError(f"plan.applications.not_compared.{stat}: not an application statistic of the plan "
+                             f"({', '.join((*app['segmentation'], *app['synthesis']))})")
+        unknown = [b for b in bases if b not in block["baselines"]]
+        if unknown:
+            raise InputError(f"plan.applications.not_compared.{stat}: {', '.join(unknown)} not among "
+                             f"plan.baselines ({', '.join(block['baselines'])})")
     return Plan(claims=claims, alpha=float(block["alpha"]), correction=block["correction"],
                 reference=block["reference"], min_pairs=int(block["min_pairs"]),
                 min_reference_sd=float(block["min_reference_sd"]), baselines=tuple(block["baselines"]),
@@ -326,4 +340,4 @@ def load_plan(block: Mapping[str, Any]) -> Plan:
                 controls=tuple(block["controls"]), applications_rate=float(app["rate"]),
                 comparison_rates=comparison_rates,
                 segmentation=tuple(app["segmentation"]), synthesis=tuple(app["synthesis"]), lengths=lengths,
-                roles=roles, flags=dict(block.get("flags") or {}))
+                roles=roles, flags=dict(block.get("flags") or {}), not_compared=not_compared)

@@ -451,6 +451,8 @@ def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFr
       in the family of that rate.
     - ``domain``: ``domain`` (the units of the domain) or ``controls`` (the units of
       ``plan.controls``, reported apart).
+    - An application statistic and baseline of ``plan.not_compared`` are no test and
+      are left out, from the table and from the correction of their family.
 
     The correction (``plan.correction``) runs within each family, ``(domain,
     family)``: one per rate and one over the claims' rates, the controls' families
@@ -499,6 +501,8 @@ def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFr
             if d.empty and not (label == "domain" and on == "windows" and family != CLAIMS_RATES):
                 continue
             for base, values in _tested(d, plan.baselines):
+                if on == "gestures" and base in plan.not_compared.get(statistic, ()):
+                    continue  # no test of the method (the plan says why)
                 p = pool(values, threshold=0.0, level=level, correlation=False)
                 two_sided = 2 * min(p.p, 1 - p.p) if np.isfinite(p.p) else np.nan
                 rows.append({"domain": label, "family": family, "statistic": statistic, "baseline": base,

@@ -254,6 +254,9 @@ def plan_lines(plan: Plan) -> list[str]:
            "ranks against v kappa, so their kappa is negative by construction and DPPLA's kappa advantage over "
            "uniform keys is no evidence of turning (the turning rate over time, a proxy of its own, is in "
            "`tables/segmentation.csv`).",
+           *([f"- Not compared (no test of the method): "
+              + "; ".join(f"{_STATS.get(k, k)} against {', '.join(v)}" for k, v in plan.not_compared.items())
+              + " (`plan.applications.not_compared`)."] if plan.not_compared else []),
            "- Secondary endpoints (`tables/secondary.csv`), each corrected on its own: the recordings only, "
            "the synthetic families only, the domain without each unit, each length check in place of its "
            "sibling."]
