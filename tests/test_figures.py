@@ -194,3 +194,23 @@ def test_the_figures_draw_the_threshold_tested_beside_the_paper_level_and_colour
     assert [t.get_text() for t in axes[1].get_yticklabels()] == ["velocity vs uniform"]
     assert len([ln for ln in axes[1].get_lines() if ln.get_marker() == "o"]) == 3
     assert [t.get_text() for t in axes[1].get_legend().get_texts()] == ["rate 0.80", "rate 0.90", "rate 0.95"]
+
+
+def test_the_forest_spans_the_advantages_and_an_interval_beyond_ends_in_an_arrow():
+    """Two units and a Holm level give F1 an interval of +-80: the shared r/kappa/F1 axis
+    spans the advantages (within [-2, 2]) and marks the clipped ends; the aligned joint
+    error, in degrees, has a panel of its own."""
+    primary = pd.DataFrame({"claim": ["velocity"], "verdict": ["reproduced"], "value": 0.97, "low": 0.96,
+                            "high": 0.98, "corrected_low": 0.955, "corrected_high": 0.985, "threshold": 0.95})
+    comp = pd.DataFrame({"statistic": ["velocity", "f1_target", "joint_rmse_deg_aligned"],
+                         "baseline": "uniform", "advantage": [0.05, -0.3, 4.7],
+                         "corrected_low": [0.01, -80.0, -0.6], "corrected_high": [0.09, 80.0, 10.0],
+                         "outcome": "no difference"})
+    fig, axes = figures.fig_forest(primary, comp)
+    lo, hi = axes[1].get_xlim()
+    assert -2.0 <= lo < -0.3 and 0.05 < hi <= 2.0  # the advantages and zero, padded; never +-80
+    assert {t.get_text() for t in axes[1].get_yticklabels()} == {"velocity vs uniform", "f1_target vs uniform"}
+    arrows = [ln for ln in axes[1].get_lines() if ln.get_marker() in ("<", ">")]
+    assert sorted(ln.get_marker() for ln in arrows) == ["<", ">"]
+    assert {float(ln.get_xdata()[0]) for ln in arrows} == {lo, hi}
+    assert [t.get_text() for t in axes[2].get_yticklabels()] == ["joint_rmse_deg_aligned vs uniform"]

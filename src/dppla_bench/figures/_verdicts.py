@@ -79,7 +79,21 @@ def fig3_domain(curves: pd.DataFrame, differences: pd.DataFrame, verdicts: Mappi
 
 #: the comparisons' statistics measured in units (one panel each); the others are
 #: correlations, kappas and F1 scores, on one shared scale
-UNIT_STATISTICS: dict[str, str] = {"joint_rmse_deg": "joint RMSE (deg)", "endpoint_rmse_targets": "end-point RMSE (m)"}
+UNIT_STATISTICS: dict[str, str] = {"joint_rmse_deg_aligned": "joint RMSE without the IK's switches (deg)",
+                                   "joint_rmse_deg": "joint RMSE (deg)", "endpoint_rmse_targets": "end-point RMSE (m)"}
+
+
+#: the label of the forest's first panel: the differences without a unit
+UNITLESS = "r, kappa, F1"
+
+
+def _span(advantages: pd.Series) -> tuple[float, float]:
+    """The x range of the unitless panel: its advantages and zero, padded by half their
+    spread (at least 0.1), within [-2, 2] (a difference of correlations)."""
+    v = np.asarray(advantages, float)
+    v = np.concatenate([v[np.isfinite(v)], [0.0]])
+    pad = max(0.5 * (v.max() - v.min()), 0.1)
+    return max(v.min() - pad, -2.0), min(v.max() + pad, 2.0)
 
 
 def _shown(comparisons: pd.DataFrame) -> pd.DataFrame:
@@ -105,7 +119,8 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     averaged over the claims' rates are left out when the table has them): a row per
     statistic and baseline, one interval per rate (offset, shaded from light, the
     lowest rate, to dark; a legend names the rates); the correlations, kappas and F1
-    scores share one axis, and each statistic measured in units
+    scores share one axis, spanning their advantages (an interval beyond it ends in an
+    arrow), and each statistic measured in units
     (:data:`UNIT_STATISTICS`) has a panel of its own.
 
     Parameters
@@ -121,13 +136,13 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     plt, sns = plt_sns()
     comparisons = _shown(comparisons)
     unitless = comparisons[~comparisons["statistic"].isin(list(UNIT_STATISTICS))]
-    groups = [("r, kappa, F1", unitless)] + [(label, comparisons[comparisons["statistic"] == s])
+    groups = [(UNITLESS, unitless)] + [(label, comparisons[comparisons["statistic"] == s])
                                              for s, label in UNIT_STATISTICS.items()]
     groups = [(label, g) for label, g in groups if len(g)] or [("", comparisons)]
     n = max(len(primary), 1) + max(len(comparisons.drop_duplicates(["statistic", "baseline"])), 1)
     fig = plt.figure(figsize=(PAGE_IN, 1.4 + 0.21 * n))
     outer = fig.add_gridspec(1, 2, width_ratios=[1, 1.3])
-    right = outer[1].subgridspec(len(groups), 1, height_ratios=[
+    right = outer[1].subgridspec(len(groups), 1, hspace=0.55, height_ratios=[
         max(len(g.drop_duplicates(["statistic", "baseline"])), 1) + 1.5 for _, g in groups])
     axes = [fig.add_subplot(outer[0])] + [fig.add_subplot(right[k]) for k in range(len(groups))]
     colour = VERDICT_COLOURS
@@ -143,7 +158,7 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     ax.set_yticks(range(len(primary)), list(primary["claim"].iloc[::-1]))
     seen = [v for v in colour if v in set(primary["verdict"])]
     ax.legend([plt.Line2D([], [], color=colour[v], lw=3) for v in seen] + [plt.Line2D([], [], color="tab:red",
-              marker="|", ls="", ms=8)], seen + ["threshold tested"], fontsize=5, loc="lower left", frameon=False)
+              marker="|", ls="", ms=8)], seen + ["threshold tested"], fontsize=5, loc="upper left", frameon=False)
     ax.set_xlabel("pooled statistic at the worst rate (thick: 95%, thin: corrected)")
     ax.set_title("primary endpoints (domain)", loc="left")
     outcome = {"better": "tab:green", "worse": "tab:red", "no difference": "0.4", "n/a": "0.7"}
@@ -152,13 +167,24 @@ def fig_forest(primary: pd.DataFrame, comparisons: pd.DataFrame) -> FigAxes:
     for k, ((label, g), ax) in enumerate(zip(groups, axes[1:])):
         rows = list(g.groupby(["statistic", "baseline"], sort=False))
         labels = [f"{st} vs {base}" for (st, base), _ in rows]
+        # the unitless differences live in [-2, 2]: the axis spans the advantages (never a
+        # corrected interval of two units reaching +-80), and an interval beyond it ends in an arrow
+        lim = _span(g["advantage"]) if label == UNITLESS else None
         for i, (_, h) in enumerate(rows[::-1]):
             h = h.sort_values("rates", key=lambda c: c.astype(str))
             offsets = np.linspace(-0.25, 0.25, len(h)) if len(h) > 1 else [0.0]
             for dy, (_, r) in zip(offsets, h.iterrows()):
                 col, a = outcome.get(r["outcome"], "0.4"), shade.get(str(r["rates"]), 1.0)
-                ax.plot([r["corrected_low"], r["corrected_high"]], [i + dy] * 2, color=col, lw=1.4, alpha=a)
+                lo, hi = r["corrected_low"], r["corrected_high"]
+                if lim is not None:
+                    for end, edge, mark in ((lo, lim[0], "<"), (hi, lim[1], ">")):
+                        if np.isfinite(end) and (end < edge if mark == "<" else end > edge):
+                            ax.plot([edge], [i + dy], mark, color=col, ms=3, alpha=a)
+                    lo, hi = np.clip([lo, hi], *lim)
+                ax.plot([lo, hi], [i + dy] * 2, color=col, lw=1.4, alpha=a)
                 ax.plot([r["advantage"]], [i + dy], "o", color="black", ms=2.2, alpha=a)
+        if lim is not None:
+            ax.set_xlim(*lim)
         if k == 0 and len(rates) > 1:
             ax.legend([plt.Line2D([], [], color="0.2", lw=1.4, alpha=shade[r]) for r in rates],
                       [f"rate {r}" for r in rates], fontsize=5, loc="lower right", frameon=False)
