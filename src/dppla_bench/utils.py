@@ -11,7 +11,6 @@ import inspect
 import os
 import platform
 import statistics
-import tempfile
 import time
 import warnings
 from collections.abc import Callable, Iterator
@@ -28,26 +27,31 @@ def atomic_write(path: str | os.PathLike, suffix: str = "") -> Iterator[str]:
     """Yield a temporary path beside ``path``; on success it replaces ``path``.
 
     A reader never sees a half-written file, and a crash leaves the previous
-    file (or none) in place: the temporary file is removed on any error.
+    file (or none) in place: the temporary file is removed on any error. Its name
+    is the destination's own (``.tmp-<name>``), so that a writer killed before it
+    could clean up (``SIGKILL`` runs no ``finally``) leaves a file the next write
+    of the same destination replaces: a rerun of the interrupted job leaves nothing
+    behind. One destination has one writer at a time (a workflow's output has one
+    job).
 
     Parameters
     ----------
     path : str or path-like
         Final destination; its directory is created if needed.
     suffix : str
-        Ending of the temporary name (e.g. ``".npz"``, so that numpy does not
-        append its own).
+        Ending of the temporary name when the destination's name lacks it (e.g.
+        ``".npz"``, so that numpy does not append its own).
 
     Yields
     ------
     str
         The temporary path to write.
     """
-    path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
+    directory, name = os.path.split(os.path.abspath(os.fspath(path)))
     os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp-", suffix=suffix)
-    os.close(fd)
+    tmp = os.path.join(directory, f".tmp-{name}" + ("" if name.endswith(suffix) else suffix))
+    if os.path.lexists(tmp):  # a killed writer's
+        os.remove(tmp)
     try:
         yield tmp
         os.replace(tmp, path)
