@@ -42,10 +42,11 @@ bootstrap:
 # stroke, so speed carries no geometry; seed k is the same path in both), drawings that
 # vary shape (ellipse, limacon, figure-eight, free curves), size and tempo between strokes
 # under the 2/3 power law and their constant-speed control, 6-D poses and 9-D joints.
-# 3000 samples (25 s) per gesture keeps the whole study within 10 minutes on 2 cores.
+# 3000 samples (25 s) per gesture. The reach control's speed ramps at its junctions are short
+# (ramp_s, s): the paths bend most at their ends, where the ramps slow it down.
 synthetic:
   - {name: reach, kind: reach, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {}}
-  - {name: reach_cs, kind: reach, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {timing: constant_speed}}
+  - {name: reach_cs, kind: reach, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {timing: constant_speed, ramp_s: 0.05}}
   - {name: draw_varied, kind: draw_varied, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {}}
   - {name: draw_varied_cs, kind: draw_varied, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {timing: constant_speed}}
   - {name: pose6d, kind: pose6d, n_samples: 3000, seeds: [1, 2, 3, 4, 5], noise_mm: [0.5], params: {}}

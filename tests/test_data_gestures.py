@@ -190,7 +190,7 @@ def test_constant_speed_control_keeps_the_path_and_flattens_the_speed(generator)
         for a, b in zip(edges[:-1], edges[1:]):
             s = speed[a + 12: b - 12] if generator == "draw_varied" else speed[a + 1: b - 1]
             if g is const and generator == "reach":  # the ramps at the junctions left out
-                s = speed[a + 19: b - 19]
+                s = speed[a + 8: b - 8]
             s = s[s > 0]
             if len(s) > 10:
                 out.append(s.std() / s.mean())
@@ -212,7 +212,7 @@ def test_constant_speed_reach_from_positions_alone():
     g = make_gesture("reach", n_samples=12001, seed=2, fs=1200.0, timing="constant_speed")
     chord = np.linalg.norm(np.diff(g.X, axis=0), axis=1)
     b = np.concatenate([[0], g.boundaries, [len(chord)]])
-    ramp = int(0.15 * g.fs) + 2
+    ramp = int(0.05 * g.fs) + 2
     medians = []
     for on, off in zip(b[:-1], b[1:]):  # boundaries are the junctions
         c = chord[on + ramp: off - ramp]

@@ -55,11 +55,15 @@ def test_exact_derivatives_are_the_derivatives_of_the_positions(name):
     first derivative must agree to 2e-3 and the second to 3e-2 of their typical
     sizes (a junction spike or a wrong formula is of order 1), and the error must
     shrink with ``h`` (by 3x from 1200 Hz: ``O(h^2)``) unless it is already at the
-    floor of 5e-3 set by the jerk steps and the clocks' rounding.
+    floor of 5e-3 set by the jerk steps and the clocks' rounding. The reach control
+    at four times those rates: its speed ramps of 0.05 s are the sharpest feature of
+    any family, and its errors reach the ``O(h^2)`` regime only there (second
+    derivative 3.1e-2, 1.3e-2 and 4.8e-3 of its size at 2400, 4800 and 9600 Hz).
     """
     generator, params = FAMILIES[name]
+    rates = (4800.0, 9600.0) if name == "reach_cs" else (1200.0, 2400.0)
     coarse, fine = (make_gesture(generator, n_samples=int(3 * fs) + 1, seed=2, fs=fs, **params)
-                    for fs in (1200.0, 2400.0))
+                    for fs in rates)
     assert np.allclose(fine.X[::2], coarse.X, atol=1e-9)  # the same trajectory
     e_coarse, e_fine = fd_errors(coarse), fd_errors(fine)
     assert e_fine[0] < 2e-3, e_fine
@@ -118,11 +122,18 @@ def test_controls_speed_carries_no_geometry(generator, seed):
     coupled to curvature; the natural timing fails all of it for the reach."""
     const = make_gesture(generator, n_samples=3000, seed=seed, timing="constant_speed")
     rest, jump, coupling = speed_geometry(const)
-    assert rest < 0.06 and jump < 0.3 and abs(coupling) < 0.45, (rest, jump, coupling)
+    # a step from rest to the cruise speed in one sample is a jump of about 1; the reach
+    # control's smooth ramps of 0.05 s take 6 samples at 120 Hz (at most 0.37 in one)
+    assert rest < 0.06 and jump < 0.4 and abs(coupling) < 0.3, (rest, jump, coupling)
     n_rest, _, n_coupling = speed_geometry(make_gesture(generator, n_samples=3000, seed=seed))
     assert n_coupling < -0.55  # the measure sees the natural timing's coupling
     if generator == "reach":
         assert n_rest > 0.2  # and its pauses
+        # the paths bend most at their ends, where the ramps slow the control: ramps
+        # of 0.15 s (the control before) kept more of the natural coupling (-0.26 to -0.36)
+        _, _, slow = speed_geometry(make_gesture(generator, n_samples=3000, seed=seed, timing="constant_speed",
+                                                 ramp_s=0.15))
+        assert slow < coupling - 0.1, (slow, coupling)
 
 
 def test_constant_speed_reach_ramps_and_cruises():
@@ -131,9 +142,9 @@ def test_constant_speed_reach_ramps_and_cruises():
     g = make_gesture("reach", n_samples=3000, seed=4, timing="constant_speed")
     v = np.linalg.norm(g.dX, axis=1)
     edges = np.concatenate([[0], g.boundaries, [len(v)]])
-    ramp = int(np.ceil(0.15 * g.fs)) + 1
+    ramp = int(np.ceil(0.05 * g.fs)) + 1
     for a, b in zip(edges[:-2], edges[1:-1]):
         cruise = v[a + ramp: b - ramp]
         assert len(cruise) > 10 and np.ptp(cruise) < 1e-9 * cruise.mean()
-        assert v[b] < 1e-3 * cruise.mean()  # stops only at the junction, for an instant
+        assert v[b] < 1e-2 * cruise.mean()  # stops only at the junction, for an instant
         assert np.all(v[a + 1: b] > 0)

@@ -109,7 +109,7 @@ def _constant_speed(t, subs, deltas, lat, start, onsets, ends, ramp):
 
 def reach(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 1.1),
           pause_s: Range = (0.15, 0.6), overlap: Range = (0.3, 0.7), bow: Range = (0.1, 0.3),
-          timing: str = "natural", ramp_s: float = 0.15) -> Generated:
+          timing: str = "natural", ramp_s: float = 0.05) -> Generated:
     """Minimum-jerk reaches through a random via point, with pauses (3-D).
 
     Each reach is two overlapping minimum-jerk submovements (start -> via,
@@ -125,7 +125,11 @@ def reach(n: int, fs: float, rng: np.random.Generator, *, move_s: Range = (0.5, 
     (the speed is 0 only at the junction instants), it never steps, and between
     the ramps it is ``c`` whatever the curvature. Its boundaries are the junctions.
     Acceleration carries the geometry instead, ``c^2 kappa``, sharp bends of the
-    natural paths included (where the natural timing slows down).
+    natural paths included (where the natural timing slows down). The paths bend
+    most at their ends, where the ramps slow the control down, so the ramps are
+    short: over five seeds the Spearman correlation of the exact speed with the
+    exact curvature is -0.14 to -0.22 with ramps of 0.05 s, against -0.34 to
+    -0.44 with 0.15 s and -0.62 to -0.79 for the natural timing.
 
     Parameters
     ----------
