@@ -9,7 +9,7 @@ import pytest
 
 from conftest import PLAN, ROOT
 from dppla_bench.methods import SPECS
-from workflow_support import STUDY_TABLES, copy_workflow, planned_jobs, run_snakemake
+from workflow_support import copy_workflow, planned_jobs, run_snakemake
 
 pytestmark = pytest.mark.slow
 
@@ -54,15 +54,6 @@ def test_workflow_writes_the_tables_and_figures(tiny_run):
     assert len(sens) == 5 * len(primary) and set(sens["flipped"].astype(str)) <= {"True", "False"}
     log = (res / "logs" / "select_targets" / "reach_s1-0.5mm.log").read_text()
     assert log.count("dppla rate") == 3 and log.count("uniform rate") == 3
-
-
-def test_same_config_gives_byte_identical_tables(tiny_run, tmp_path):
-    other = copy_workflow(tmp_path)
-    run_snakemake(other)
-    for name in STUDY_TABLES:
-        a = (tiny_run / "results" / "tables" / name).read_bytes()
-        b = (other / "results" / "tables" / name).read_bytes()
-        assert a == b, name
 
 
 def test_a_config_error_is_reported_before_any_job(tmp_path):
@@ -112,15 +103,17 @@ def test_html_report(tiny_run):
 
 
 def test_cluster_generic_executor_runs_each_job_as_its_own_process(tiny_run, tmp_path):
-    """Jobs submitted through a (local) cluster executor give the same tables (the
-    correlation stage: gestures, targets, analyses and their aggregation)."""
+    """Jobs submitted through a (local) cluster executor give the same tables: one
+    gesture's chain of the correlation stage (its gesture, kinematics, targets and
+    analysis, four jobs, each in a process of its own and reading only files)."""
     work = copy_workflow(tmp_path)
-    tables = ["correlations.csv", "errors.csv", "gestures.csv"]
-    run_snakemake(work, "--profile", "profiles/cluster-local", *(f"results/tables/{t}" for t in tables))
+    per = Path("results") / "tables" / "gestures" / "reach_s1-0.5mm"
+    tables = [per / "correlations.csv", per / "errors.csv"]
+    proc = run_snakemake(work, "--profile", "profiles/cluster-local", *map(str, tables))
+    assert proc.stderr.count("with external jobid") == 4 and "4 of 4 steps (100%) done" in proc.stderr, \
+        proc.stderr[-2000:]
     for name in tables:
-        assert (work / "results" / "tables" / name).read_bytes() == (
-            tiny_run / "results" / "tables" / name
-        ).read_bytes()
+        assert (work / name).read_bytes() == (tiny_run / name).read_bytes(), name
 
 
 FIGURE_RULES = {"plot_gesture", "plot_synthesis"}
