@@ -18,6 +18,10 @@ $(STAMP): pyproject.toml Makefile
 	else \
 	    echo "make: no bpy wheel here: the blender_* rows of results/tables/rate_distortion.csv will read 'Blender not available'"; \
 	fi
+	@# numba's disk cache sits beside the package (src/, an editable install): compiled here,
+	@# once, the kernels load in well under a second in every later run, the first command included
+	@echo "make: compiling the selection kernels once (about a minute; kept on disk for every later run)"
+	@$(BIN)/python -c "from dppla_bench.methods import warm_up; warm_up()"
 	touch $(STAMP)
 
 TIMED := $(BIN)/python -m dppla_bench.study.pipeline.timed
