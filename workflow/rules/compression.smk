@@ -50,6 +50,7 @@ rule rate_distortion:
         tables=RUNS.gesture_tables("compression", "table", "compression"),
         skeletons=RUNS.skeleton_tables,
     output:
+        **figure_outputs("rate_distortion"),
         table=report(
             "{study}/tables/rate_distortion.csv",
             caption="../report/rate_distortion.rst",
@@ -60,12 +61,6 @@ rule rate_distortion:
             caption="../report/compression_summary.rst",
             category="Compression",
         ),
-        figure=report(
-            "{study}/figures/rate_distortion.png",
-            caption="../report/rate_distortion.rst",
-            category="Compression",
-        ),
-        svg="{study}/figures/rate_distortion.svg",
     log:
         "{study}/logs/rate_distortion.log",
     benchmark:

@@ -9,37 +9,7 @@ rule plot_gesture:
         targets=RUNS.output_of("targets"),
         correlations=RUNS.output_of("analysis", "correlations"),
     output:
-        fig1=report(
-            "{study}/figures/fig1_targets/{gesture}.png",
-            caption="../report/fig1.rst",
-            category="Correlations",
-            subcategory="Figure 1: targets",
-            labels={"gesture": "{gesture}", "figure": "fig1"},
-        ),
-        fig2=report(
-            "{study}/figures/fig2_zscored/{gesture}.png",
-            caption="../report/fig2.rst",
-            category="Correlations",
-            subcategory="Figure 2: z-scored logs",
-            labels={"gesture": "{gesture}", "figure": "fig2"},
-        ),
-        fig3=report(
-            "{study}/figures/fig3_correlation_vs_rate/{gesture}.png",
-            caption="../report/fig3.rst",
-            category="Correlations",
-            subcategory="Figure 3: correlation vs rate",
-            labels={"gesture": "{gesture}", "figure": "fig3"},
-        ),
-        svg1="{study}/figures/fig1_targets/{gesture}.svg",
-        svg2="{study}/figures/fig2_zscored/{gesture}.svg",
-        fig4=report(
-            "{study}/figures/fig4_segmentation/{gesture}.png",
-            caption="../report/fig4.rst",
-            category="Segmentation",
-            labels={"gesture": "{gesture}", "figure": "fig4"},
-        ),
-        svg3="{study}/figures/fig3_correlation_vs_rate/{gesture}.svg",
-        svg4="{study}/figures/fig4_segmentation/{gesture}.svg",
+        **figure_outputs("plot_gesture"),
     log:
         "{study}/logs/plot_gesture/{gesture}.log",
     benchmark:
@@ -57,20 +27,7 @@ rule plot_synthesis:
     input:
         shown=RUNS.output_of("synthesis", "shown"),
     output:
-        fig5=report(
-            "{study}/figures/fig5_targets_error/{gesture}.png",
-            caption="../report/fig5.rst",
-            category="Synthesis",
-            labels={"gesture": "{gesture}", "figure": "fig5"},
-        ),
-        fig6=report(
-            "{study}/figures/fig6_wrist/{gesture}.png",
-            caption="../report/fig6.rst",
-            category="Synthesis",
-            labels={"gesture": "{gesture}", "figure": "fig6"},
-        ),
-        svg5="{study}/figures/fig5_targets_error/{gesture}.svg",
-        svg6="{study}/figures/fig6_wrist/{gesture}.svg",
+        **figure_outputs("plot_synthesis"),
     log:
         "{study}/logs/plot_synthesis/{gesture}.log",
     benchmark:
@@ -91,39 +48,7 @@ rule plot_summary:
         primary=rules.judge_claims.output.primary,
         comparisons=rules.judge_claims.output.comparisons,
     output:
-        fig3=report(
-            "{study}/figures/fig3_correlation_vs_rate.png",
-            caption="../report/fig3_summary.rst",
-            category="Correlations",
-            subcategory="Summary",
-        ),
-        fig3_units=report(
-            "{study}/figures/fig3_units.png",
-            caption="../report/fig3_units.rst",
-            category="Correlations",
-            subcategory="Summary",
-        ),
-        verdicts=report(
-            "{study}/figures/verdicts.png",
-            caption="../report/primary.rst",
-            category="Paper comparison",
-        ),
-        methods=report(
-            "{study}/figures/methods_comparison.png",
-            caption="../report/methods.rst",
-            category="Engine",
-        ),
-        geometry=report(
-            "{study}/figures/geometry.png",
-            caption="../report/geometry.rst",
-            category="Correlations",
-            subcategory="Summary",
-        ),
-        svg3="{study}/figures/fig3_correlation_vs_rate.svg",
-        svg3_units="{study}/figures/fig3_units.svg",
-        svg_verdicts="{study}/figures/verdicts.svg",
-        svg_methods="{study}/figures/methods_comparison.svg",
-        svg_geometry="{study}/figures/geometry.svg",
+        **figure_outputs("plot_summary"),
     log:
         "{study}/logs/plot_summary.log",
     benchmark:
@@ -138,8 +63,7 @@ rule plot_stroke_gaps:
     input:
         table=rules.stroke_gaps.output.table,
     output:
-        figure="{study}/figures/stroke_gaps.png",
-        svg="{study}/figures/stroke_gaps.svg",
+        **figure_outputs("plot_stroke_gaps"),
     log:
         "{study}/logs/plot_stroke_gaps.log",
     benchmark:

@@ -13,4 +13,4 @@ sm = snakemake  # noqa: F821
 df = concat_csv([*sm.input.tables, *sm.input.skeletons])
 write_csv(df, sm.output.table)
 print("\n".join(compression_lines(write_compression_summary(df, sm.output.summary))), file=sys.stderr)
-save(fig_rate_distortion(df)[0], os.path.splitext(sm.output.figure)[0])
+save(fig_rate_distortion(df)[0], os.path.splitext(sm.output.rate_distortion)[0])

@@ -11,4 +11,4 @@ from dppla_bench.figures import fig_stroke_gaps, save  # noqa: E402
 
 sm = snakemake  # noqa: F821
 fig, _ = fig_stroke_gaps(pd.read_csv(sm.input.table))
-save(fig, sm.output.figure[: -len(".png")])
+save(fig, sm.output.stroke_gaps[: -len(".png")])

@@ -33,24 +33,14 @@ from ... import claims
 from ...pipeline import config as cfgs
 from ...pipeline.runs import arm_follows
 from ...pipeline.stages import entries
+from ..figure_files import paper_figures
 from . import values as pv
 
 #: print resolution of the first page's image (pixels per inch)
 PRINT_PPI = 150.0
-#: the figures the text cites: key -> (the study's file without extension, the gesture it shows)
-FIGURES: dict[str, tuple[str, str | None]] = {
-    "targets": ("figures/fig1_targets/{gesture}", "synthetic"),
-    "zscored": ("figures/fig2_zscored/{gesture}", "synthetic"),
-    "domain": ("figures/fig3_correlation_vs_rate", None),
-    "units": ("figures/fig3_units", None),
-    "verdicts": ("figures/verdicts", None),
-    "geometry": ("figures/geometry", None),
-    "methods": ("figures/methods_comparison", None),
-    "segmentation": ("figures/fig4_segmentation/{gesture}", "synthetic"),
-    "synthesis_error": ("figures/fig5_targets_error/{gesture}", "synthetic"),
-    "wrist": ("figures/fig6_wrist/{gesture}", "recording"),
-    "rate_distortion": ("figures/rate_distortion", None),
-}
+#: the figures the text cites: key -> (the study's file without extension, the gesture it shows),
+#: from the figure files' registry
+FIGURES: dict[str, tuple[str, str | None]] = paper_figures()
 #: a figure wider than this (pt) spans both columns
 COLUMN_PT = 300.0
 
