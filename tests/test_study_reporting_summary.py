@@ -178,3 +178,13 @@ def test_the_differences_table_pools_every_rate_and_marks_the_planned_ones():
     assert ((d["low"] <= d["value"]) & (d["value"] <= d["high"]) & (d["n_units"] == 2)).all()
     planned = {round(r, 4) for r in PLAN.get("comparison_rates", [])}
     assert d["planned"].tolist() == [round(r, 4) in planned for r in d["rate"]]
+    # the curves (figure 3's left column, tables/curves.csv) from the same pooling: each
+    # method's r per unit (its seeds averaged in Fisher's z), pooled over units in Fisher's z
+    c = j.curves[j.curves["measure"] == "velocity"]
+    assert set(c["method"]) == {"dppla", "uniform"} and (c["n_units"] == 2).all()
+    for method in ("dppla", "uniform"):
+        per_unit = np.arctanh(w[method]).groupby(["family", "rate"]).mean()
+        expected = np.tanh(per_unit.groupby("rate").mean())
+        got = c[c["method"] == method].set_index("rate")["value"].sort_index()
+        assert np.allclose(got.to_numpy(), expected.sort_index().to_numpy(), atol=1e-12), method
+    assert ((c["low"] <= c["value"]) & (c["value"] <= c["high"])).all()

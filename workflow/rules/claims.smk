@@ -35,6 +35,7 @@ rule judge_claims:
         ),
         breakpoints="{study}/tables/breakpoints.csv",
         differences="{study}/tables/differences.csv",
+        curves="{study}/tables/curves.csv",
     log:
         "{study}/logs/judge_claims.log",
     benchmark:

@@ -43,10 +43,11 @@ rule plot_synthesis:
 rule plot_summary:
     input:
         correlations=rules.aggregate_tables.output.correlations,
-        paired=rules.aggregate_tables.output.paired,
         errors=rules.aggregate_tables.output.errors,
         primary=rules.judge_claims.output.primary,
         comparisons=rules.judge_claims.output.comparisons,
+        curves=rules.judge_claims.output.curves,
+        differences=rules.judge_claims.output.differences,
     output:
         **figure_outputs("plot_summary"),
     log:

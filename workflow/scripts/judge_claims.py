@@ -14,7 +14,7 @@ sm = snakemake  # noqa: F821
 tables = {k: pd.read_csv(sm.input[k]) for k in ("correlations", "paired", "segmentation", "synthesis", "gestures")}
 j = judge_study(**{"corr": tables["correlations"], "paired": tables["paired"], "seg": tables["segmentation"],
                    "synth": tables["synthesis"], "gestures": tables["gestures"]}, plan=sm.params.plan)
-for name in ("primary", "secondary", "verdicts", "comparisons", "breakpoints", "differences"):
+for name in ("primary", "secondary", "verdicts", "comparisons", "breakpoints", "differences", "curves"):
     write_csv(getattr(j, name), sm.output[name])
 write_text(sm.output.markdown, j.markdown)
 print(j.primary[["claim", "verdict", "value", "low", "high", "p_adjusted"]].to_string(), file=sys.stderr)

@@ -11,8 +11,9 @@ from dppla_bench.figures import save  # noqa: E402
 from dppla_bench.study.reporting.plots import summary_figures  # noqa: E402
 
 sm = snakemake  # noqa: F821
-tables = {k: pd.read_csv(sm.input[k]) for k in ("correlations", "paired", "errors", "primary", "comparisons")}
-figs = summary_figures(tables["correlations"], tables["paired"], tables["errors"], tables["primary"],
-                       tables["comparisons"], plan=sm.params.plan)
+tables = {k: pd.read_csv(sm.input[k])
+          for k in ("correlations", "errors", "primary", "comparisons", "curves", "differences")}
+figs = summary_figures(tables["correlations"], tables["errors"], tables["primary"], tables["comparisons"],
+                       tables["curves"], tables["differences"], plan=sm.params.plan)
 for name, fig in figs.items():
     save(fig, sm.output[name][: -len(".png")])

@@ -43,6 +43,9 @@ class Judgement:
         its 95% t interval over units and whether the rate is one of the plan's
         comparison rates (:func:`differences_table`; the numbers behind figure 3's
         right column).
+    curves : pandas.DataFrame or None
+        The exact method's and each baseline's r pooled over the domain at every rate
+        (:func:`domain_tables`; figure 3's left column).
     """
 
     primary: pd.DataFrame
@@ -52,6 +55,7 @@ class Judgement:
     breakpoints: pd.DataFrame
     secondary: pd.DataFrame | None = None
     differences: pd.DataFrame | None = None
+    curves: pd.DataFrame | None = None
 
 
 def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFrame | None,
@@ -82,9 +86,10 @@ def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | No
     verdicts = claims.unit_verdicts(corr, seg, p, method=method, references=references)
     comp = claims.comparisons(paired, seg, synth, p, method=method)
     breaks = pd.concat([breakpoints(corr, gestures, reference=r) for r in references], ignore_index=True)
+    curves, differences = domain_tables(corr, paired, p, method=method)
     return Judgement(primary=primary, verdicts=verdicts, comparisons=comp,
                      markdown=claims.verdicts_markdown(verdicts), breakpoints=breaks, secondary=secondary,
-                     differences=differences_table(corr, paired, p, method=method))
+                     differences=differences, curves=curves)
 
 
 #: columns of :func:`differences_table`
@@ -113,13 +118,37 @@ def differences_table(corr: pd.DataFrame, paired: pd.DataFrame, plan: claims.Pla
         :data:`DIFFERENCE_COLUMNS`: ``value`` the pooled ``r(exact) - r(baseline)``,
         ``low``/``high`` its 95% t interval over the domain's units.
     """
+    return domain_tables(corr, paired, plan, method=method)[1]
+
+
+def domain_tables(corr: pd.DataFrame, paired: pd.DataFrame, plan: claims.Plan, *,
+                  method: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The domain's curves and :func:`differences_table`, from one pooling.
+
+    Parameters
+    ----------
+    corr, paired : pandas.DataFrame
+        ``tables/correlations.csv`` and ``tables/paired.csv``.
+    plan : Plan
+    method : str
+        The exact method.
+
+    Returns
+    -------
+    curves : pandas.DataFrame
+        ``tables/curves.csv``: the exact method's and each baseline's r pooled over the
+        domain at every rate, with its 95% t interval over units
+        (:data:`dppla_bench.study.claims.verdicts.CURVE_COLUMNS`; figure 3's left column).
+    differences : pandas.DataFrame
+        ``tables/differences.csv`` (:data:`DIFFERENCE_COLUMNS`; its right column).
+    """
     if not len(paired):
-        return pd.DataFrame(columns=DIFFERENCE_COLUMNS)
-    _, d = claims.domain_curves(corr, paired, plan, methods=(method, *plan.baselines))
+        return pd.DataFrame(columns=claims.CURVE_COLUMNS), pd.DataFrame(columns=DIFFERENCE_COLUMNS)
+    curves, d = claims.domain_curves(corr, paired, plan, methods=(method, *plan.baselines))
     d = d.rename(columns={"method": "baseline"})
     planned = {round(float(r), 4) for r in plan.comparison_rates}
     d = d.assign(planned=[round(float(r), 4) in planned for r in d["rate"]])
-    return d[DIFFERENCE_COLUMNS].reset_index(drop=True)
+    return curves.reset_index(drop=True), d[DIFFERENCE_COLUMNS].reset_index(drop=True)
 
 
 def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFrame, breaks: pd.DataFrame, *,

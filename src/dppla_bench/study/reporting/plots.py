@@ -9,10 +9,9 @@ import numpy as np
 import pandas as pd
 
 from ... import figures
-from ...methods import exact_method
 from ...data.gestures import Gesture
 from ...signals.kinematics import target_kinematics
-from ..claims import domain_curves, load_plan, read_back, units
+from ..claims import load_plan, read_back, units
 from ..science.kinematics import GestureKinematics
 from ..science.segmentation import moving_samples
 from ..science.targets import TargetSweep, figure_targets
@@ -99,8 +98,9 @@ def synthesis_figures(gid: str, shown: Mapping[str, np.ndarray], *, rate: float,
     }
 
 
-def summary_figures(corr: pd.DataFrame, paired: pd.DataFrame, errors: pd.DataFrame, primary: pd.DataFrame,
-                    comparisons: pd.DataFrame, *, plan: Mapping[str, Any]) -> dict[str, Figure]:
+def summary_figures(corr: pd.DataFrame, errors: pd.DataFrame, primary: pd.DataFrame, comparisons: pd.DataFrame,
+                    curves: pd.DataFrame, differences: pd.DataFrame, *,
+                    plan: Mapping[str, Any]) -> dict[str, Figure]:
     """The study's summary figures.
 
     Figure 3 over the domain against the baselines with each claim's verdict, the
@@ -109,10 +109,14 @@ def summary_figures(corr: pd.DataFrame, paired: pd.DataFrame, errors: pd.DataFra
 
     Parameters
     ----------
-    corr, paired, errors : pandas.DataFrame
-        ``tables/correlations.csv``, ``tables/paired.csv`` and ``tables/errors.csv``.
+    corr, errors : pandas.DataFrame
+        ``tables/correlations.csv`` and ``tables/errors.csv``.
     primary, comparisons : pandas.DataFrame
         ``tables/primary.csv`` and ``tables/comparisons.csv``.
+    curves, differences : pandas.DataFrame
+        ``tables/curves.csv`` and ``tables/differences.csv``: the domain's pooled r of
+        the exact method and the baselines, and their differences, at every rate
+        (:func:`dppla_bench.study.reporting.judge.domain_tables`).
     plan : mapping
         The config's ``plan`` block.
 
@@ -125,8 +129,7 @@ def summary_figures(corr: pd.DataFrame, paired: pd.DataFrame, errors: pd.DataFra
     primary, comparisons = read_back(primary), read_back(comparisons)
     t = units(corr)
     levels = p.levels()
-    exact = exact_method()
-    curves, diffs = domain_curves(corr, paired, p, methods=(exact, *p.baselines))
+    diffs = differences.rename(columns={"baseline": "method"})
     said = {}
     for _, r in primary.iterrows():
         claim = p.claims.get(r["claim"])
