@@ -162,7 +162,7 @@ def test_beyond_the_planned_rates_a_baseline_ahead_is_named_with_its_difference(
     assert beyond_line(_differences(planned=())) == []
 
 
-def test_the_differences_table_pools_every_rate_and_marks_the_planned_ones():
+def test_the_domain_tables_pool_every_rate_and_mark_the_planned_ones():
     j, md = _judged()
     d = j.differences
     assert sorted(d["rate"].unique()) == sorted(RATES) and set(d["baseline"]) == {"uniform"}

@@ -41,7 +41,7 @@ class Judgement:
     differences : pandas.DataFrame or None
         Exact minus each baseline pooled over the domain at every rate of the grid, with
         its 95% t interval over units and whether the rate is one of the plan's
-        comparison rates (:func:`differences_table`; the numbers behind figure 3's
+        comparison rates (the differences of :func:`domain_tables`; the numbers behind figure 3's
         right column).
     curves : pandas.DataFrame or None
         The exact method's and each baseline's r pooled over the domain at every rate
@@ -92,38 +92,17 @@ def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | No
                      differences=differences, curves=curves)
 
 
-#: columns of :func:`differences_table`
+#: columns of the differences of :func:`domain_tables`
 DIFFERENCE_COLUMNS = ["baseline", "measure", "rate", "planned", "n_units", "value", "low", "high"]
-
-
-def differences_table(corr: pd.DataFrame, paired: pd.DataFrame, plan: claims.Plan, *,
-                      method: str) -> pd.DataFrame:
-    """Exact minus each baseline, pooled over the domain at every rate of the grid.
-
-    The planned comparisons (:func:`claims.comparisons`) test a few rates, corrected; this
-    table gives every rate, uncorrected, so that a difference beyond the planned rates is
-    seen and said (an exploratory reading: ``planned`` is False there).
-
-    Parameters
-    ----------
-    corr, paired : pandas.DataFrame
-        ``tables/correlations.csv`` and ``tables/paired.csv``.
-    plan : Plan
-    method : str
-        The exact method.
-
-    Returns
-    -------
-    pandas.DataFrame
-        :data:`DIFFERENCE_COLUMNS`: ``value`` the pooled ``r(exact) - r(baseline)``,
-        ``low``/``high`` its 95% t interval over the domain's units.
-    """
-    return domain_tables(corr, paired, plan, method=method)[1]
 
 
 def domain_tables(corr: pd.DataFrame, paired: pd.DataFrame, plan: claims.Plan, *,
                   method: str) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The domain's curves and :func:`differences_table`, from one pooling.
+    """Each method's r and exact minus each baseline, pooled over the domain at every rate.
+
+    The planned comparisons (:func:`claims.comparisons`) test a few rates, corrected; the
+    differences give every rate, uncorrected, so that a difference beyond the planned
+    rates is seen and said (an exploratory reading: ``planned`` is False there).
 
     Parameters
     ----------
@@ -140,7 +119,9 @@ def domain_tables(corr: pd.DataFrame, paired: pd.DataFrame, plan: claims.Plan, *
         domain at every rate, with its 95% t interval over units
         (:data:`dppla_bench.study.claims.verdicts.CURVE_COLUMNS`; figure 3's left column).
     differences : pandas.DataFrame
-        ``tables/differences.csv`` (:data:`DIFFERENCE_COLUMNS`; its right column).
+        ``tables/differences.csv`` (:data:`DIFFERENCE_COLUMNS`; its right column):
+        ``value`` the pooled ``r(exact) - r(baseline)``, ``low``/``high`` its 95% t
+        interval over the domain's units.
     """
     if not len(paired):
         return pd.DataFrame(columns=claims.CURVE_COLUMNS), pd.DataFrame(columns=DIFFERENCE_COLUMNS)
@@ -179,7 +160,7 @@ def write_summary(primary: pd.DataFrame, verdicts: pd.DataFrame, comp: pd.DataFr
     regime : pandas.DataFrame, optional
         ``tables/regime.csv``: the recordings' roles, the verdicts with and without the long ones.
     differences : pandas.DataFrame, optional
-        ``tables/differences.csv`` (:func:`differences_table`): the exact method against
+        ``tables/differences.csv`` (the differences of :func:`domain_tables`): the exact method against
         the baselines at every rate, read beyond the planned rates (:func:`summary.beyond_line`).
 
     Returns

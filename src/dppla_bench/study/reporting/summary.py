@@ -277,7 +277,7 @@ def beyond(differences: pd.DataFrame | None) -> dict | None:
     Parameters
     ----------
     differences : pandas.DataFrame or None
-        :func:`dppla_bench.study.reporting.judge.differences_table`.
+        The differences of :func:`dppla_bench.study.reporting.judge.domain_tables`.
 
     Returns
     -------
