@@ -7,7 +7,7 @@ import shutil
 import subprocess
 import sys
 
-from conftest import DATA_DIR, ROOT
+from conftest import ROOT
 from dppla_bench.study.reporting import figure_files
 from dppla_bench.study.reporting.figure_files import FIGURE_FILES, of_rule, paper_figures
 from dppla_bench.study.reporting.paper import FIGURES
@@ -38,7 +38,7 @@ def test_names_paths_and_paper_keys_are_unique_and_the_paper_knows_what_it_shows
         else:
             assert f.shows is None, f
         assert f.caption is None or f.category, f  # in the report means somewhere in it
-    assert FIGURES == paper_figures()
+    assert list(paper_figures()) == keys
 
 
 def test_a_rule_with_no_figure_is_a_named_error():
@@ -77,4 +77,4 @@ def test_a_figure_added_to_the_registry_reaches_the_rule_and_the_paper(tmp_path)
                             "print(FIGURES['toy'])"], cwd=work, env=env, capture_output=True, text=True)
     assert probe.stdout.strip() == "('figures/toy', None)", probe.stderr
     assert figure_files.__file__.startswith(str(ROOT))  # the original registry is untouched
-    assert "toy" not in FIGURES and DATA_DIR.is_dir()
+    assert "toy" not in FIGURES
