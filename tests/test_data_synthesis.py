@@ -177,3 +177,76 @@ def test_aligned_joint_error_excludes_a_forced_switch():
     assert rs["switches_full"] == 1 and rs["endpoint_rmse_full"] < 1e-4
     assert rs["joint_rmse_deg"] > 10 * r["joint_rmse_deg"]
     assert rs["joint_rmse_deg_aligned"] == pytest.approx(r["joint_rmse_deg_aligned"], abs=1e-9)
+
+
+def _reference_wrist_and_hand(q, lengths):
+    """The arm chain in numpy and scipy, as docs/design.md defines it (an independent reference)."""
+    from scipy.spatial.transform import Rotation
+
+    def rot(axis, angle):
+        return Rotation.from_rotvec(np.eye(3)[axis] * angle).as_matrix()
+
+    Rs = rot(1, -q[0]) @ rot(0, q[1]) @ rot(2, q[2])
+    Re = Rs @ rot(1, -q[3])
+    Rw = Re @ rot(2, q[4]) @ rot(1, -q[5]) @ rot(0, q[6]) if q.size == 7 else Re
+    return -lengths[0] * Rs[:, 2] - lengths[1] * Re[:, 2], Rw
+
+
+def _reference_dls_step(q, target, arm, lam2, length_scale):
+    """One damped-least-squares step with numpy's algebra: forward-difference Jacobian,
+    ``dq = J^T (J J^T + lam2 I)^{-1} e``, clamped to the joint limits."""
+    from scipy.spatial.transform import Rotation
+
+    def residual(qq, R_ref):
+        P, R = _reference_wrist_and_hand(qq, arm.lengths)
+        e = target[:3] - P
+        if target.size == 6:
+            e = np.r_[e, length_scale * Rotation.from_matrix(R_ref @ R.T).as_rotvec()]
+        return e, P, R
+
+    R_target = Rotation.from_rotvec(target[3:] / length_scale).as_matrix() if target.size == 6 else None
+    e, P, R = residual(q, R_target)
+    J = np.empty((target.size, q.size))
+    for j in range(q.size):
+        qh = q.copy()
+        qh[j] += 1e-6
+        Ph, Rh = _reference_wrist_and_hand(qh, arm.lengths)
+        J[:3, j] = (Ph - P) / 1e-6
+        if target.size == 6:
+            J[3:, j] = length_scale * Rotation.from_matrix(Rh @ R.T).as_rotvec() / 1e-6
+    dq = J.T @ np.linalg.solve(J @ J.T + lam2 * np.eye(target.size), e)
+    nj = q.size
+    return np.clip(q + dq, arm.lower[:nj], arm.upper[:nj])
+
+
+@pytest.mark.parametrize("n_joints, n_out", [(4, 3), (7, 6)])
+def test_one_written_out_dls_step_is_numpys(n_joints, n_out):
+    """The kernel writes its small products and solve by hand (numba's BLAS calls cost more
+    than the algebra): one of its steps equals numpy's and scipy's on random postures."""
+    from dppla_bench.data.synthesis._ik import _descend
+
+    s = IKSolver()
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        q = rng.uniform(s.arm.lower[:n_joints], s.arm.upper[:n_joints])
+        target = s.forward(rng.uniform(s.arm.lower[:n_joints], s.arm.upper[:n_joints])[None])[0]
+        lam2 = s.damping**2
+        q1, it, _ = _descend(q.copy(), target, s.arm.lengths, s.arm.lower[:n_joints].copy(),
+                             s.arm.upper[:n_joints].copy(), lam2, 1, 0.0, s.length_scale)
+        assert it == 1
+        assert np.allclose(q1, _reference_dls_step(q, target, s.arm, lam2, s.length_scale), rtol=0, atol=1e-7)
+
+
+def test_the_small_products_and_the_solve_are_numpys():
+    from dppla_bench.data._rotations import matmul3, matmul3t
+    from dppla_bench.data.synthesis._ik import _spd_solve
+
+    rng = np.random.default_rng(5)
+    for _ in range(10):
+        A, B = rng.normal(size=(2, 3, 3))
+        assert np.allclose(matmul3(A, B), A @ B, rtol=1e-14, atol=1e-14)
+        assert np.allclose(matmul3t(A, B), A @ B.T, rtol=1e-14, atol=1e-14)
+        J = rng.normal(size=(6, 7))
+        M = J @ J.T + 4e-4 * np.eye(6)
+        b = rng.normal(size=6)
+        assert np.allclose(_spd_solve(M, b), np.linalg.solve(M, b), rtol=1e-10, atol=1e-12)

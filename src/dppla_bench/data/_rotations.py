@@ -20,6 +20,27 @@ def axis_rotation(axis: int, angle: float) -> np.ndarray:
 
 
 @njit(cache=True)
+def matmul3(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``A @ B`` for two 3x3 matrices, written out: numba's ``@`` calls BLAS, whose
+    call costs more than the product at this size (the IK's residual makes millions)."""
+    C = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            C[i, j] = A[i, 0] * B[0, j] + A[i, 1] * B[1, j] + A[i, 2] * B[2, j]
+    return C
+
+
+@njit(cache=True)
+def matmul3t(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``A @ B.T`` for two 3x3 matrices, written out (see :func:`matmul3`)."""
+    C = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            C[i, j] = A[i, 0] * B[j, 0] + A[i, 1] * B[j, 1] + A[i, 2] * B[j, 2]
+    return C
+
+
+@njit(cache=True)
 def axis_rotations(axis: int, angles: np.ndarray) -> np.ndarray:
     """``axis_rotation`` for each angle: :func:`dppla_bench.data.geometry.axis_rotations`."""
     out = np.empty((angles.shape[0], 3, 3))
@@ -50,7 +71,7 @@ def rodrigues(axis: np.ndarray, s: float, c: float) -> np.ndarray:
     array (3, 3)
     """
     K = _skew(axis)
-    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
+    return np.eye(3) + s * K + (1.0 - c) * matmul3(K, K)
 
 
 @njit(cache=True)

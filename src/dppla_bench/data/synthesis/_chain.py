@@ -6,9 +6,20 @@ definition and the public :class:`~dppla_bench.data.synthesis.arm.Arm` are in
 import numpy as np
 from numba import njit
 
-from .._rotations import axis_rotation
 
 X_AXIS, Y_AXIS, Z_AXIS = 0, 1, 2
+
+
+@njit(cache=True)
+def _turn_about(R: np.ndarray, axis: int, angle: float) -> None:
+    """``R = R @ axis_rotation(axis, angle)`` in place: the rotation mixes two of ``R``'s
+    columns (no product of matrices, no allocation; the IK calls this millions of times)."""
+    c, s = np.cos(angle), np.sin(angle)
+    j, k = (axis + 1) % 3, (axis + 2) % 3
+    for i in range(3):
+        a, b = R[i, j], R[i, k]
+        R[i, j] = c * a + s * b
+        R[i, k] = c * b - s * a
 
 
 @njit(cache=True)
@@ -29,11 +40,18 @@ def chain(q: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     rotation : array (3, 3)
         The hand's rotation.
     """
-    Rs = axis_rotation(Y_AXIS, -q[0]) @ axis_rotation(X_AXIS, q[1]) @ axis_rotation(Z_AXIS, q[2])
-    Re = Rs @ axis_rotation(Y_AXIS, -q[3])
+    Rs = np.eye(3)
+    _turn_about(Rs, Y_AXIS, -q[0])
+    _turn_about(Rs, X_AXIS, q[1])
+    _turn_about(Rs, Z_AXIS, q[2])
+    Re = Rs.copy()
+    _turn_about(Re, Y_AXIS, -q[3])
     Rw = Re
     if q.shape[0] >= 7:
-        Rw = Re @ axis_rotation(Z_AXIS, q[4]) @ axis_rotation(Y_AXIS, -q[5]) @ axis_rotation(X_AXIS, q[6])
+        Rw = Re.copy()
+        _turn_about(Rw, Z_AXIS, q[4])
+        _turn_about(Rw, Y_AXIS, -q[5])
+        _turn_about(Rw, X_AXIS, q[6])
     P = np.empty((3, 3))
     for k in range(3):  # each segment along -z of its frame
         P[0, k] = -lengths[0] * Rs[k, 2]

@@ -8,7 +8,7 @@ import numpy as np
 from numba import njit
 
 from ._chain import chain
-from .._rotations import exp_map, rotvec
+from .._rotations import exp_map, matmul3t, rotvec
 
 
 @njit(cache=True)
@@ -25,42 +25,91 @@ def fk(q, lengths, n_out, length_scale):
 
 
 @njit(cache=True)
-def _error(target, f, n_out, length_scale):
-    e = target - f
+def _error(target, R_target, P, R, n_out, length_scale):
+    """The residual from the chain's wrist ``P[1]`` and hand rotation ``R`` to ``target``:
+    the position's difference, and for a 6-D pose ``length_scale`` times the rotation
+    vector of ``R_target R^T``."""
+    e = np.empty(n_out)
+    for k in range(3):
+        e[k] = target[k] - P[1, k]
     if n_out == 6:
-        # orientation error as the rotation vector of R_target R_current^T
-        Rt = exp_map(target[3:] / length_scale)
-        Rc = exp_map(f[3:] / length_scale)
-        r = rotvec(Rt @ Rc.T)
+        r = rotvec(matmul3t(R_target, R))
         for k in range(3):
             e[3 + k] = length_scale * r[k]
     return e
 
 
 @njit(cache=True)
+def _spd_solve(A, b):
+    """``A^{-1} b`` for a small symmetric positive definite ``A`` (Cholesky, written out:
+    LAPACK's call costs more than the solve at this size)."""
+    n = b.shape[0]
+    L = np.zeros((n, n))
+    for i in range(n):
+        for j in range(i + 1):
+            acc = A[i, j]
+            for k in range(j):
+                acc -= L[i, k] * L[j, k]
+            L[i, j] = np.sqrt(acc) if i == j else acc / L[j, j]
+    y = np.empty(n)
+    for i in range(n):
+        acc = b[i]
+        for k in range(i):
+            acc -= L[i, k] * y[k]
+        y[i] = acc / L[i, i]
+    for i in range(n - 1, -1, -1):
+        acc = y[i]
+        for k in range(i + 1, n):
+            acc -= L[k, i] * y[k]
+        y[i] = acc / L[i, i]
+    return y
+
+
+@njit(cache=True)
 def _descend(q, tgt, lengths, lower, upper, lam2, limit, tol, length_scale):
-    """DLS iterations from ``q`` towards ``tgt``: returns (q, iterations, error)."""
+    """DLS iterations from ``q`` towards ``tgt``: returns (q, iterations, error).
+
+    Each iteration solves ``(J J^T + lam2 I) y = e`` and steps ``dq = J^T y``, with
+    ``J`` by forward differences; the small products are written out (see
+    :func:`~dppla_bench.data._rotations.matmul3`).
+    """
     n_out = tgt.shape[0]
     nj = q.shape[0]
     h = 1e-6
-    f = fk(q, lengths, n_out, length_scale)
-    e = _error(tgt, f, n_out, length_scale)
+    q = q.copy()
+    R_target = exp_map(tgt[3:] / length_scale) if n_out == 6 else np.eye(3)
+    P, R = chain(q, lengths)
+    e = _error(tgt, R_target, P, R, n_out, length_scale)
+    J = np.empty((n_out, nj))
+    A = np.empty((n_out, n_out))
     it = 0
     while np.sqrt(np.sum(e * e)) > tol and it < limit:
-        J = np.empty((n_out, nj))
         for j in range(nj):
             qh = q.copy()
             qh[j] += h
-            fh = fk(qh, lengths, n_out, length_scale)
-            d = fh - f
+            Ph, Rh = chain(qh, lengths)
+            for k in range(3):
+                J[k, j] = (Ph[1, k] - P[1, k]) / h
             if n_out == 6:
-                d[3:] = _error(fh, f, n_out, length_scale)[3:]
-            J[:, j] = d / h
-        A = J @ J.T + lam2 * np.eye(n_out)
-        dq = J.T @ np.linalg.solve(A, e)
-        q = np.minimum(np.maximum(q + dq, lower), upper)
-        f = fk(q, lengths, n_out, length_scale)
-        e = _error(tgt, f, n_out, length_scale)
+                d = rotvec(matmul3t(Rh, R))
+                for k in range(3):
+                    J[3 + k, j] = length_scale * d[k] / h
+        for a in range(n_out):
+            for b in range(a + 1):
+                acc = 0.0
+                for j in range(nj):
+                    acc += J[a, j] * J[b, j]
+                A[a, b] = acc
+                A[b, a] = acc
+            A[a, a] += lam2
+        y = _spd_solve(A, e)
+        for j in range(nj):
+            acc = 0.0
+            for a in range(n_out):
+                acc += J[a, j] * y[a]
+            q[j] = min(max(q[j] + acc, lower[j]), upper[j])
+        P, R = chain(q, lengths)
+        e = _error(tgt, R_target, P, R, n_out, length_scale)
         it += 1
     return q, it, np.sqrt(np.sum(e * e))
 
@@ -137,8 +186,10 @@ def solve_anchored(targets, anchored, anchors, lengths, lower, upper, damping, m
     for i in range(n):
         if anchored[i]:
             q = anchors[i].copy()
-            f = fk(q, lengths, targets.shape[1], length_scale)
-            e = _error(targets[i], f, targets.shape[1], length_scale)
+            tgt = targets[i]
+            R_target = exp_map(tgt[3:] / length_scale) if tgt.shape[0] == 6 else np.eye(3)
+            P, R = chain(q, lengths)
+            e = _error(tgt, R_target, P, R, tgt.shape[0], length_scale)
             errs[i] = np.sqrt(np.sum(e * e))
         else:
             q, it, err = _descend(q, targets[i], lengths, lower, upper, lam2, max_iter, tol, length_scale)
