@@ -109,6 +109,18 @@ def test_analysis_tables(gesture_and_sweeps):
     p = a.paired.set_index(["rate", "measure", "reference"]).loc[(0.9, "velocity", "exact")]
     assert p["baseline"] == "uniform" and p["diff"] == pytest.approx(mine["pearson"] - plain["pearson"])
     assert p["diff_low"] == pytest.approx(np.quantile(rd - ru, 0.025))
+    # the drop: uniform's r from rate 0.5 to 0.9 on the same windows (paired replicates)
+    t0 = sweeps["uniform"].at(0)
+    tk0 = target_kinematics(g.X, t0, g.fs)
+    first_rate, r0 = correlate(tk0["speed"].to_numpy(), ex["speed"].to_numpy()[t0], log=True, times=t0 / g.fs,
+                               blocks=blocks)
+    drop = a.drops.set_index(["method", "measure", "reference"]).loc[("uniform", "velocity", "exact")]
+    assert (drop["rate_from"], drop["rate_to"]) == (0.5, 0.9)
+    assert drop["drop"] == pytest.approx(first_rate["pearson"] - plain["pearson"])
+    assert drop["drop_low"] == pytest.approx(np.quantile(r0 - ru, 0.025))
+    assert drop["drop_high"] == pytest.approx(np.quantile(r0 - ru, 0.975))
+    assert len(a.drops) == 3 * 1 * (3 + 1) * 2  # methods x rate steps x (measures + partial) x references
+    pd.testing.assert_frame_equal(a.drops, again.drops)
     first = corr.index[corr["measure"] == PARTIAL_MEASURE].min()
     assert (corr.loc[first:, "measure"] == PARTIAL_MEASURE).all()  # the partial rows after the plain ones
     err = error_table("reach-0.5mm", sweeps)

@@ -26,8 +26,16 @@ def test_late_fall_is_located_where_an_average_would_hide_it():
     b = breakpoints(_table(r)).iloc[0]
     assert b["rate_below"] == 0.95 and np.isclose(b["r_below"], 0.625)
     assert np.isclose(b["drop"], 0.325) and b["drop_from"] == 0.90 and b["drop_to"] == 0.95
-    assert np.isclose(b["drop_low"], 0.325 - 0.04) and np.isclose(b["drop_high"], 0.325 + 0.04)
+    assert np.isnan(b["drop_low"]) and np.isnan(b["drop_high"])  # no paired replicates given
     assert b["n_rates"] == 10 and np.isnan(b["gap_s_below"])
+    # the interval is read from the paired drops of the same step, not from the two rates' bounds
+    drops = pd.DataFrame({"gesture": "g", "method": "dppla", "rate_from": [0.85, 0.90], "rate_to": [0.90, 0.95],
+                          "measure": "acceleration", "reference": "estimated", "drop": [-0.02, 0.325],
+                          "drop_low": [-0.03, 0.31], "drop_high": [-0.01, 0.34]})
+    b = breakpoints(_table(r), drops=drops).iloc[0]
+    assert (b["drop_low"], b["drop_high"]) == (0.31, 0.34)
+    other = drops.assign(reference="exact")
+    assert np.isnan(breakpoints(_table(r), drops=other).iloc[0]["drop_low"])
 
 
 def test_no_fall_and_time_scale():

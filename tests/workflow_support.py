@@ -13,7 +13,7 @@ from conftest import DATA_DIR, ROOT
 
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 STUDY_TABLES = ["correlations.csv", "paired.csv", "errors.csv", "primary.csv", "verdicts.csv", "comparisons.csv",
-                "breakpoints.csv", "gestures.csv", "differentiation.csv", "segmentation.csv", "synthesis.csv",
+                "breakpoints.csv", "drops.csv", "gestures.csv", "differentiation.csv", "segmentation.csv", "synthesis.csv",
                 "rate_distortion.csv", "sensitivity.csv", "timescale.csv", "differences.csv", "curves.csv"]
 
 

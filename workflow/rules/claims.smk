@@ -8,6 +8,7 @@ rule judge_claims:
     input:
         correlations=rules.aggregate_tables.output.correlations,
         paired=rules.aggregate_tables.output.paired,
+        drops=rules.aggregate_tables.output.drops,
         segmentation=rules.aggregate_tables.output.segmentation,
         synthesis=rules.aggregate_synthesis.output.synthesis,
         gestures=rules.aggregate_tables.output.gestures,

@@ -36,6 +36,7 @@ rule aggregate_tables:
     input:
         correlations=RUNS.gesture_tables("analysis", "correlations"),
         paired=RUNS.gesture_tables("analysis", "paired"),
+        drops=RUNS.gesture_tables("analysis", "drops"),
         errors=RUNS.gesture_tables("analysis", "errors"),
         timings=RUNS.gesture_tables("analysis", "timings"),
         gestures=RUNS.gesture_tables("analysis", "info"),
@@ -52,6 +53,7 @@ rule aggregate_tables:
             category="Engine",
         ),
         paired="{study}/tables/paired.csv",
+        drops="{study}/tables/drops.csv",
         timings="{study}/benchmarks/study_timings.csv",
         gestures="{study}/tables/gestures.csv",
         segmentation=report(

@@ -165,6 +165,7 @@ def _analysis(gid: str, inputs: Mapping[str, Any], p: Mapping[str, Any]) -> dict
                           target_curvature=p["target_curvature"], bootstrap=p["bootstrap"], seed=p["seed"])
     info = pd.DataFrame([gesture_row(gid, g, kin, segmentation=p["segmentation"])])
     return {"correlations": tag(a.correlations, p["entry"]), "paired": tag(a.paired, p["entry"]),
+            "drops": tag(a.drops, p["entry"]),
             "errors": error_table(gid, sweeps), "timings": timing_table(gid, g.n_samples, sweeps),
             "segmentation": tag(seg, p["entry"]), "info": tag(info, p["entry"])}
 
@@ -222,6 +223,7 @@ STAGES: dict[str, Stage] = {
         outputs={
             "correlations": f"{_GESTURE_TABLES}/correlations.csv",
             "paired": f"{_GESTURE_TABLES}/paired.csv",
+            "drops": f"{_GESTURE_TABLES}/drops.csv",
             "errors": f"{_GESTURE_TABLES}/errors.csv",
             "timings": f"{_GESTURE_TABLES}/timings.csv",
             "segmentation": f"{_GESTURE_TABLES}/segmentation.csv",

@@ -59,7 +59,7 @@ class Judgement:
 
 
 def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFrame | None,
-                gestures: pd.DataFrame, *, plan: Mapping[str, Any],
+                gestures: pd.DataFrame, *, plan: Mapping[str, Any], drops: pd.DataFrame | None = None,
                 references: tuple[str, ...] = ("estimated", "exact")) -> Judgement:
     """Judge every claim on the study's tables, as the plan reads them.
 
@@ -72,6 +72,8 @@ def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | No
         ``tables/synthesis.csv`` (the last two may be None) and ``tables/gestures.csv``.
     plan : mapping
         The config's ``plan`` block.
+    drops : pandas.DataFrame or None
+        ``tables/drops.csv``: the paired intervals of the breakpoints' drops.
     references : tuple of str
         The references of the per-unit verdicts and the breakpoints.
 
@@ -85,7 +87,7 @@ def judge_study(corr: pd.DataFrame, paired: pd.DataFrame, seg: pd.DataFrame | No
     secondary = claims.secondary_endpoints(corr, seg, p, method=method, gestures=gestures)
     verdicts = claims.unit_verdicts(corr, seg, p, method=method, references=references)
     comp = claims.comparisons(paired, seg, synth, p, method=method)
-    breaks = pd.concat([breakpoints(corr, gestures, reference=r) for r in references], ignore_index=True)
+    breaks = pd.concat([breakpoints(corr, gestures, reference=r, drops=drops) for r in references], ignore_index=True)
     curves, differences = domain_tables(corr, paired, p, method=method)
     return Judgement(primary=primary, verdicts=verdicts, comparisons=comp,
                      markdown=claims.verdicts_markdown(verdicts), breakpoints=breaks, secondary=secondary,

@@ -104,14 +104,13 @@ def _series_break(s, threshold):
     if len(r) >= 2:
         d = r[:-1] - r[1:]
         k = int(np.argmax(d))
-        lo, hi = s["ci_low"].to_numpy(), s["ci_high"].to_numpy()
-        out.update(drop=d[k], drop_from=rates[k], drop_to=rates[k + 1], k_drop=k + 1,
-                   drop_low=lo[k] - hi[k + 1], drop_high=hi[k] - lo[k + 1])
+        out.update(drop=d[k], drop_from=rates[k], drop_to=rates[k + 1], k_drop=k + 1)
     return out
 
 
 def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, measure: str = "acceleration",
-                reference: str = "estimated", threshold: float = 0.8) -> pd.DataFrame:
+                reference: str = "estimated", threshold: float = 0.8,
+                drops: pd.DataFrame | None = None) -> pd.DataFrame:
     """Breakpoints of a correlation vs compression rate, per gesture and method.
 
     Parameters
@@ -125,14 +124,19 @@ def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, mea
         Which rows to use.
     threshold : float
         ``rate_below`` is the first rate whose Pearson r is below it.
+    drops : pandas.DataFrame or None
+        The paired drops of the same gestures
+        (:data:`dppla_bench.study.science.correlations.DROP_COLUMNS`, the analysis'
+        ``drops`` table): the interval of the largest drop is read from its paired
+        bootstrap replicates there. Without it (or without its row), NaN.
 
     Returns
     -------
     pandas.DataFrame
         :data:`BREAKPOINT_COLUMNS` (plus ``family`` and ``seed`` when ``corr`` has them):
         ``drop`` is the largest one-step fall of r (from ``drop_from`` to ``drop_to``),
-        ``[drop_low, drop_high]`` its range from the two bootstrap intervals
-        (conservative), ``gap_s_*`` the mean time between targets at ``rate_below`` and
+        ``[drop_low, drop_high]`` its percentile interval from the paired replicates of
+        ``drops`` (the same bootstrap windows at both rates), ``gap_s_*`` the mean time between targets at ``rate_below`` and
         at ``drop_to``, and ``gap_over_stroke_*`` those over ``stroke_s``. Rates whose r
         is NaN are left out (``n_rates`` counts the others).
 
@@ -147,11 +151,19 @@ def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, mea
         raise InputError(f"corr lacks the column(s) {sorted(missing)}")
     d = corr[(corr["measure"] == measure) & (corr["reference"] == reference) & np.isfinite(corr["pearson"])]
     info = {} if gestures is None else gestures.set_index("gesture").to_dict("index")
+    paired = {}
+    if drops is not None:
+        dd = drops[(drops["measure"] == measure) & (drops["reference"] == reference)]
+        paired = {(g, m, round(float(a), 2), round(float(b), 2)): (lo, hi) for g, m, a, b, lo, hi in
+                  dd[["gesture", "method", "rate_from", "rate_to", "drop_low", "drop_high"]].itertuples(index=False)}
     extra = [c for c in ("family", "seed") if c in corr.columns]
     rows = []
     for (gid, method), s in d.groupby(["gesture", "method"], sort=False):
         s = s.sort_values("rate")
         b = _series_break(s, threshold)
+        if np.isfinite(b["drop"]):
+            key = (gid, method, round(float(b["drop_from"]), 2), round(float(b["drop_to"]), 2))
+            b["drop_low"], b["drop_high"] = paired.get(key, (np.nan, np.nan))
         g = info.get(gid, {})
         n, fs, stroke = (float(g.get(c, np.nan)) for c in ("n_samples", "fs", "stroke_s"))
         gaps = {}

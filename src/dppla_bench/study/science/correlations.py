@@ -22,6 +22,9 @@ from .targets import TargetSweep
 
 #: columns of the paired-difference table: the exact method against each baseline
 PAIRED_COLUMNS = ["gesture", "method", "baseline", "rate", "measure", "reference", "diff", "diff_low", "diff_high"]
+#: columns of the drop table: ``r(rate_from) - r(rate_to)`` of one method between
+#: consecutive rates of its sweep, on the same bootstrap windows
+DROP_COLUMNS = ["gesture", "method", "rate_from", "rate_to", "measure", "reference", "drop", "drop_low", "drop_high"]
 
 
 @dataclass(frozen=True)
@@ -35,10 +38,15 @@ class Analysis:
     paired : pandas.DataFrame
         :data:`PAIRED_COLUMNS`: ``r(method) - r(baseline)`` on the same bootstrap
         windows, with its percentile interval.
+    drops : pandas.DataFrame
+        :data:`DROP_COLUMNS`: each method's fall of r from one rate of its sweep to
+        the next, on the same bootstrap windows (paired replicates), with its
+        percentile interval.
     """
 
     correlations: pd.DataFrame
     paired: pd.DataFrame
+    drops: pd.DataFrame
 
 
 def analyse_gesture(gid: str, gesture: Gesture, kin: GestureKinematics, sweeps: Mapping[str, TargetSweep], *,
@@ -115,7 +123,23 @@ def analyse_gesture(gid: str, gesture: Gesture, kin: GestureKinematics, sweeps: 
                 rb, rrb = reps[base, rate, measure, ref]
                 rows.append({"gesture": gid, "method": method, "baseline": base, "rate": rate, "measure": measure,
                              "reference": ref, **difference(r, rb, rr, rrb, level)})
-    return Analysis(correlations=corr, paired=pd.DataFrame(rows, columns=PAIRED_COLUMNS))
+    return Analysis(correlations=corr, paired=pd.DataFrame(rows, columns=PAIRED_COLUMNS),
+                    drops=_drops(gid, reps, level))
+
+
+def _drops(gid: str, reps: Mapping[tuple, tuple], level: float) -> pd.DataFrame:
+    """:data:`DROP_COLUMNS` from ``{(method, rate, measure, reference): (r, replicates)}``."""
+    series: dict[tuple, list] = {}
+    for (method, rate, measure, ref), rr in reps.items():
+        series.setdefault((method, measure, ref), []).append((rate, rr))
+    rows = []
+    for (method, measure, ref), points in series.items():
+        points.sort(key=lambda p: p[0])
+        for (a, (ra, rra)), (b, (rb, rrb)) in zip(points[:-1], points[1:]):
+            d = difference(ra, rb, rra, rrb, level)
+            rows.append({"gesture": gid, "method": method, "rate_from": a, "rate_to": b, "measure": measure,
+                         "reference": ref, "drop": d["diff"], "drop_low": d["diff_low"], "drop_high": d["diff_high"]})
+    return pd.DataFrame(rows, columns=DROP_COLUMNS)
 
 
 def tag(table: pd.DataFrame, entry: Mapping[str, Any]) -> pd.DataFrame:
