@@ -52,8 +52,8 @@ def test_every_row_counts_its_floats_and_its_errors(table):
     assert np.all(spline["share"] <= 0.2 + 1e-9)  # the budgets up to max_share only
     assert np.all(df["max_channel"] <= df["max_euclid"] + 1e-15)
     assert np.all(df["rmse"] <= df["max_euclid"] + 1e-15)  # the RMS is at most the largest error
-    assert set(df.loc[df["scheme"].str.startswith("dppla"), "family"]) == {"DPPLA"}
-    assert set(df.loc[~df["scheme"].str.startswith("dppla"), "family"]) == {"peer"}
+    assert set(df.loc[df["scheme"].str.startswith("dppla"), "origin"]) == {"DPPLA"}
+    assert set(df.loc[~df["scheme"].str.startswith("dppla"), "origin"]) == {"peer"}
     assert df.loc[df["scheme"].isin(["uniform_spline", "uniform_lsq3"]), "even"].all()
     assert not df.loc[df["scheme"].isin(["fitpack", "douglas_peucker", "dppla_bezier"]), "even"].any()
     a = df[df["scheme"] == "fitpack"].set_index("stored_floats")["sse"]
@@ -66,7 +66,7 @@ def SCHEMES_KIND(df):
 
 
 def _rows(*rows):
-    cols = ["gesture", "scheme", "setting", "share", "rmse", "max_euclid", "max_channel", "family", "even"]
+    cols = ["gesture", "scheme", "setting", "share", "rmse", "max_euclid", "max_channel", "origin", "even"]
     return pd.DataFrame([dict(zip(cols, r)) for r in rows])
 
 
@@ -136,7 +136,7 @@ def test_the_config_schema_knows_every_scheme():
 
 def test_every_scheme_says_what_it_is_and_blender_is_known_by_name():
     for name, s in (SCHEMES | BLENDER).items():
-        assert s.family in ("DPPLA", "peer") and s.about and s.title(name), name
+        assert s.origin in ("DPPLA", "peer") and s.about and s.title(name), name
     assert is_blender("blender_ratio") and not is_blender("blender_like") and not is_blender("dppla_linear")
     assert all(s.needs == ("bpy",) for s in BLENDER.values())
     assert not any(s.needs for s in SCHEMES.values())
@@ -157,7 +157,7 @@ def test_a_toy_scheme_added_to_the_registry_reaches_the_schema_the_table_the_fig
     g = db.make_gesture("reach", n_samples=300, seed=1, noise_mm=0.5)
     df = rate_distortion(g.X, g.fs, gesture="reach", shares=(0.05, 0.2), schemes=["toy_peer", "dppla_linear"],
                          blender=False, max_share=0.25)
-    assert set(df["scheme"]) == {"toy_peer", "dppla_linear"} and (df.loc[df["scheme"] == "toy_peer", "family"] == "peer").all()
+    assert set(df["scheme"]) == {"toy_peer", "dppla_linear"} and (df.loc[df["scheme"] == "toy_peer", "origin"] == "peer").all()
     fig, axes = fig_rate_distortion_grid(df)
     labels = {t.get_text() for ax in fig.axes for leg in [ax.get_legend()] if leg for t in leg.get_texts()}
     labels |= {lab for ax in fig.axes for lab in ax.get_legend_handles_labels()[1]}

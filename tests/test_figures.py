@@ -185,7 +185,7 @@ def test_the_figures_draw_the_threshold_tested_beside_the_paper_level_and_colour
     _saved(fig, tmp_path, "forest")
     # per rate: one row per statistic and baseline, an interval per rate; the controls and
     # the claims' rates averaged are not drawn
-    per = pd.DataFrame([{"domain": d, "family": f, "rates": r, "statistic": "velocity", "baseline": "uniform",
+    per = pd.DataFrame([{"domain": d, "test_family": f, "rates": r, "statistic": "velocity", "baseline": "uniform",
                          "advantage": 0.01, "corrected_low": 0.0, "corrected_high": 0.02, "outcome": "better"}
                         for d, f, r in (("domain", "rate 0.80", "0.80"), ("domain", "rate 0.90", "0.90"),
                                         ("domain", "rate 0.95", "0.95"), ("domain", "claims' rates", "0.50-0.95"),

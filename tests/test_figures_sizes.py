@@ -60,7 +60,7 @@ def _rate_distortion(n_gestures: int = 10) -> pd.DataFrame:
 
     schemes = [*SCHEMES, *BLENDER]
     rows = [{"gesture": f"gesture_{g}", "scheme": s, "share": x, "rmse": 1e-4 * (k + 1) / x, "status": "ok",
-             "family": SCHEMES[s].family if s in SCHEMES else "peer"}
+             "origin": SCHEMES[s].origin if s in SCHEMES else "peer"}
             for g in range(n_gestures) for k, s in enumerate(schemes) for x in (0.05, 0.1, 0.2, 0.3)]
     return pd.DataFrame(rows)
 

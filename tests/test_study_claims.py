@@ -130,7 +130,7 @@ def _holm(p):
 def test_comparisons_are_paired_and_signed_for_the_exact_method():
     comp = comparisons(_paired(P5.families, DIFFS), None, None, P5, method="dppla")
     comp = comp[(comp["statistic"] == "curvature") & (comp["domain"] == "domain")]
-    per = comp[comp["family"] == "claims' rates"].set_index("baseline")
+    per = comp[comp["test_family"] == "claims' rates"].set_index("baseline")
     assert per.loc["uniform", "outcome"] == "better" and per.loc["douglas_peucker", "outcome"] == "worse"
     assert per.loc["curvature_extrema", "outcome"] == "no difference"
     assert per.loc["douglas_peucker", "advantage"] == pytest.approx(-0.04, abs=0.01)
@@ -143,7 +143,7 @@ def test_comparisons_have_a_row_per_statistic_baseline_and_configured_rate():
     dom = comp[comp["domain"] == "domain"]
     measures = {"velocity", "acceleration", "curvature", "curvature_given_speed"}
     for rate in P5.comparison_rates:
-        at = dom[dom["family"] == f"rate {rate:.2f}"]
+        at = dom[dom["test_family"] == f"rate {rate:.2f}"]
         assert set(at["rates"]) == {f"{rate:.2f}"}
         assert {(s, b) for s, b in zip(at["statistic"], at["baseline"])} == {
             (s, b) for s in measures for b in P5.baselines}  # every row, tested or not
@@ -151,13 +151,13 @@ def test_comparisons_have_a_row_per_statistic_baseline_and_configured_rate():
         assert cur.loc["uniform", "n_units"] == 5 and cur.loc["uniform", "outcome"] == "better"
         assert at.loc[at["statistic"] == "velocity", "outcome"].eq("n/a").all()  # no units: kept, untested
     # Holm within each rate: the family of rate 0.90 is corrected on its own p values
-    at = dom[(dom["family"] == "rate 0.90") & dom["p"].notna()]
+    at = dom[(dom["test_family"] == "rate 0.90") & dom["p"].notna()]
     assert at["p_adjusted"].to_numpy() == pytest.approx(_holm(at["p"]))
     # a rate the data lack keeps its rows (n/a)
     P7 = dataclasses.replace(P5, comparison_rates=(0.80, 0.97))
     comp = comparisons(_paired(P5.families, DIFFS), None, None, P7, method="dppla")
-    assert (comp.loc[comp["family"] == "rate 0.97", "outcome"] == "n/a").all()
-    assert len(comp[comp["family"] == "rate 0.97"]) == 4 * len(P5.baselines)
+    assert (comp.loc[comp["test_family"] == "rate 0.97", "outcome"] == "n/a").all()
+    assert len(comp[comp["test_family"] == "rate 0.97"]) == 4 * len(P5.baselines)
 
 
 def test_the_controls_are_a_family_of_their_own():
@@ -167,14 +167,14 @@ def test_the_controls_are_a_family_of_their_own():
     comp = comparisons(pd.concat([dom, ctl], ignore_index=True), None, None, P5, method="dppla")
     assert set(comp["domain"]) == {"domain", "controls"}
     c = comp[comp["domain"] == "controls"]
-    assert set(c["family"]) == {"rate 0.80", "rate 0.90", "rate 0.95", "claims' rates"}
+    assert set(c["test_family"]) == {"rate 0.80", "rate 0.90", "rate 0.95", "claims' rates"}
     assert (c.loc[c["statistic"] == "curvature", "n_units"] == 3).all()
-    for (domain, family), g in comp.groupby(["domain", "family"]):
+    for (domain, family), g in comp.groupby(["domain", "test_family"]):
         t = g[g["p"].notna()]
         # the brute-force Holm over this family's own p values only (never the domain's)
         assert t["p_adjusted"].to_numpy() == pytest.approx(_holm(t["p"])), (domain, family)
     # against Holm over the domain's and the controls' p together, the controls' would differ
-    both = comp[(comp["family"] == "rate 0.90") & comp["p"].notna()]
+    both = comp[(comp["test_family"] == "rate 0.90") & comp["p"].notna()]
     joint = pd.Series(_holm(both["p"]), index=both.index)
     mine = both[both["domain"] == "controls"]
     assert not np.allclose(mine["p_adjusted"], joint[mine.index])
@@ -194,9 +194,9 @@ def test_the_applications_are_paired_by_gesture_at_their_rate():
     P1 = dataclasses.replace(P5, segmentation=("kappa_w",), not_compared={})  # every pair tested
     comp = comparisons(_paired(P5.families, DIFFS), seg, None, P1, method="dppla")
     k = comp[comp["statistic"] == "kappa_w"].set_index("baseline")
-    assert set(k["paired_on"]) == {"gestures"} and set(k["family"]) == {"rate 0.80"}
+    assert set(k["paired_on"]) == {"gestures"} and set(k["test_family"]) == {"rate 0.80"}
     assert k.loc["uniform", "outcome"] == "better" and k.loc["curvature_extrema", "outcome"] == "worse"
-    fam = comp[(comp["domain"] == "domain") & (comp["family"] == "rate 0.80") & comp["p"].notna()]
+    fam = comp[(comp["domain"] == "domain") & (comp["test_family"] == "rate 0.80") & comp["p"].notna()]
     assert fam["p_adjusted"].to_numpy() == pytest.approx(_holm(fam["p"]))  # with the correlations at 0.80
 
 
@@ -297,10 +297,10 @@ def test_a_pair_the_plan_does_not_compare_leaves_the_table_and_its_family():
     every = comparisons(_paired(P5.families, DIFFS), seg, None, dataclasses.replace(plan, not_compared={}),
                         method="dppla")
     fewer = comparisons(_paired(P5.families, DIFFS), seg, None, plan, method="dppla")
-    key = ["domain", "family", "statistic", "baseline"]
+    key = ["domain", "test_family", "statistic", "baseline"]
     gone = set(map(tuple, every[key].to_numpy())) - set(map(tuple, fewer[key].to_numpy()))
     assert gone == {("domain", "rate 0.80", "kappa_w", "uniform")}
-    fam = fewer[(fewer["domain"] == "domain") & (fewer["family"] == "rate 0.80") & fewer["p"].notna()]
+    fam = fewer[(fewer["domain"] == "domain") & (fewer["test_family"] == "rate 0.80") & fewer["p"].notna()]
     assert fam["p_adjusted"].to_numpy() == pytest.approx(_holm(fam["p"]))  # corrected without it
     k = fewer[fewer["statistic"] == "kappa_w"].set_index("baseline")
     assert set(k.index) == {"douglas_peucker", "curvature_extrema"}

@@ -120,12 +120,12 @@ def test_the_comparisons_are_listed_per_family_the_controls_apart():
            "n_units": 4, "advantage": 0.02, "low": 0.01, "high": 0.03, "corrected_low": 0.005,
            "corrected_high": 0.035, "p": 0.01, "p_adjusted": 0.02, "outcome": "better"}
     comp = pd.DataFrame([
-        {**row, "domain": "domain", "family": "rate 0.90", "rates": "0.90"},
-        {**row, "domain": "domain", "family": "rate 0.80", "rates": "0.80", "statistic": "kappa_w",
+        {**row, "domain": "domain", "test_family": "rate 0.90", "rates": "0.90"},
+        {**row, "domain": "domain", "test_family": "rate 0.80", "rates": "0.80", "statistic": "kappa_w",
          "paired_on": "gestures", "outcome": "worse", "advantage": -0.1},
-        {**row, "domain": "domain", "family": "rate 0.95", "rates": "0.95", "n_units": 1, "p": float("nan"),
+        {**row, "domain": "domain", "test_family": "rate 0.95", "rates": "0.95", "n_units": 1, "p": float("nan"),
          "p_adjusted": float("nan"), "outcome": "n/a"},
-        {**row, "domain": "controls", "family": "rate 0.90", "rates": "0.90", "outcome": "worse"},
+        {**row, "domain": "controls", "test_family": "rate 0.90", "rates": "0.90", "outcome": "worse"},
     ])
     lines = comparison_lines(comp)
     assert "- **the domain, rate 0.90**: 1 tests corrected together." in lines

@@ -41,7 +41,7 @@ from ..methods import exact_method
 from ..utils import warn_renamed
 
 
-#: the family of the schemes whose keys or knot density the DPPLA dynamic program chooses
+#: the origin of the schemes whose keys or knot density the DPPLA dynamic program chooses
 DPPLA = "DPPLA"
 
 
@@ -76,7 +76,7 @@ class Scheme:
 
     Attributes
     ----------
-    family : {"DPPLA", "peer"}
+    origin : {"DPPLA", "peer"}
         Whose scheme it is: DPPLA's own, or a peer it is compared with.
     form : str
         What the scheme fits and stores. Keyed schemes: their curve (``"linear"``,
@@ -97,7 +97,7 @@ class Scheme:
         What it needs beyond the base install (``"bpy"``: Blender as a Python module).
     """
 
-    family: str
+    origin: str
     form: str
     method: str | None = None
     run: Callable[[Context, float], Fit] | None = None
@@ -264,7 +264,7 @@ def is_blender(name: str) -> bool:
 
 
 COLUMNS = ["gesture", "scheme", "setting", "n_keys", "stored_floats", "share", "sse", "rmse", "status",
-           "max_euclid", "max_channel", "family", "even"]
+           "max_euclid", "max_channel", "origin", "even"]
 
 
 #: the suffix of a whole-posture gesture's label (``salsa_09:all``)
@@ -314,12 +314,12 @@ def _keyed(X, V, fs, scheme, M):
     return M, reconstruct(X, t, s.form, V=V, fs=fs)
 
 
-def _row(gesture, scheme, setting, n_keys, floats, X, Y, status="ok", family="peer", even=False):
+def _row(gesture, scheme, setting, n_keys, floats, X, Y, status="ok", origin="peer", even=False):
     n, d = X.shape
     e = reconstruction_errors(X, Y) if Y is not None else dict.fromkeys(("sse", "rmse", "max_euclid", "max_channel"),
                                                                         np.nan)
     return [gesture, scheme, setting, n_keys, floats, floats / (n * d), e["sse"], e["rmse"], status,
-            e["max_euclid"], e["max_channel"], family, bool(even)]
+            e["max_euclid"], e["max_channel"], origin, bool(even)]
 
 
 def _blender_rows(X, gesture, ratios, errors, python):
@@ -403,7 +403,7 @@ def rate_distortion(X: npt.ArrayLike, fs: float = 120.0, *, gesture: str = "",
                 continue
             done.add(M)
             m, Y = _keyed(X, V, fs, scheme, M)
-            rows.append(_row(gesture, scheme, f"M={m}", m, _floats(s.form, m, d), X, Y, family=s.family,
+            rows.append(_row(gesture, scheme, f"M={m}", m, _floats(s.form, m, d), X, Y, origin=s.origin,
                              even=s.form == "spline"))
     return pd.DataFrame(rows, columns=COLUMNS)
 
@@ -417,7 +417,7 @@ def _budget_rows(ctx, gesture, scheme, budgets):
         except InputError:  # the budget is below the scheme's smallest model
             continue
         rows.append(_row(gesture, scheme, fit.setting, fit.n_keys, fit.stored_floats, ctx.X, fit.reconstruction,
-                         family=s.family, even=fit.even))
+                         origin=s.origin, even=fit.even))
     return rows
 
 

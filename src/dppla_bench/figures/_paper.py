@@ -49,7 +49,7 @@ def _spare_style(name: str, k: int) -> tuple[int, str, str]:
     from ..compression.rate_distortion import DPPLA, scheme_of
 
     s = scheme_of(name)
-    ls = "-." if s is not None and s.family == DPPLA else ":"
+    ls = "-." if s is not None and s.origin == DPPLA else ":"
     return k % 10, ls, _SPARE_MARKERS[k % len(_SPARE_MARKERS)]
 
 

@@ -101,8 +101,8 @@ def _shown(comparisons: pd.DataFrame) -> pd.DataFrame:
     c = comparisons
     if "domain" in c:
         c = c[c["domain"] == "domain"]
-    if "family" in c:
-        c = c[c["family"] != "claims' rates"]
+    if "test_family" in c:
+        c = c[c["test_family"] != "claims' rates"]
     if "rates" not in c:
         c = c.assign(rates="")
     return c

@@ -3,7 +3,7 @@
 Read from the rate-distortion table (:func:`dppla_bench.compression.rate_distortion.rate_distortion`):
 
 - **against the peers**, per gesture and share of the raw floats: the best DPPLA row
-  within the share (family ``DPPLA``, knots not evenly spaced) against the peers' least
+  within the share (origin ``DPPLA``, knots not evenly spaced) against the peers' least
   RMSE, least largest Euclidean error and least largest channel error within the share,
   each peer credited with its own most favourable row (the peers: Blender's Decimate,
   Douglas-Peucker, curvature extrema, uniform keys with a spline, the least-squares
@@ -42,8 +42,8 @@ _EPS = 1e-9
 def _pools(sub: pd.DataFrame, share: float) -> tuple[pd.DataFrame, pd.DataFrame]:
     ok = sub[np.isfinite(sub["rmse"]) & (sub["share"] > 0) & (sub["share"] <= share + _EPS)]
     even = ok["even"].astype(bool)
-    dppla = ok[(ok["family"] == DPPLA) & ~even]
-    peers = ok[(ok["family"] == "peer") | ((ok["family"] == DPPLA) & even)]
+    dppla = ok[(ok["origin"] == DPPLA) & ~even]
+    peers = ok[(ok["origin"] == "peer") | ((ok["origin"] == DPPLA) & even)]
     return dppla, peers
 
 
@@ -149,7 +149,7 @@ def _range(values: pd.Series) -> str:
 
 def _peer_name(scheme: str) -> str:
     """A peer's name; a DPPLA scheme among the peers is one whose knots came out evenly spaced."""
-    own = scheme in SCHEMES and SCHEMES[scheme].family == DPPLA
+    own = scheme in SCHEMES and SCHEMES[scheme].origin == DPPLA
     return f"{scheme} (evenly spaced knots)" if own else scheme
 
 

@@ -53,7 +53,7 @@ PRIMARY_COLUMNS = [
 #: the secondary tables: the primary endpoints on a subset of the units (its name first)
 SECONDARY_COLUMNS = ["subset", *PRIMARY_COLUMNS]
 COMPARISON_COLUMNS = [
-    "domain", "family", "statistic", "baseline", "reference", "rates", "paired_on", "n_units", "advantage", "low",
+    "domain", "test_family", "statistic", "baseline", "reference", "rates", "paired_on", "n_units", "advantage", "low",
     "high", "corrected_low", "corrected_high", "p", "p_adjusted", "outcome",
 ]
 #: which way each application statistic is better (an error is better when lower)
@@ -444,8 +444,8 @@ def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFr
 
     - Correlations (each pearson claim's measure and the partial curvature) are
       paired on the same bootstrap windows of a gesture (``paired.csv``), at every
-      rate of ``plan.comparison_rates`` (family ``rate 0.90``) and, averaged over
-      each claim's own rates per unit, in the family ``claims' rates``.
+      rate of ``plan.comparison_rates`` (``test_family`` ``rate 0.90``) and, averaged
+      over each claim's own rates per unit, in the family of tests ``claims' rates``.
     - The applications (segmentation, synthesis) are paired by gesture at
       ``plan.applications_rate``, with no windows (one value per gesture and method),
       in the family of that rate.
@@ -454,8 +454,8 @@ def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFr
     - An application statistic and baseline of ``plan.not_compared`` are no test and
       are left out, from the table and from the correction of their family.
 
-    The correction (``plan.correction``) runs within each family, ``(domain,
-    family)``: one per rate and one over the claims' rates, the controls' families
+    The correction (``plan.correction``) runs within each family of tests, ``(domain,
+    test_family)``: one per rate and one over the claims' rates, the controls' families
     apart from the domain's; each interval is widened to its family's corrected level.
 
     Parameters
@@ -505,7 +505,7 @@ def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFr
                     continue  # no test of the method (the plan says why)
                 p = pool(values, threshold=0.0, level=level, correlation=False)
                 two_sided = 2 * min(p.p, 1 - p.p) if np.isfinite(p.p) else np.nan
-                rows.append({"domain": label, "family": family, "statistic": statistic, "baseline": base,
+                rows.append({"domain": label, "test_family": family, "statistic": statistic, "baseline": base,
                              "reference": plan.reference, "rates": rates, "paired_on": on,
                              "n_units": p.n_units,
                              "advantage": p.value, "low": p.low, "high": p.high, "p": two_sided,
@@ -516,7 +516,7 @@ def comparisons(paired: pd.DataFrame, seg: pd.DataFrame | None, synth: pd.DataFr
     out["corrected_low"] = np.nan
     out["corrected_high"] = np.nan
     out["p_adjusted"] = np.nan
-    for _, idx in out.groupby(["domain", "family"], sort=False).groups.items():
+    for _, idx in out.groupby(["domain", "test_family"], sort=False).groups.items():
         f = out.loc[idx]
         levels = corrected_levels(f["p"], plan.alpha, plan.correction)
         bounds = [pool(v, threshold=0.0, level=float(w), correlation=False)

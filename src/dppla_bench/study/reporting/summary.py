@@ -94,9 +94,9 @@ _PAIRED_ON = {"windows": "paired on the same bootstrap windows", "gestures": "pa
 
 def _family_groups(comp: pd.DataFrame) -> list[tuple[str, str, pd.DataFrame]]:
     """``(domain, family, rows)`` in the table's order (a table without the columns: one group)."""
-    if "domain" not in comp or "family" not in comp:
+    if "domain" not in comp or "test_family" not in comp:
         return [("domain", "all", comp)]
-    return [(d, f, g) for (d, f), g in comp.groupby(["domain", "family"], sort=False)]
+    return [(d, f, g) for (d, f), g in comp.groupby(["domain", "test_family"], sort=False)]
 
 
 def comparison_lines(comp: pd.DataFrame) -> list[str]:

@@ -519,7 +519,7 @@ def comparison_values(study: Study) -> tuple[dict[str, Any], list[list[str]]]:
               "baselines": w.listing(list(study.plan.baselines)),
               "statistics": str(comp["statistic"].nunique()),
               "rates": w.listing([w.rate(r) for r in study.plan.comparison_rates]),
-              "families": str(len(comp.drop_duplicates(["family"]))) if "family" in comp else "1",
+              "families": str(len(comp.drop_duplicates(["test_family"]))) if "test_family" in comp else "1",
               "controls_n": str(len(ctrl)), "controls_tested": str(int((ctrl["outcome"] != "n/a").sum())),
               "controls_better": str(int(oc_ctrl.get("better", 0))),
               "controls_worse": str(int(oc_ctrl.get("worse", 0))),
@@ -737,9 +737,9 @@ def _scheme_label(name: str) -> str:
 
 
 def _dppla(name: str) -> bool:
-    """Whether a table's scheme is one of DPPLA's (the registry's family)."""
+    """Whether a table's scheme is one of DPPLA's (the registry's origin)."""
     s = rate_distortion.scheme_of(name)
-    return s is not None and s.family == rate_distortion.DPPLA
+    return s is not None and s.origin == rate_distortion.DPPLA
 
 
 def compression_values(study: Study) -> tuple[dict[str, str], list[list[str]] | None]:
