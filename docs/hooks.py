@@ -5,7 +5,7 @@ the code:
 
 - ``compression-schemes.md``: one row per scheme of the rate-distortion registry
   (:data:`dppla_bench.compression.rate_distortion.SCHEMES` and ``BLENDER``), with its
-  label, family, form (what it fits), what it needs and its one-sentence ``about``;
+  label, origin, form (what it fits), what it needs and its one-sentence ``about``;
   and whether the study's config (``config/config.yaml``) runs it.
 - ``reference/cli.md``: the ``--help`` of ``dppla-bench`` and of each of its
   subcommands, as the installed command prints it (at a fixed width of 100 columns).
@@ -56,7 +56,7 @@ def schemes_markdown() -> str:
     Returns
     -------
     str
-        Markdown: an introduction, then one table per family (DPPLA's, the peers').
+        Markdown: an introduction, then one table per origin (DPPLA's, the peers').
     """
     from dppla_bench.compression import rate_distortion as rd
 
@@ -92,10 +92,10 @@ def schemes_markdown() -> str:
         "the base install (`bpy`: Blender as a Python module, the `peers` extra).",
         "",
     ]
-    families = (("DPPLA", "DPPLA's schemes", "The DPPLA dynamic program chooses the keys or the knot density."),
+    origins = (("DPPLA", "DPPLA's schemes", "The DPPLA dynamic program chooses the keys or the knot density."),
                 ("peer", "The peers", "What motion compressors already use, run at the same stored floats."))
-    for family, title, what in families:
-        rows = [(name, s) for name, s in registry.items() if s.family == family]
+    for origin, title, what in origins:
+        rows = [(name, s) for name, s in registry.items() if s.origin == origin]
         if not rows:
             continue
         lines += [f"## {title}", "", what, "",
@@ -113,14 +113,14 @@ def schemes_markdown() -> str:
             lines.append(f"| `{name}` | {_cell(s.title(name))} | {_cell(form)} | {needs} | "
                          f"{_cell(', '.join(where) or 'no')} | {_cell(s.about)} |")
         lines.append("")
-    others = sorted({s.family for s in registry.values()} - {f for f, _, _ in families})
-    if others:  # a family the page does not know yet still gets its rows
-        lines += ["## Other families", "", "| code | family | label | what it is |", "|---|---|---|---|"]
-        lines += [f"| `{n}` | {_cell(s.family)} | {_cell(s.title(n))} | {_cell(s.about)} |"
-                  for n, s in registry.items() if s.family in others]
+    others = sorted({s.origin for s in registry.values()} - {o for o, _, _ in origins})
+    if others:  # an origin the page does not know yet still gets its rows
+        lines += ["## Other origins", "", "| code | origin | label | what it is |", "|---|---|---|---|"]
+        lines += [f"| `{n}` | {_cell(s.origin)} | {_cell(s.title(n))} | {_cell(s.about)} |"
+                  for n, s in registry.items() if s.origin in others]
         lines.append("")
-    lines.append(f"{len(registry)} schemes: {sum(s.family == 'DPPLA' for s in registry.values())} of DPPLA's, "
-                 f"{sum(s.family != 'DPPLA' for s in registry.values())} peers.")
+    lines.append(f"{len(registry)} schemes: {sum(s.origin == 'DPPLA' for s in registry.values())} of DPPLA's, "
+                 f"{sum(s.origin != 'DPPLA' for s in registry.values())} peers.")
     return "\n".join(lines) + "\n"
 
 
