@@ -11,7 +11,8 @@ import numpy.typing as npt
 import pandas as pd
 
 from ._style import (
-    COLUMN_IN, EXACT, LABELS, MEASURE_ORDER, PAGE_IN, TITLES, FigAxes, method_palette, method_style, plt_sns,
+    COLUMN_IN, EXACT, LABELS, MEASURE_ORDER, PAGE_IN, TITLES, FigAxes, finish_grid, method_palette, method_style,
+    plt_sns,
 )
 
 if TYPE_CHECKING:
@@ -83,17 +84,7 @@ def fig_engine_time(df: pd.DataFrame, ncols: int = 2) -> FigAxes:
         ax.set_yscale("log")
         ax.xaxis.set_minor_formatter(NullFormatter())  # the decades only: minor labels overlap
         ax.set_title(f"rate {rate:.2f}")
-        if k % ncols == 0:
-            ax.set_ylabel("time (s, median of repeats)")
-        if k + ncols >= len(rates):
-            ax.set_xlabel("samples $n$")
-            ax.xaxis.set_tick_params(labelbottom=True)
-    for k in range(len(rates), nrows * ncols):
-        axes[k // ncols, k % ncols].set_visible(False)
-    handles = {}
-    for ax in axes.flat:
-        for h, lab in zip(*ax.get_legend_handles_labels()):
-            handles.setdefault(lab, h)
+    handles = finish_grid(axes, len(rates), xlabel="samples $n$", ylabel="time (s, median of repeats)")
     fig.tight_layout()
     fig.legend(list(handles.values()), list(handles), loc="upper center", bbox_to_anchor=(0.5, 0.0),
                ncol=min(4, max(1, len(handles))), frameon=False,

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
-from ._style import PAGE_IN, plt_sns
+from ._style import PAGE_IN, finish_grid, plt_sns
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -111,17 +111,7 @@ def fig_rate_distortion_grid(table: pd.DataFrame, ncols: int = 4) -> tuple[Figur
         ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
         ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_title(g, fontsize=6.5, pad=2)
-        if k % ncols == 0:
-            ax.set_ylabel("RMSE (mm)")
-        if k + ncols >= len(gestures):
-            ax.set_xlabel("floats stored (% of raw)")
-            ax.xaxis.set_tick_params(labelbottom=True)
-    for k in range(len(gestures), nrows * ncols):
-        axes[k // ncols, k % ncols].set_visible(False)
-    handles = {}
-    for ax in axes.flat:
-        for h, lab in zip(*ax.get_legend_handles_labels()):
-            handles.setdefault(lab, h)
+    handles = finish_grid(axes, len(gestures), xlabel="floats stored (% of raw)", ylabel="RMSE (mm)")
     fig.tight_layout(h_pad=0.6, w_pad=0.4)
     # below the panels (the saved figure grows to hold it: figures.save crops tight), so that
     # however many schemes it lists it never covers the bottom row's axis labels

@@ -193,3 +193,41 @@ def rate_axis(ax: Axes, rates: npt.ArrayLike) -> None:
     lo, hi = float(np.min(rates)), float(np.max(rates))
     ax.set_xlim(lo - 0.02, hi + 0.02)
     ax.set_xticks(np.round(np.arange(np.floor(lo * 10) / 10, hi + 1e-9, 0.1), 1))
+
+
+def finish_grid(axes: npt.NDArray[np.object_], n_panels: int, *, xlabel: str, ylabel: str) -> dict[str, Any]:
+    """Label a grid of small multiples and gather its legend.
+
+    The y label goes on the first panel of each row and the x label (with its tick
+    labels) on the last panel of each column; the panels beyond ``n_panels`` are
+    hidden.
+
+    Parameters
+    ----------
+    axes : array (rows, ncols) of matplotlib Axes
+        Filled row by row.
+    n_panels : int
+        The panels drawn.
+    xlabel, ylabel : str
+
+    Returns
+    -------
+    dict
+        Legend label -> its first handle over every panel, in order (one legend for
+        the whole figure).
+    """
+    nrows, ncols = axes.shape
+    for k in range(min(n_panels, nrows * ncols)):
+        ax = axes[k // ncols, k % ncols]
+        if k % ncols == 0:
+            ax.set_ylabel(ylabel)
+        if k + ncols >= n_panels:
+            ax.set_xlabel(xlabel)
+            ax.xaxis.set_tick_params(labelbottom=True)
+    for k in range(n_panels, nrows * ncols):
+        axes[k // ncols, k % ncols].set_visible(False)
+    handles: dict[str, Any] = {}
+    for ax in axes.flat:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    return handles
