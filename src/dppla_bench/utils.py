@@ -11,6 +11,7 @@ import inspect
 import os
 import platform
 import statistics
+import sys
 import time
 import warnings
 from collections.abc import Callable, Iterator
@@ -230,3 +231,25 @@ def warn_renamed(old: str, new: str, stacklevel: int = 3) -> None:
         that calls this one.
     """
     warnings.warn(f"{old} is deprecated; use {new} instead", DeprecationWarning, stacklevel=stacklevel)
+
+
+#: the exit status of a Blender worker (``python -m ..._blend_worker``,
+#: ``..._blender_worker``) when ``bpy`` cannot be imported; the reason is on its stderr
+NO_BPY = 3
+
+
+def bpy_importable() -> bool:
+    """Whether ``bpy`` (Blender as a Python module, the optional extra) imports; if not,
+    the reason (an ImportError, or a broken native module: its type and message) is
+    written to stderr, for the process that runs the worker.
+
+    Returns
+    -------
+    bool
+    """
+    try:
+        import bpy  # noqa: F401
+    except Exception as exc:
+        print(f"{type(exc).__name__}: {exc}", file=sys.stderr)
+        return False
+    return True

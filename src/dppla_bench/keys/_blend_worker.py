@@ -12,6 +12,8 @@ import sys
 
 import numpy as np
 
+from ..utils import NO_BPY, bpy_importable
+
 
 def write(z, out_path):
     import bpy
@@ -63,11 +65,8 @@ def write(z, out_path):
 
 def main(argv):
     """Write ``argv[1]`` (a .blend) from the curves of ``argv[0]`` (an .npz)."""
-    try:
-        import bpy  # noqa: F401
-    except Exception as exc:  # ImportError, or a broken native module
-        print(f"{type(exc).__name__}: {exc}", file=sys.stderr)
-        return 3
+    if not bpy_importable():
+        return NO_BPY
     with np.load(argv[0]) as z:
         n = write(z, argv[1])
     print(f"wrote {argv[1]}: {n} F-curves")

@@ -55,6 +55,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
+from ..utils import NO_BPY
 from .export import _check_keys, _check_names, _fail
 from .reconstruct import Keys
 
@@ -264,7 +265,7 @@ def write_blend(path: str | os.PathLike, keys: Keys, names: Sequence[str] | None
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
         except (OSError, subprocess.TimeoutExpired) as exc:
             raise InputError(f"Blender not run: {exc}") from None
-    if proc.returncode == 3:
+    if proc.returncode == NO_BPY:
         why = (proc.stderr.strip().splitlines() or ["no message"])[-1]
         raise BlenderUnavailable(f"writing .blend needs bpy ({why}): {GET_BPY}")
     if proc.returncode != 0 or not os.path.exists(target):

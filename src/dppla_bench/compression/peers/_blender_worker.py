@@ -8,6 +8,8 @@ import sys
 
 import numpy as np
 
+from ...utils import NO_BPY, bpy_importable
+
 
 def decimate(X, mode, factor, margin):
     import bpy
@@ -50,11 +52,8 @@ def decimate(X, mode, factor, margin):
 
 def main(argv):
     """Decimate ``X`` once per setting of the input file (one Blender start for all)."""
-    try:
-        import bpy  # noqa: F401
-    except Exception as exc:  # ImportError, or a broken native module
-        print(f"{type(exc).__name__}: {exc}", file=sys.stderr)
-        return 3
+    if not bpy_importable():
+        return NO_BPY
     with np.load(argv[0]) as z:
         X, modes = z["X"], [str(m) for m in z["modes"]]
         factors, margins = z["factors"], z["margins"]

@@ -18,6 +18,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ...signals.validation import check_trajectory
+from ...utils import NO_BPY
 from ...errors import InputError
 
 #: floats Blender stores per key and channel: frame, value, two 2-D handles
@@ -128,7 +129,7 @@ def blender_decimate_many(X: npt.ArrayLike, settings: list[tuple[str, float]], *
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
         except (OSError, subprocess.TimeoutExpired) as exc:
             return [BlenderResult(False, f"Blender not run: {exc}") for _ in settings]
-        if proc.returncode == 3:
+        if proc.returncode == NO_BPY:
             why = f"Blender not available (install the 'peers' extra): {proc.stderr.strip()}"
             return [BlenderResult(False, why) for _ in settings]
         if proc.returncode != 0 or not os.path.exists(dst):
