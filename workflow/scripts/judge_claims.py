@@ -13,9 +13,8 @@ from dppla_bench.utils import write_text  # noqa: E402
 sm = snakemake  # noqa: F821
 tables = {k: pd.read_csv(sm.input[k])
           for k in ("correlations", "paired", "drops", "segmentation", "synthesis", "gestures")}
-j = judge_study(**{"corr": tables["correlations"], "paired": tables["paired"], "seg": tables["segmentation"],
-                   "synth": tables["synthesis"], "gestures": tables["gestures"]}, plan=sm.params.plan,
-                drops=tables["drops"])
+j = judge_study(tables["correlations"], tables["paired"], tables["segmentation"], tables["synthesis"],
+                tables["gestures"], plan=sm.params.plan, drops=tables["drops"])
 for name in ("primary", "secondary", "verdicts", "comparisons", "breakpoints", "differences", "curves"):
     write_csv(getattr(j, name), sm.output[name])
 write_text(sm.output.markdown, j.markdown)

@@ -40,6 +40,15 @@ def _error(target, R_target, P, R, n_out, length_scale):
 
 
 @njit(cache=True)
+def _target_rotation(target, length_scale):
+    """The hand's rotation a 6-D target encodes (its rotation vector over ``length_scale``);
+    the identity for a 3-D one (no orientation)."""
+    if target.shape[0] == 6:
+        return exp_map(target[3:] / length_scale)
+    return np.eye(3)
+
+
+@njit(cache=True)
 def _spd_solve(A, b):
     """``A^{-1} b`` for a small symmetric positive definite ``A`` (Cholesky, written out:
     LAPACK's call costs more than the solve at this size)."""
@@ -77,7 +86,7 @@ def _descend(q, tgt, lengths, lower, upper, lam2, limit, tol, length_scale):
     nj = q.shape[0]
     h = 1e-6
     q = q.copy()
-    R_target = exp_map(tgt[3:] / length_scale) if n_out == 6 else np.eye(3)
+    R_target = _target_rotation(tgt, length_scale)
     P, R = chain(q, lengths)
     e = _error(tgt, R_target, P, R, n_out, length_scale)
     J = np.empty((n_out, nj))
@@ -187,7 +196,7 @@ def solve_anchored(targets, anchored, anchors, lengths, lower, upper, damping, m
         if anchored[i]:
             q = anchors[i].copy()
             tgt = targets[i]
-            R_target = exp_map(tgt[3:] / length_scale) if tgt.shape[0] == 6 else np.eye(3)
+            R_target = _target_rotation(tgt, length_scale)
             P, R = chain(q, lengths)
             e = _error(tgt, R_target, P, R, tgt.shape[0], length_scale)
             errs[i] = np.sqrt(np.sum(e * e))

@@ -136,9 +136,10 @@ def breakpoints(corr: pd.DataFrame, gestures: pd.DataFrame | None = None, *, mea
         :data:`BREAKPOINT_COLUMNS` (plus ``family`` and ``seed`` when ``corr`` has them):
         ``drop`` is the largest one-step fall of r (from ``drop_from`` to ``drop_to``),
         ``[drop_low, drop_high]`` its percentile interval from the paired replicates of
-        ``drops`` (the same bootstrap windows at both rates), ``gap_s_*`` the mean time between targets at ``rate_below`` and
-        at ``drop_to``, and ``gap_over_stroke_*`` those over ``stroke_s``. Rates whose r
-        is NaN are left out (``n_rates`` counts the others).
+        ``drops`` (the same bootstrap windows at both rates), ``gap_s_*`` the mean time
+        between targets at ``rate_below`` and at ``drop_to``, and ``gap_over_stroke_*``
+        those over ``stroke_s``. Rates whose r is NaN are left out (``n_rates`` counts
+        the others).
 
     Raises
     ------
